@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK CMake package needs it for its MPI target.
+project(pfslam VERSION 0.1.0 DESCRIPTION "Particle-filter SLAM workbench for 2D LiDAR"
+        HOMEPAGE_URL "https://example.invalid/pfslam" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PFSLAM_BUILD_GUI "Build the Qt/VTK workbench and scene library" ON)
+option(PFSLAM_BUILD_TESTS "Build the test suites" ON)
+option(PFSLAM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(PFSLAM_FUZZ "Build libFuzzer targets (requires clang)" OFF)
+option(PFSLAM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(PfslamWarnings)
+
+if(PFSLAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+
+if(PFSLAM_BUILD_GUI OR PFSLAM_BUILD_TESTS)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+endif()
+if(PFSLAM_BUILD_GUI)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore
+               RenderingOpenGL2 RenderingAnnotation RenderingContext2D RenderingContextOpenGL2
+               ChartsCore ViewsContext2D InteractionStyle InteractionWidgets RenderingFreeType
+               RenderingGL2PSOpenGL2 IOExport IOExportGL2PS IOImage ImagingCore FiltersSources
+               FiltersGeneral)
+  set(CMAKE_AUTOMOC ON)
+  set(CMAKE_AUTORCC ON)
+endif()
+
+add_subdirectory(core)
+if(PFSLAM_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+add_subdirectory(resources)
+
+if(PFSLAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PFSLAM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(PFSLAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+add_subdirectory(packaging)

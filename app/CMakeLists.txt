@@ -1,0 +1,13 @@
+# pfslam_cli_lib: the CLI's subcommands as a library (thin main over it, testable).
+add_library(pfslam_cli_lib STATIC
+  cli/cli_app.cpp)
+target_include_directories(pfslam_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfslam_cli_lib PUBLIC pfslam_core CLI11::CLI11 PRIVATE pfslam_warnings)
+
+add_executable(pfslam cli/main.cpp)
+target_link_libraries(pfslam PRIVATE pfslam_cli_lib pfslam_warnings)
+install(TARGETS pfslam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(PFSLAM_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

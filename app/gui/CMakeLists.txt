@@ -1,0 +1,4 @@
+add_executable(pfslam-workbench main.cpp)
+target_link_libraries(pfslam-workbench PRIVATE pfslam_core Qt6::Widgets pfslam_resources
+  pfslam_warnings)
+install(TARGETS pfslam-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,19 @@
+# pfslam_core: no Qt, no VTK. One static library per folder, aggregated by the
+# INTERFACE target pfslam_core that apps and tests link.
+add_subdirectory(common)
+add_subdirectory(geometry)
+add_subdirectory(data)
+add_subdirectory(io)
+add_subdirectory(sim)
+add_subdirectory(motion)
+add_subdirectory(mapping)
+add_subdirectory(observation)
+add_subdirectory(filter)
+add_subdirectory(texture)
+add_subdirectory(eval)
+add_subdirectory(slam)
+
+add_library(pfslam_core INTERFACE)
+target_link_libraries(pfslam_core INTERFACE
+  pfslam_common pfslam_geometry pfslam_data pfslam_io pfslam_sim pfslam_motion
+  pfslam_mapping pfslam_observation pfslam_filter pfslam_texture pfslam_eval pfslam_slam)

@@ -1,0 +1,11 @@
+add_library(pfslam_common STATIC
+  error.cpp
+  data_locator.cpp
+  atomic_file.cpp
+  version.cpp)
+target_include_directories(pfslam_common PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_compile_features(pfslam_common PUBLIC cxx_std_20)
+target_compile_definitions(pfslam_common PRIVATE
+  PFSLAM_VERSION_STRING="${PROJECT_VERSION}"
+  PFSLAM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(pfslam_common PUBLIC Threads::Threads PRIVATE pfslam_warnings)

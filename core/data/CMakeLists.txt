@@ -1,0 +1,9 @@
+add_library(pfslam_data STATIC
+  records.cpp
+  robot_model.cpp
+  dataset.cpp
+  event_stream.cpp)
+target_include_directories(pfslam_data PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_data
+  PUBLIC pfslam_geometry pfslam_common Eigen3::Eigen opencv_core
+  PRIVATE pfslam_warnings)

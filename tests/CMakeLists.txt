@@ -1,0 +1,28 @@
+# Qt Test suites registered with CTest. pfslam_add_test(name SOURCES ... LIBS ...
+# LABELS ... TIMEOUT s [GL]) builds one test executable; GL tests need an X server
+# (scripts/test runs ctest under xvfb-run).
+add_library(pfslam_test_support STATIC support/test_data.cpp support/temp_dir.cpp)
+target_include_directories(pfslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfslam_test_support PUBLIC pfslam_common Qt6::Test PRIVATE pfslam_warnings)
+
+function(pfslam_add_test name)
+  cmake_parse_arguments(T "GL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE pfslam_test_support ${T_LIBS} pfslam_warnings)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "PFSLAM_BINARY_DIR=${PROJECT_BINARY_DIR};PFSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(slam)
+add_subdirectory(app)
+if(PFSLAM_BUILD_GUI)
+  add_subdirectory(scene)
+  add_subdirectory(widgets)
+endif()

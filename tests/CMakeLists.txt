@@ -20,6 +20,8 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(sim)
+add_subdirectory(texture)
 add_subdirectory(slam)
 add_subdirectory(app)
 if(PFSLAM_BUILD_GUI)

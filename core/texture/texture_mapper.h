@@ -1,0 +1,50 @@
+#pragma once
+// TextureMapper: colours floor cells of a texture grid from RGB-D (Kinect, ECE276A
+// conventions) or stereo (KAIST) images seen from a body pose in the world frame.
+// Method (reports 002, 004): disparity → depth → 3D points in the camera optical frame
+// → body → world; keep points near the floor; colour from the matching RGB pixel;
+// accumulate per cell.
+#include <memory>
+
+#include "data/records.h"
+#include "data/robot_model.h"
+#include "geometry/pose2.h"
+#include "slam/snapshot.h"
+
+namespace pfslam {
+
+struct TextureOptions {
+  bool enabled = true;
+  double resolution = 0.05;      // metres per texture cell (the occupancy grid's)
+  double floorHeightMax = 0.15;  // metres above ground: points below are floor
+  double floorHeightMin = -0.15; // metres: points below are discarded as noise
+  double maxDepth = 6.0;         // metres: farther points are discarded
+  enum class Blend { RunningMean, Latest };
+  Blend blend = Blend::RunningMean;
+  enum class StereoMatcher { Sgbm, Bm };
+  StereoMatcher stereoMatcher = StereoMatcher::Sgbm;
+  int pixelStride = 2;           // use every n-th pixel in each direction
+};
+
+class TextureMapper {
+ public:
+  TextureMapper(const TextureOptions& options, const RobotModel& robot);
+  ~TextureMapper();
+  TextureMapper(TextureMapper&&) noexcept;
+  TextureMapper& operator=(TextureMapper&&) noexcept;
+
+  // Projects one RGB-D frame seen from `bodyPose` (world frame) into the texture grid.
+  // Returns the number of floor cells written. Throws DataError for unreadable images.
+  std::size_t integrateRgbd(const RgbdFrame& frame, const Pose2& bodyPose);
+  // Same for one raw Bayer stereo pair (debayer, rectify, disparity, depth z = f·b/d).
+  std::size_t integrateStereo(const StereoFrame& frame, const Pose2& bodyPose);
+
+  // An immutable copy of the texture so far (null before anything was integrated).
+  std::shared_ptr<const TextureImage> image() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pfslam

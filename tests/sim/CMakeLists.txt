@@ -1,0 +1,1 @@
+# Test suites for sim/ are registered here with pfslam_add_test().

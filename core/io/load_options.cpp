@@ -1,0 +1,64 @@
+#include "io/load_options.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace pfslam {
+namespace {
+
+void decimate(Scan& scan, int k) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(k)) {
+    scan.ranges[out++] = scan.ranges[i];
+  }
+  scan.ranges.resize(out);
+  scan.angleIncrement *= static_cast<float>(k);
+}
+
+template <typename Records>
+void keepTimeRange(Records& records, double t0, double t1) {
+  std::erase_if(records, [&](const auto& r) { return r.t < t0 || r.t > t1; });
+}
+
+}  // namespace
+
+void validateLoadOptions(const LoadOptions& o) {
+  if (o.beamDecimation < 1) {
+    throw DataError("load option beam decimation: expected an integer >= 1, got " +
+                    std::to_string(o.beamDecimation));
+  }
+  if (o.maxRange && !(*o.maxRange > 0.0 && std::isfinite(*o.maxRange))) {
+    throw DataError("load option max range: expected a positive finite value in metres");
+  }
+  if (o.flaserFovDeg && !(*o.flaserFovDeg > 0.0 && *o.flaserFovDeg <= 360.0)) {
+    throw DataError("load option FLASER field of view: expected (0, 360] degrees");
+  }
+  if (!(o.timeBegin <= o.timeEnd) || o.timeBegin < 0.0) {
+    throw DataError("load option time range: expected 0 <= begin <= end (seconds from start)");
+  }
+}
+
+void applyLoadOptions(Dataset& d, const LoadOptions& o) {
+  validateLoadOptions(o);
+  for (Scan& s : d.scans) {
+    if (o.maxRange) s.rangeMax = static_cast<float>(*o.maxRange);
+    if (o.beamDecimation > 1) decimate(s, o.beamDecimation);
+  }
+  if (o.beamDecimation > 1) d.metadata["lidar.beam_decimation"] = std::to_string(o.beamDecimation);
+  if (o.timeBegin > 0.0 || std::isfinite(o.timeEnd)) {
+    const double start = d.startTime();
+    const double t0 = start + o.timeBegin, t1 = start + o.timeEnd;
+    keepTimeRange(d.scans, t0, t1);
+    keepTimeRange(d.wheelTicks, t0, t1);
+    keepTimeRange(d.imu, t0, t1);
+    keepTimeRange(d.fog, t0, t1);
+    keepTimeRange(d.odometry, t0, t1);
+    keepTimeRange(d.joints, t0, t1);
+    keepTimeRange(d.rgbd, t0, t1);
+    keepTimeRange(d.stereo, t0, t1);
+  }
+}
+
+}  // namespace pfslam

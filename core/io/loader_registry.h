@@ -1,0 +1,38 @@
+#pragma once
+// LoaderRegistry: the available dataset loaders; picks the one that scores a path
+// highest (DESIGN.md, Loaders). openDataset() is the single entry point for apps.
+#include <memory>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "io/loader.h"
+
+namespace pfslam {
+
+class LoaderRegistry {
+ public:
+  // A registry holding the built-in loaders (CARMEN, ECE276A, THOR, KAIST).
+  static LoaderRegistry withBuiltins();
+
+  void add(std::unique_ptr<Loader> loader);
+  const std::vector<std::unique_ptr<Loader>>& loaders() const { return loaders_; }
+  // The loader with the highest positive score for `path`, or nullptr.
+  const Loader* find(const std::string& path) const;
+  // The loader named `name`, or nullptr.
+  const Loader* byName(const std::string& name) const;
+
+ private:
+  std::vector<std::unique_ptr<Loader>> loaders_;
+};
+
+// The registry of built-in loaders (created once, thread-safe).
+const LoaderRegistry& builtinLoaders();
+
+// Opens a dataset file or folder with the best built-in loader, or the simulated demo
+// for "demo" / "demo:SEED" (seed an unsigned integer, default 1). Throws DataError
+// naming the path when it does not exist or no loader can read it.
+Dataset openDataset(const std::string& pathOrName, const LoadOptions& options = {},
+                    ProgressFn progress = {}, std::stop_token stop = {});
+
+}  // namespace pfslam

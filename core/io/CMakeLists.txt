@@ -4,8 +4,15 @@ add_library(pfslam_io STATIC
   load_options.cpp
   carmen_line_parser.cpp
   carmen_loader.cpp
+  npy_header.cpp
+  npy_array.cpp
+  npz_reader.cpp
+  ece276a_loader.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io
   PUBLIC pfslam_data
-  PRIVATE BZip2::BZip2 ZLIB::ZLIB pfslam_warnings)
+  PRIVATE BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP pfslam_warnings)
+# Writers of exported results (map PGM+YAML, TUM trajectory, run report).
+target_sources(pfslam_io PRIVATE map_writer.cpp trajectory_io.cpp report_writer.cpp)
+target_link_libraries(pfslam_io PUBLIC nlohmann_json::nlohmann_json)

@@ -4,12 +4,14 @@
 
 #include "common/error.h"
 #include "io/carmen_loader.h"
+#include "io/ece276a_loader.h"
 
 namespace pfslam {
 
 LoaderRegistry LoaderRegistry::withBuiltins() {
   LoaderRegistry r;
   r.add(std::make_unique<CarmenLoader>());
+  r.add(std::make_unique<Ece276aLoader>());
   return r;
 }
 

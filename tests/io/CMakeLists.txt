@@ -1,3 +1,7 @@
 # Test suites for io/ are registered here with pfslam_add_test().
 pfslam_add_test(test_carmen_loader SOURCES test_carmen_loader.cpp
   LIBS pfslam_io BZip2::BZip2 ZLIB::ZLIB LABELS io TIMEOUT 120)
+pfslam_add_test(test_npz_reader SOURCES test_npz_reader.cpp
+  LIBS pfslam_io PkgConfig::LIBZIP LABELS io TIMEOUT 60)
+pfslam_add_test(test_ece276a_loader SOURCES test_ece276a_loader.cpp
+  LIBS pfslam_io PkgConfig::LIBZIP opencv_imgcodecs LABELS io TIMEOUT 60)

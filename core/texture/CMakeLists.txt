@@ -1,4 +1,13 @@
-# Filled in as the texture component lands: list sources explicitly (no GLOB).
-add_library(pfslam_texture INTERFACE)
-target_include_directories(pfslam_texture INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_texture INTERFACE pfslam_data)
+# Texture mapping from RGB-D (Kinect) and stereo (KAIST) images onto the floor grid.
+add_library(pfslam_texture STATIC
+  texture_options.cpp
+  texture_grid.cpp
+  kinect_model.cpp
+  stereo_processor.cpp
+  image_loading.cpp
+  texture_mapper.cpp)
+target_include_directories(pfslam_texture PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_texture
+  PUBLIC pfslam_data opencv_core
+  PRIVATE opencv_imgproc opencv_calib3d opencv_imgcodecs nlohmann_json::nlohmann_json
+          pfslam_warnings)

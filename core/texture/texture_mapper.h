@@ -3,28 +3,17 @@
 // conventions) or stereo (KAIST) images seen from a body pose in the world frame.
 // Method (reports 002, 004): disparity → depth → 3D points in the camera optical frame
 // → body → world; keep points near the floor; colour from the matching RGB pixel;
-// accumulate per cell.
+// accumulate per cell (TextureGrid: running mean or latest).
+#include <cstddef>
 #include <memory>
 
 #include "data/records.h"
 #include "data/robot_model.h"
 #include "geometry/pose2.h"
 #include "slam/snapshot.h"
+#include "texture/texture_options.h"
 
 namespace pfslam {
-
-struct TextureOptions {
-  bool enabled = true;
-  double resolution = 0.05;      // metres per texture cell (the occupancy grid's)
-  double floorHeightMax = 0.15;  // metres above ground: points below are floor
-  double floorHeightMin = -0.15; // metres: points below are discarded as noise
-  double maxDepth = 6.0;         // metres: farther points are discarded
-  enum class Blend { RunningMean, Latest };
-  Blend blend = Blend::RunningMean;
-  enum class StereoMatcher { Sgbm, Bm };
-  StereoMatcher stereoMatcher = StereoMatcher::Sgbm;
-  int pixelStride = 2;           // use every n-th pixel in each direction
-};
 
 class TextureMapper {
  public:
@@ -34,13 +23,15 @@ class TextureMapper {
   TextureMapper& operator=(TextureMapper&&) noexcept;
 
   // Projects one RGB-D frame seen from `bodyPose` (world frame) into the texture grid.
-  // Returns the number of floor cells written. Throws DataError for unreadable images.
+  // Returns the number of floor cells written. Throws DataError for unreadable images
+  // or a robot model without depth-camera calibration.
   std::size_t integrateRgbd(const RgbdFrame& frame, const Pose2& bodyPose);
   // Same for one raw Bayer stereo pair (debayer, rectify, disparity, depth z = f·b/d).
   std::size_t integrateStereo(const StereoFrame& frame, const Pose2& bodyPose);
 
   // An immutable copy of the texture so far (null before anything was integrated).
   std::shared_ptr<const TextureImage> image() const;
+  const TextureOptions& options() const;
 
  private:
   struct Impl;

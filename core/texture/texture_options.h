@@ -1,0 +1,35 @@
+#pragma once
+// Texture-mapping options (reports 002, 004): which image points count as floor, how
+// colours are blended per cell, and how stereo disparity is computed.
+#include <nlohmann/json_fwd.hpp>
+
+namespace pfslam {
+
+struct TextureOptions {
+  bool enabled = true;
+  double resolution = 0.05;       // metres per texture cell (the occupancy grid's)
+  double floorHeightMax = 0.15;   // metres above ground (body z): points below are floor
+  double floorHeightMin = -0.15;  // metres: points below are discarded as noise
+  double maxDepth = 6.0;          // metres along the optical axis: farther points are discarded
+  double minDepth = 0.4;          // metres: nearer points are discarded (Kinect minimum range)
+  enum class Blend { RunningMean, Latest };
+  Blend blend = Blend::RunningMean;
+  enum class StereoMatcher { Sgbm, Bm };
+  StereoMatcher stereoMatcher = StereoMatcher::Sgbm;
+  int pixelStride = 2;  // use every n-th pixel in each direction
+  // Stereo: images are rectified at full size, then scaled by stereoScale before
+  // matching (0.5 halves 1280×560 to 640×280). Disparity search range and block size
+  // are in pixels of the scaled image; numDisparities is a multiple of 16.
+  double stereoScale = 0.5;
+  int stereoNumDisparities = 64;
+  int stereoBlockSize = 5;  // odd; SGBM 1..11, BM 5..255
+  double growMargin = 5.0;  // metres added around new points when the grid grows
+};
+
+class JsonFields;
+// Reads the keys of one "texture" object into `options` (unknown keys are left to
+// fields.finish()); throws ConfigError naming the key for a value out of range.
+void parseTextureOptions(JsonFields& fields, TextureOptions& options);
+nlohmann::json toJson(const TextureOptions& options);
+
+}  // namespace pfslam

@@ -14,3 +14,13 @@ target_include_directories(pfslam_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_sim
   PUBLIC pfslam_data pfslam_geometry pfslam_common opencv_core
   PRIVATE opencv_imgproc TBB::tbb pfslam_warnings)
+
+# pfslam_sim_export: writes simulated (or any wheel+gyro) datasets in the ECE276A folder
+# format. A separate target because it needs pfslam_io (npz writer, TUM trajectories),
+# which itself links pfslam_sim for openDataset("demo").
+add_library(pfslam_sim_export STATIC
+  ece276a_writer.cpp)
+target_include_directories(pfslam_sim_export PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_sim_export
+  PUBLIC pfslam_sim pfslam_io
+  PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json pfslam_warnings)

@@ -5,7 +5,7 @@ namespace pfslam::sim {
 SimOptions demoOptions(std::uint64_t seed) {
   SimOptions o;
   o.seed = seed;
-  o.sensors.rgbdRate = 1.0;
+  o.sensors.rgbdRate = 0.5;
   return o;
 }
 

@@ -9,7 +9,8 @@
 namespace pfslam::sim {
 
 // Options of the demo run for `seed`: the simulator's defaults, except RGB-D frames at
-// 1 Hz (instead of the Kinect's 10 Hz) so that the images held in memory stay small.
+// 0.5 Hz (instead of the Kinect's 10 Hz) so that the images held in memory stay small
+// (about 70 frames of 1.5 MB; consecutive frames still overlap on the floor).
 SimOptions demoOptions(std::uint64_t seed = 1);
 
 // The demo dataset (name "sim-demo", format "sim"), with ground truth. Deterministic:

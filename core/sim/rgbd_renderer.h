@@ -9,7 +9,8 @@
 // principal point 526.37/585.051·(cx, cy) + (19276, 16662)/585.051, offset along the
 // depth camera's optical x axis by 7877.07·1.03/(585.051·526.37/585.051·fx) ≈ 0.0263 m;
 // each image is ray cast per pixel from its own camera against the floor plane (z = 0)
-// and the solids (walls with a height). Disparity pixels without a return (no surface
+// and the solids (walls with a height; the walls are cast once per frame for a fan of
+// azimuths 0.02° apart, see rgbd_renderer.cpp). Disparity pixels without a return (no surface
 // within maxDepth, nearer than minDepth) hold 2047, for which dd < 0 (invalid depth).
 #include <cstdint>
 

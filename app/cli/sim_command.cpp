@@ -1,0 +1,82 @@
+// `pfslam sim --out DIR [--seed S] [--duration s] [--rgbd-rate Hz] [--number N]`:
+// simulates a run of the ECE276A robot through a generated indoor world (core/sim) and
+// writes it in the ECE276A folder format with its ground truth. The defaults are the
+// demo's (demo:SEED), so `pfslam sim --seed S` writes what openDataset("demo:S") holds.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "sim/demo_dataset.h"
+#include "sim/ece276a_writer.h"
+#include "sim/simulator.h"
+
+namespace pfslam::cli {
+namespace {
+
+struct SimArgs {
+  std::string out;
+  std::uint64_t seed = 1;
+  std::optional<double> duration;
+  std::optional<double> rgbdRate;
+  int number = 20;
+  bool quiet = false;
+};
+
+sim::SimOptions simOptions(const SimArgs& a) {
+  sim::SimOptions o = sim::demoOptions(a.seed);
+  if (a.duration) {
+    if (!(*a.duration > 0.0))
+      throw ConfigError("--duration: expected a positive number of seconds");
+    o.path.duration = *a.duration;
+  }
+  if (a.rgbdRate) {
+    if (!(*a.rgbdRate >= 0.0)) throw ConfigError("--rgbd-rate: expected a rate >= 0 Hz");
+    o.sensors.rgbdRate = *a.rgbdRate;
+  }
+  o.renderImages = false;  // rendered frame by frame while writing
+  return o;
+}
+
+int runSim(const SimArgs& a) {
+  const sim::Simulation simulation(simOptions(a));
+  const Dataset d = simulation.dataset();
+  const auto progress = [&](std::size_t done, std::size_t total) {
+    if (!a.quiet) std::fprintf(stderr, "\rwriting RGB-D frame %zu/%zu", done, total);
+    if (!a.quiet && done == total) std::fputc('\n', stderr);
+    return true;
+  };
+  sim::writeEce276aFolder(
+      d, a.out, {a.number},
+      [&](std::size_t index, double t) { return simulation.renderFrame(index, t); }, progress);
+  if (!a.quiet) {
+    std::cout << "wrote " << a.out << ": " << d.wheelTicks.size() << " encoder readings, "
+              << d.imu.size() << " IMU samples, " << d.scans.size() << " scans, " << d.rgbd.size()
+              << " RGB-D frames, " << simulation.path().duration() << " s, "
+              << simulation.path().length() << " m path (seed " << a.seed << ")\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerSimCommand(CLI::App& app, int& exitCode) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sim", "Simulate the ECE276A robot in a generated world; write an ECE276A dataset folder");
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--seed", args->seed, "World, path and noise seed (default 1)");
+  cmd->add_option("--duration", args->duration,
+                  "Seconds of driving (default: once round the route, about 2-3 min)");
+  cmd->add_option("--rgbd-rate", args->rgbdRate, "Kinect frames per second (default 0.5)");
+  cmd->add_option("--number", args->number, "Dataset number N in the file names (default 20)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", args->quiet, "No progress or summary output");
+  cmd->callback([args, &exitCode] { exitCode = runSim(*args); });
+}
+
+}  // namespace pfslam::cli

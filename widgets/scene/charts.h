@@ -1,0 +1,47 @@
+#pragma once
+// Run figures as VTK charts (vtkChartXY in a vtkContextScene), so that the same code
+// draws in the GUI (through VtkViewWidget) and headless (renderToImage, writePng):
+//  - N_eff over time with resampling steps marked,
+//  - the histogram of particle weights of one snapshot,
+//  - wall time per step and phase (ms),
+//  - position / heading error against the ground truth.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "slam/run_history.h"
+#include "slam/snapshot.h"
+
+class vtkRenderer;
+class vtkChartXY;
+
+namespace pfslam {
+
+class ChartFigure {
+ public:
+  ChartFigure();
+  ~ChartFigure();
+  ChartFigure(const ChartFigure&) = delete;
+  ChartFigure& operator=(const ChartFigure&) = delete;
+
+  // The renderer that draws the chart (a vtkContextActor in it); add it to a window.
+  vtkRenderer* renderer() const;
+  vtkChartXY* chart() const;
+  // Font size of titles, axis labels and legend, pixels (applied by the build* calls).
+  void setFontSize(int pixels);
+  int fontSize() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Each function clears `figure`'s chart and fills it from the data. Rebuilding is
+// cheap (tables of a few thousand rows); call again when the history grows.
+void buildNeffChart(ChartFigure& figure, const RunHistory& history);
+void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bins = 30);
+void buildTimingChart(ChartFigure& figure, const RunHistory& history);
+// Plots every history that has errors (e.g. PF and DR), one colour each.
+void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories);
+
+}  // namespace pfslam

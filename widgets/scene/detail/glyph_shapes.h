@@ -1,0 +1,16 @@
+#pragma once
+// Small 2D shapes shared by the robot, particle and legend symbols.
+#include <vtkSmartPointer.h>
+
+class vtkPolyData;
+
+namespace pfslam::detail {
+
+// A filled dart (concave triangle) of length 1 pointing along +x, centred on the
+// origin, in the z = 0 plane.
+vtkSmartPointer<vtkPolyData> makeDart();
+// Legend symbols in a unit box: a horizontal line, a dot (small square), a dart.
+vtkSmartPointer<vtkPolyData> makeLineSymbol();
+vtkSmartPointer<vtkPolyData> makeDotSymbol();
+
+}  // namespace pfslam::detail

@@ -1,0 +1,45 @@
+#pragma once
+// The occupancy grid as an image actor. The GridImage's log-odds array is handed to
+// VTK without a copy (the layer keeps the shared_ptr alive); the grey levels come
+// from a lookup table on the image property, so switching between the probability
+// and thresholded views recomputes nothing.
+#include <memory>
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include "scene/map_scene.h"
+#include "scene/scene_options.h"
+#include "slam/snapshot.h"
+
+class vtkImageActor;
+class vtkImageData;
+class vtkLookupTable;
+class vtkRenderer;
+
+namespace pfslam::detail {
+
+class GridLayer {
+ public:
+  GridLayer();
+  ~GridLayer();
+  void addTo(vtkRenderer* renderer);
+  // Cheap when `grid` is the pointer already shown.
+  void set(const std::shared_ptr<const GridImage>& grid);
+  void apply(const SceneOptions& options);
+  Bounds2 bounds() const;
+
+ private:
+  void applyStyle();
+
+  std::shared_ptr<const GridImage> grid_;
+  vtkNew<vtkImageData> image_;
+  vtkNew<vtkImageActor> actor_;
+  vtkSmartPointer<vtkLookupTable> probabilityLut_;
+  vtkSmartPointer<vtkLookupTable> thresholdLut_;
+  double thresholdFree_ = -1.0, thresholdOccupied_ = -1.0;
+  GridStyle style_ = GridStyle::Probability;
+  bool visible_ = true;
+};
+
+}  // namespace pfslam::detail

@@ -1,0 +1,79 @@
+#include "scene/detail/legend_layer.h"
+
+#include <algorithm>
+
+#include <vtkCoordinate.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkPolyData.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include "scene/detail/glyph_shapes.h"
+
+namespace pfslam::detail {
+
+LegendLayer::LegendLayer() {
+  actor_->BorderOn();
+  actor_->UseBackgroundOn();
+  actor_->SetBackgroundColor(1.0, 1.0, 1.0);
+  actor_->SetBackgroundOpacity(0.85);
+  actor_->LockBorderOn();
+  actor_->ScalarVisibilityOff();
+  actor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  actor_->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  actor_->VisibilityOff();
+}
+
+LegendLayer::~LegendLayer() = default;
+
+void LegendLayer::addTo(vtkRenderer* renderer) { renderer->AddViewProp(actor_); }
+
+void LegendLayer::apply(const SceneOptions& options) {
+  visible_ = options.showLegend;
+  fontSize_ = options.fontSize;
+  vtkTextProperty* text = actor_->GetEntryTextProperty();
+  text->SetColor(options.palette.text[0], options.palette.text[1], options.palette.text[2]);
+  text->SetFontSize(fontSize_);
+  text->BoldOff();
+  text->ItalicOff();
+  text->ShadowOff();
+  actor_->GetProperty()->SetColor(0.3, 0.3, 0.3);  // border
+  actor_->SetVisibility(visible_ && !entries_.empty());
+}
+
+void LegendLayer::setEntries(const std::vector<LegendEntry>& entries) {
+  bool same = entries.size() == entries_.size();
+  for (std::size_t i = 0; same && i < entries.size(); ++i)
+    same = entries[i].label == entries_[i].label && entries[i].colour == entries_[i].colour &&
+           entries[i].symbol == entries_[i].symbol;
+  if (same) return;
+  entries_ = entries;
+  actor_->SetNumberOfEntries(static_cast<int>(entries_.size()));
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const LegendEntry& e = entries_[i];
+    vtkSmartPointer<vtkPolyData> symbol = e.symbol == LegendSymbol::Line  ? makeLineSymbol()
+                                          : e.symbol == LegendSymbol::Dot ? makeDotSymbol()
+                                                                          : makeDart();
+    double colour[3] = {e.colour[0], e.colour[1], e.colour[2]};
+    actor_->SetEntry(static_cast<int>(i), symbol, e.label.c_str(), colour);
+  }
+  actor_->SetVisibility(visible_ && !entries_.empty());
+}
+
+void LegendLayer::refresh(vtkRenderer* renderer, double topPixels) {
+  const int* size = renderer->GetSize();
+  if (entries_.empty() || size[0] <= 0 || size[1] <= 0) return;
+  std::size_t longest = 0;
+  for (const LegendEntry& e : entries_) longest = std::max(longest, e.label.size());
+  // Pixel box: ~0.6 em per character plus the symbol column, 1.7 em per row.
+  const double w = (0.6 * static_cast<double>(longest) + 3.5) * fontSize_;
+  const double h = (1.7 * static_cast<double>(entries_.size()) + 0.6) * fontSize_;
+  const double margin = 0.6 * fontSize_;
+  const double nw = std::min(0.6, w / size[0]), nh = std::min(0.9, h / size[1]);
+  actor_->SetPosition(margin / size[0], 1.0 - nh - (margin + topPixels) / size[1]);
+  actor_->SetPosition2(nw, nh);
+  actor_->SetPadding(std::max(2, fontSize_ / 4));
+}
+
+}  // namespace pfslam::detail

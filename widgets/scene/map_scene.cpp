@@ -1,0 +1,241 @@
+#include "scene/map_scene.h"
+
+#include <algorithm>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include "scene/camera_2d.h"
+#include "scene/detail/grid_layer.h"
+#include "scene/detail/legend_layer.h"
+#include "scene/detail/particle_layer.h"
+#include "scene/detail/polyline_layer.h"
+#include "scene/detail/robot_layer.h"
+#include "scene/detail/scale_bar.h"
+#include "scene/detail/scan_layer.h"
+#include "scene/detail/texture_layer.h"
+
+namespace pfslam {
+
+void Bounds2::include(double x, double y) {
+  if (empty()) {
+    xmin = xmax = x;
+    ymin = ymax = y;
+    return;
+  }
+  xmin = std::min(xmin, x);
+  xmax = std::max(xmax, x);
+  ymin = std::min(ymin, y);
+  ymax = std::max(ymax, y);
+}
+
+void Bounds2::include(const Bounds2& other) {
+  if (other.empty()) return;
+  include(other.xmin, other.ymin);
+  include(other.xmax, other.ymax);
+}
+
+namespace {
+
+// Heights (metres) that order the layers under the top-down camera.
+constexpr double kTextureZ = 0.01, kGroundTruthZ = 0.02, kDrZ = 0.03, kPfZ = 0.04,
+                 kParticleZ = 0.05, kScanZ = 0.06, kSecondaryRobotZ = 0.07, kRobotZ = 0.08;
+
+bool isDeadReckoning(const SnapshotPtr& s) { return s && s->engine == "dr"; }
+
+}  // namespace
+
+struct MapScene::Impl {
+  vtkNew<vtkRenderer> renderer;
+  SceneOptions options;
+  detail::GridLayer grid;
+  detail::TextureLayer texture{kTextureZ};
+  detail::PolylineLayer groundTruth{kGroundTruthZ};
+  detail::PolylineLayer dr{kDrZ};
+  detail::PolylineLayer pf{kPfZ};
+  detail::ParticleLayer particles{kParticleZ};
+  detail::ScanLayer scan{kScanZ};
+  detail::RobotLayer secondaryRobot{kSecondaryRobotZ};
+  detail::RobotLayer robot{kRobotZ};
+  detail::ScaleBar scaleBar;
+  detail::LegendLayer legend;
+  vtkNew<vtkTextActor> title;
+  vtkNew<vtkCallbackCommand> beforeRender;
+  std::shared_ptr<const GroundTruth> groundTruthShown;
+  bool primaryIsDr = false;
+  bool hasSecondary = false;
+  bool fitted = false;
+  bool fitPending = false;
+  Bounds2 fitBounds;  // empty: dataBounds() at render time
+
+  Impl();
+  void applyOptions();
+  void updateLegend();
+  void prepareRender();
+  Bounds2 dataBounds() const;
+};
+
+MapScene::Impl::Impl() {
+  renderer->SetBackground(options.palette.background.data());
+  grid.addTo(renderer);
+  texture.addTo(renderer);
+  groundTruth.addTo(renderer);
+  dr.addTo(renderer);
+  pf.addTo(renderer);
+  particles.addTo(renderer);
+  scan.addTo(renderer);
+  secondaryRobot.addTo(renderer);
+  robot.addTo(renderer);
+  scaleBar.addTo(renderer);
+  legend.addTo(renderer);
+  renderer->AddViewProp(title);
+  title->GetTextProperty()->SetJustificationToCentered();
+  title->GetTextProperty()->SetVerticalJustificationToTop();
+  title->VisibilityOff();
+  fitCamera2d(renderer, Bounds2{}, 1, 1);
+  // Camera fitting, scale bar and legend need the viewport size, known only when the
+  // renderer is about to draw.
+  beforeRender->SetClientData(this);
+  beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<Impl*>(self)->prepareRender();
+  });
+  renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
+  applyOptions();
+}
+
+void MapScene::Impl::applyOptions() {
+  const SceneOptions& o = options;
+  const ScenePalette& c = o.palette;
+  renderer->SetBackground(c.background.data());
+  grid.apply(o);
+  texture.setStyle(o.textureOpacity, o.showTexture);
+  groundTruth.setStyle(c.groundTruth, o.trajectoryWidth, o.showGroundTruth);
+  dr.setStyle(c.drTrajectory, o.trajectoryWidth, o.showDrTrajectory);
+  const bool primaryVisible = primaryIsDr ? o.showDrTrajectory : o.showPfTrajectory;
+  pf.setStyle(primaryIsDr ? c.drTrajectory : c.pfTrajectory, o.trajectoryWidth, primaryVisible);
+  particles.apply(o);
+  scan.setStyle(c.scan, o.scanPointSize, o.showScan);
+  robot.setStyle(primaryIsDr ? c.secondaryRobot : c.robot, o.robotSize, o.showRobot);
+  secondaryRobot.setStyle(c.secondaryRobot, o.robotSize, o.showRobot && o.showDrTrajectory);
+  scaleBar.apply(o);
+  legend.apply(o);
+  vtkTextProperty* t = title->GetTextProperty();
+  t->SetFontSize(static_cast<int>(1.25 * o.fontSize));
+  t->SetColor(c.text.data());
+  t->BoldOn();
+  t->ShadowOff();
+  updateLegend();
+}
+
+void MapScene::Impl::updateLegend() {
+  const SceneOptions& o = options;
+  const ScenePalette& c = o.palette;
+  std::vector<detail::LegendEntry> entries;
+  using detail::LegendSymbol;
+  if (pf.hasData() && (primaryIsDr ? o.showDrTrajectory : o.showPfTrajectory))
+    entries.push_back({primaryIsDr ? "Dead reckoning" : "Particle filter", LegendSymbol::Line,
+                       primaryIsDr ? c.drTrajectory : c.pfTrajectory});
+  if (dr.hasData() && o.showDrTrajectory)
+    entries.push_back({"Dead reckoning", LegendSymbol::Line, c.drTrajectory});
+  if (groundTruth.hasData() && o.showGroundTruth)
+    entries.push_back({"Ground truth", LegendSymbol::Line, c.groundTruth});
+  if (!scan.bounds().empty() && o.showScan)
+    entries.push_back({"Scan end points", LegendSymbol::Dot, c.scan});
+  if (!particles.bounds().empty() && o.showParticles)
+    entries.push_back({"Particles", LegendSymbol::Dart, {0.13, 0.57, 0.55}});
+  if (o.showRobot && !pf.bounds().empty())
+    entries.push_back({"Robot", LegendSymbol::Dart, primaryIsDr ? c.secondaryRobot : c.robot});
+  legend.setEntries(entries);
+}
+
+Bounds2 MapScene::Impl::dataBounds() const {
+  Bounds2 b = grid.bounds();
+  b.include(pf.bounds());
+  b.include(dr.bounds());
+  b.include(groundTruth.bounds());
+  b.include(particles.bounds());
+  b.include(scan.bounds());
+  return b;
+}
+
+void MapScene::Impl::prepareRender() {
+  const int* size = renderer->GetSize();
+  if (fitPending && size[0] > 0 && size[1] > 0) {
+    fitCamera2d(renderer, fitBounds.empty() ? dataBounds() : fitBounds, size[0], size[1]);
+    fitPending = false;
+  }
+  scaleBar.refresh(renderer);
+  const bool hasTitle = title->GetVisibility() != 0;
+  const double titleHeight = hasTitle ? 2.0 * options.fontSize : 0.0;
+  legend.refresh(renderer, titleHeight);
+  title->SetPosition(0.5 * size[0], size[1] - 0.5 * options.fontSize);
+}
+
+MapScene::MapScene() : impl_(std::make_unique<Impl>()) {}
+MapScene::~MapScene() = default;
+
+void MapScene::update(const SceneInput& input) {
+  Impl& d = *impl_;
+  const Snapshot* p = input.primary.get();
+  const Snapshot* s = input.secondary.get();
+  d.grid.set(p ? p->grid : nullptr);
+  d.texture.set(p ? p->texture : nullptr);
+  static const std::vector<Pose2> kNoParticles;
+  static const std::vector<double> kNoWeights;
+  d.particles.set(p ? p->particles : kNoParticles, p ? p->weights : kNoWeights);
+  static const std::vector<TimedPose> kNoPoses;
+  d.pf.set(p ? p->trajectory : kNoPoses);
+  d.dr.set(s ? s->trajectory : input.deadReckoning);
+  if (input.groundTruth != d.groundTruthShown) {
+    d.groundTruthShown = input.groundTruth;
+    d.groundTruth.set(input.groundTruth ? input.groundTruth->poses : kNoPoses);
+  }
+  static const std::vector<Eigen::Vector2f> kNoScan;
+  d.scan.set(p ? p->scanWorld : kNoScan);
+  d.robot.set(p && (p->scansProcessed > 0 || !p->trajectory.empty()) ? &p->bestPose : nullptr);
+  d.secondaryRobot.set(s && !s->trajectory.empty() ? &s->bestPose : nullptr);
+  const bool primaryIsDr = isDeadReckoning(input.primary);
+  if (primaryIsDr != d.primaryIsDr) {
+    d.primaryIsDr = primaryIsDr;
+    d.applyOptions();
+  }
+  d.updateLegend();
+  if (fitOnFirstData && !d.fitted && !d.dataBounds().empty()) {
+    d.fitted = true;
+    d.fitPending = true;
+  }
+}
+
+void MapScene::setOptions(const SceneOptions& options) {
+  impl_->options = options;
+  impl_->applyOptions();
+}
+
+const SceneOptions& MapScene::options() const { return impl_->options; }
+
+void MapScene::setTitle(const std::string& title) {
+  impl_->title->SetInput(title.c_str());
+  impl_->title->SetVisibility(!title.empty());
+}
+
+Bounds2 MapScene::dataBounds() const { return impl_->dataBounds(); }
+
+void MapScene::fitCamera() {
+  impl_->fitBounds = Bounds2{};
+  impl_->fitPending = true;
+  impl_->fitted = true;
+}
+
+void MapScene::fitCamera(const Bounds2& bounds) {
+  impl_->fitBounds = bounds;
+  impl_->fitPending = true;
+  impl_->fitted = true;
+}
+
+vtkRenderer* MapScene::renderer() const { return impl_->renderer; }
+
+}  // namespace pfslam

@@ -1,1 +1,34 @@
 # pfslam_scene (VTK, no Qt) and pfslam_widgets (Qt6 Widgets) land here.
+
+# pfslam_scene: snapshot → VTK actors, charts, offscreen render and figure export.
+# Links VTK and core only (no Qt).
+add_library(pfslam_scene STATIC
+  scene/camera_2d.cpp
+  scene/charts.cpp
+  scene/figure_export.cpp
+  scene/map_scene.cpp
+  scene/offscreen_render.cpp
+  scene/detail/colour_maps.cpp
+  scene/detail/glyph_shapes.cpp
+  scene/detail/grid_layer.cpp
+  scene/detail/legend_layer.cpp
+  scene/detail/particle_layer.cpp
+  scene/detail/polyline_layer.cpp
+  scene/detail/robot_layer.cpp
+  scene/detail/scale_bar.cpp
+  scene/detail/scan_layer.cpp
+  scene/detail/texture_layer.cpp)
+set_target_properties(pfslam_scene PROPERTIES AUTOMOC OFF)
+target_include_directories(pfslam_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfslam_scene PUBLIC pfslam_core ${VTK_LIBRARIES} opencv_core
+  PRIVATE opencv_imgcodecs opencv_imgproc ZLIB::ZLIB pfslam_warnings)
+# VTK's object factories (OpenGL2 render window, FreeType text, GL2PS exporter, context
+# device) register through generated autoinit code.
+vtk_module_autoinit(TARGETS pfslam_scene MODULES ${VTK_LIBRARIES})
+
+# pfslam_vtkview: the QOpenGLWidget that hosts VTK renderers (the Qt ↔ VTK bridge).
+add_library(pfslam_vtkview STATIC bridge/vtk_view_widget.cpp)
+set_target_properties(pfslam_vtkview PROPERTIES AUTOMOC ON)
+target_include_directories(pfslam_vtkview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfslam_vtkview PUBLIC pfslam_scene Qt6::OpenGLWidgets Qt6::Widgets
+  PRIVATE pfslam_warnings)

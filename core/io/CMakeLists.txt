@@ -7,12 +7,18 @@ add_library(pfslam_io STATIC
   npy_header.cpp
   npy_array.cpp
   npz_reader.cpp
+  npz_writer.cpp
   ece276a_loader.cpp
+  ground_truth_reader.cpp
+  mat_reader.cpp
+  thor_loader.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io
   PUBLIC pfslam_data
-  PRIVATE BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP pfslam_warnings)
+  PRIVATE pfslam_sim BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::MATIO pfslam_warnings)
+# Ground truth beside simulated ECE276A folders is read with OpenCV (PNG rasters).
+target_link_libraries(pfslam_io PRIVATE opencv_imgcodecs)
 # Writers of exported results (map PGM+YAML, TUM trajectory, run report).
 target_sources(pfslam_io PRIVATE map_writer.cpp trajectory_io.cpp report_writer.cpp)
 target_link_libraries(pfslam_io PUBLIC nlohmann_json::nlohmann_json)

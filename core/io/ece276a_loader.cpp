@@ -6,6 +6,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "io/ground_truth_reader.h"
 #include "io/load_options.h"
 #include "io/npz_reader.h"
 #include "io/quoted_path.h"
@@ -277,6 +278,8 @@ Dataset Ece276aLoader::load(const std::string& path, const LoadOptions& options,
   }
   d.metadata["missing_streams"] = missing;
   d.metadata["body_origin"] = "floor below the robot centre, 0.149 m ahead of the rear axle";
+  // Simulated folders (pfslam sim) carry their ground truth beside the streams.
+  d.groundTruth = readSimGroundTruth(src.folder);
   applyLoadOptions(d, options);
   reportProgress(progress, stop, 4, 4);
   return d;

@@ -1,10 +1,16 @@
 #include "io/loader_registry.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include "common/error.h"
 #include "io/carmen_loader.h"
 #include "io/ece276a_loader.h"
+#include "io/load_options.h"
+#include "io/text_tokens.h"
+#include "io/thor_loader.h"
+#include "sim/demo_dataset.h"
 
 namespace pfslam {
 
@@ -12,6 +18,7 @@ LoaderRegistry LoaderRegistry::withBuiltins() {
   LoaderRegistry r;
   r.add(std::make_unique<CarmenLoader>());
   r.add(std::make_unique<Ece276aLoader>());
+  r.add(std::make_unique<ThorLoader>());
   return r;
 }
 
@@ -44,9 +51,32 @@ const LoaderRegistry& builtinLoaders() {
   return registry;
 }
 
+namespace {
+
+// "demo" → seed 1, "demo:SEED" → SEED; nullopt for anything else.
+std::optional<std::uint64_t> demoSeed(const std::string& name) {
+  if (name == "demo") return 1;
+  if (!name.starts_with("demo:")) return std::nullopt;
+  std::uint64_t seed = 0;
+  if (!parseInteger(std::string_view(name).substr(5), seed)) {
+    throw DataError("dataset '" + name + "': expected demo:SEED with SEED an unsigned integer");
+  }
+  return seed;
+}
+
+}  // namespace
+
 Dataset openDataset(const std::string& pathOrName, const LoadOptions& options, ProgressFn progress,
                     std::stop_token stop) {
   std::error_code ec;
+  if (const auto seed = demoSeed(pathOrName); seed && !std::filesystem::exists(pathOrName, ec)) {
+    validateLoadOptions(options);
+    if (!reportProgress(progress, stop, 0, 1)) throw Cancelled();
+    Dataset d = sim::makeDemoDataset(*seed);
+    applyLoadOptions(d, options);
+    reportProgress(progress, stop, 1, 1);
+    return d;
+  }
   if (!std::filesystem::exists(pathOrName, ec)) {
     throw DataError("dataset '" + pathOrName +
                     "' not found (expected a file, a folder or demo[:SEED])");

@@ -5,6 +5,7 @@ add_library(pfslam_texture STATIC
   kinect_model.cpp
   stereo_processor.cpp
   image_loading.cpp
+  texture_export.cpp
   texture_mapper.cpp)
 target_include_directories(pfslam_texture PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_texture

@@ -13,6 +13,7 @@
 #include "common/json_fields.h"
 #include "support/temp_dir.h"
 #include "texture/kinect_model.h"
+#include "texture/texture_export.h"
 #include "texture/texture_grid.h"
 #include "texture/texture_mapper.h"
 
@@ -180,6 +181,24 @@ class TestTextureFormulas : public QObject {
     // Origins stay integer multiples of the resolution.
     QVERIFY(near(std::remainder(img->originX, 0.05), 0.0, 1e-9));
     QVERIFY(near(std::remainder(img->originY, 0.05), 0.0, 1e-9));
+  }
+
+  // texture.png: map.pgm orientation (top row = largest y), alpha 0 where unobserved.
+  void exportsPng() {
+    TextureGrid g(1.0, TextureOptions::Blend::RunningMean, 0.0);
+    g.cover(0.0, 0.0, 1.5, 2.5);  // 2 columns × 3 rows
+    g.beginFrame();
+    g.add(0.5, 0.5, cv::Vec3b(10, 20, 30));  // row 0 (lowest y)
+    g.add(1.5, 2.5, cv::Vec3b(40, 50, 60));  // row 2 (largest y)
+    test::TempDir dir;
+    const auto file = dir / "texture.png";
+    writeTexturePng(file, *g.image());
+    const cv::Mat back = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    QCOMPARE(back.type(), CV_8UC4);
+    QCOMPARE(back.rows, 3);
+    QCOMPARE(back.at<cv::Vec4b>(2, 0), cv::Vec4b(10, 20, 30, 255));
+    QCOMPARE(back.at<cv::Vec4b>(0, 1), cv::Vec4b(40, 50, 60, 255));
+    QCOMPARE(back.at<cv::Vec4b>(1, 1)[3], std::uint8_t{0});
   }
 
   void parsesOptions() {

@@ -1,8 +1,12 @@
 # pfslam_cli_lib: the CLI's subcommands as a library (thin main over it, testable).
 add_library(pfslam_cli_lib STATIC
-  cli/cli_app.cpp)
+  cli/cli_app.cpp
+  cli/run_command.cpp
+  cli/eval_command.cpp
+  cli/sim_command.cpp)
 target_include_directories(pfslam_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pfslam_cli_lib PUBLIC pfslam_core CLI11::CLI11 PRIVATE pfslam_warnings)
+target_link_libraries(pfslam_cli_lib PUBLIC pfslam_core CLI11::CLI11
+  PRIVATE pfslam_sim_export pfslam_warnings)
 
 add_executable(pfslam cli/main.cpp)
 target_link_libraries(pfslam PRIVATE pfslam_cli_lib pfslam_warnings)

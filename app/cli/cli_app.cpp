@@ -12,8 +12,9 @@ namespace pfslam::cli {
 namespace {
 
 void registerCommands(CLI::App& app, int& exitCode) {
-  (void)app;
-  (void)exitCode;
+  registerRunCommand(app, exitCode);
+  registerEvalCommand(app, exitCode);
+  registerSimCommand(app, exitCode);
 }
 
 int reportError(const char* what, int status) {

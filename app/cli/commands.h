@@ -8,4 +8,7 @@
 namespace pfslam::cli {
 
 // Add one line per subcommand here and in cli_app.cpp's registerCommands().
+void registerRunCommand(CLI::App& app, int& exitCode);   // run_command.cpp
+void registerEvalCommand(CLI::App& app, int& exitCode);  // eval_command.cpp
+void registerSimCommand(CLI::App& app, int& exitCode);   // sim_command.cpp
 }  // namespace pfslam::cli

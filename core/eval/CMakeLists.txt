@@ -1,4 +1,6 @@
-# Filled in as the eval component lands: list sources explicitly (no GLOB).
-add_library(pfslam_eval INTERFACE)
-target_include_directories(pfslam_eval INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_eval INTERFACE pfslam_data)
+add_library(pfslam_eval STATIC
+  relations.cpp
+  trajectory_metrics.cpp
+  map_agreement.cpp)
+target_include_directories(pfslam_eval PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_eval PUBLIC pfslam_data PRIVATE pfslam_warnings)

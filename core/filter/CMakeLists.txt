@@ -1,4 +1,8 @@
-# Filled in as the filter component lands: list sources explicitly (no GLOB).
-add_library(pfslam_filter INTERFACE)
-target_include_directories(pfslam_filter INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_filter INTERFACE pfslam_data)
+add_library(pfslam_filter STATIC
+  filter_options.cpp
+  particle_set.cpp
+  resampler.cpp)
+target_include_directories(pfslam_filter PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_filter
+  PUBLIC pfslam_geometry pfslam_common nlohmann_json::nlohmann_json
+  PRIVATE pfslam_warnings)

@@ -1,4 +1,7 @@
-# Filled in as the motion component lands: list sources explicitly (no GLOB).
-add_library(pfslam_motion INTERFACE)
-target_include_directories(pfslam_motion INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_motion INTERFACE pfslam_data)
+add_library(pfslam_motion STATIC
+  motion_options.cpp
+  motion_model.cpp)
+target_include_directories(pfslam_motion PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_motion
+  PUBLIC pfslam_data pfslam_filter nlohmann_json::nlohmann_json
+  PRIVATE pfslam_warnings)

@@ -1,4 +1,7 @@
-# Filled in as the observation component lands: list sources explicitly (no GLOB).
-add_library(pfslam_observation INTERFACE)
-target_include_directories(pfslam_observation INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_observation INTERFACE pfslam_data)
+add_library(pfslam_observation STATIC
+  correlation_options.cpp
+  correlation_matcher.cpp)
+target_include_directories(pfslam_observation PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_observation
+  PUBLIC pfslam_mapping nlohmann_json::nlohmann_json
+  PRIVATE pfslam_warnings)

@@ -1,4 +1,16 @@
-# Filled in as the slam component lands: list sources explicitly (no GLOB).
-add_library(pfslam_slam INTERFACE)
-target_include_directories(pfslam_slam INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_slam INTERFACE pfslam_data)
+add_library(pfslam_slam STATIC
+  slam_options.cpp
+  engine_map.cpp
+  dead_reckoning_engine.cpp
+  particle_slam_engine.cpp
+  engine_factory.cpp
+  run_session.cpp
+  run_report.cpp)
+target_include_directories(pfslam_slam PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_compile_definitions(pfslam_slam PRIVATE
+  PFSLAM_SOURCE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
+  PFSLAM_INSTALL_PRESETS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pfslam/presets")
+target_link_libraries(pfslam_slam
+  PUBLIC pfslam_data pfslam_eval pfslam_motion pfslam_mapping pfslam_observation pfslam_filter
+         nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb pfslam_warnings)

@@ -1,0 +1,161 @@
+// `pfslam run DATASET`: runs the particle filter and/or dead reckoning over a dataset and
+// writes map.pgm + map.yaml (ROS map_server), trajectory_<engine>.tum (one pose per
+// scan), and report.json, all atomically, into --out.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "io/loader_registry.h"
+#include "io/map_writer.h"
+#include "io/report_writer.h"
+#include "io/trajectory_io.h"
+#include "slam/engine_factory.h"
+#include "slam/run_report.h"
+#include "slam/run_session.h"
+#include "slam/slam_options.h"
+
+namespace pfslam::cli {
+namespace {
+
+struct RunArgs {
+  std::string dataset;
+  std::string preset;  // empty: the dataset family's preset
+  std::vector<std::string> overrides;
+  std::optional<std::size_t> particles;
+  std::optional<std::uint64_t> seed;
+  std::string engine = "all";
+  std::string out = "pfslam-run";
+  std::optional<double> start, end;
+  std::string relations;  // empty: <dataset stem>.relations beside the dataset, if any
+  bool quiet = false;
+};
+
+// A progress bar on stderr, redrawn at most every 0.1 s, only when stderr is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled) : enabled_(enabled) {}
+  bool operator()(std::size_t done, std::size_t total) {
+    if (!enabled_ || total == 0) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return true;
+    last_ = now;
+    const int width = 40, filled = static_cast<int>(width * done / total);
+    std::fprintf(stderr, "\r[%s%s] %3d%% %zu/%zu events", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total), done, total);
+    if (done == total) std::fputc('\n', stderr);
+    return true;
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+SlamOptions resolveOptions(const RunArgs& a, const Dataset& d, std::string& presetName) {
+  presetName = a.preset.empty() ? presetForFormat(d.format) : a.preset;
+  const auto file = findPreset(presetName);
+  nlohmann::json doc = readPresetDocument(file);
+  for (const auto& assignment : a.overrides) applyOverride(doc, assignment);
+  if (a.particles) applyOverride(doc, "filter.particles=" + std::to_string(*a.particles));
+  if (a.seed) applyOverride(doc, "seed=" + std::to_string(*a.seed));
+  try {
+    return parseSlamOptions(doc);
+  } catch (const ConfigError& e) {
+    throw ConfigError(file.string() + ": " + e.what());
+  }
+}
+
+// <folder>/<stem>.relations beside a CARMEN log such as intel.clf.bz2, if it exists.
+std::filesystem::path defaultRelations(const std::string& source) {
+  std::filesystem::path p(source);
+  std::string stem = p.filename().string();
+  stem = stem.substr(0, stem.find('.'));
+  const auto candidate = p.parent_path() / (stem + ".relations");
+  return std::filesystem::is_regular_file(candidate) ? candidate : std::filesystem::path();
+}
+
+void writeOutputs(RunSession& session, const std::filesystem::path& out) {
+  std::filesystem::create_directories(out);
+  for (std::size_t i = 0; i < session.engineCount(); ++i) {
+    const SnapshotPtr snap = session.engine(i).snapshot();
+    writeTumTrajectory(out / ("trajectory_" + snap->engine + ".tum"), snap->trajectory);
+    // map.pgm is the first engine's (the particle filter's when it runs); others get a suffix.
+    const std::string base = i == 0 ? "map" : "map_" + snap->engine;
+    if (snap->grid) writeMap(out / (base + ".pgm"), out / (base + ".yaml"), *snap->grid);
+  }
+}
+
+void printSummary(const nlohmann::json& report) {
+  for (const auto& e : report["engines"]) {
+    std::cout << e["engine"].get<std::string>() << ": " << e["scanUpdates"] << " scans, "
+              << e["resamples"] << " resamples, " << e["wallSeconds"].get<double>() << " s";
+    if (e["scores"].contains("relations")) {
+      const auto& r = e["scores"]["relations"];
+      std::cout << ", relations " << r["translationM"]["mean"].get<double>() << " ± "
+                << r["translationM"]["std"].get<double>() << " m, " << r["rotationDeg"]["mean"].get<double>()
+                << " ± " << r["rotationDeg"]["std"].get<double>() << " deg (" << r["scored"] << " scored)";
+    }
+    if (e["scores"].contains("groundTruth")) {
+      std::cout << ", ATE " << e["scores"]["groundTruth"]["ate"]["rmse"].get<double>() << " m";
+    }
+    std::cout << '\n';
+  }
+  std::cout << "wall " << report["wallSeconds"].get<double>() << " s, "
+            << report["timesRealTime"].get<double>() << "x real time\n";
+}
+
+int runCommand(const RunArgs& a) {
+  LoadOptions load;
+  if (a.start) load.timeBegin = *a.start;
+  if (a.end) load.timeEnd = *a.end;
+  auto dataset = std::make_shared<Dataset>(openDataset(a.dataset, load));
+  std::string presetName;
+  const SlamOptions options = resolveOptions(a, *dataset, presetName);
+  std::vector<std::unique_ptr<SlamEngine>> engines;
+  if (a.engine == "all") {
+    for (const auto& name : engineNames()) engines.push_back(makeEngine(name, options));
+  } else {
+    engines.push_back(makeEngine(a.engine, options));
+  }
+  std::vector<Relation> relations;
+  const std::filesystem::path relationsFile = 
+      a.relations.empty() ? defaultRelations(dataset->sourcePath) : std::filesystem::path(a.relations);
+  if (!relationsFile.empty()) relations = readRelations(relationsFile);
+  RunSession session(dataset, std::move(engines));
+  ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
+  session.run([&](std::size_t done, std::size_t total) { return bar(done, total); });
+  writeOutputs(session, a.out);
+  nlohmann::json report = buildRunReport(session, options, presetName, relationsFile.empty() ? nullptr : &relations);
+  if (!relationsFile.empty()) report["relationsFile"] = relationsFile.string();
+  writeJsonReport(std::filesystem::path(a.out) / "report.json", report);
+  if (!a.quiet) printSummary(report);
+  return 0;
+}
+
+}  // namespace
+
+void registerRunCommand(CLI::App& app, int& exitCode) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run SLAM over a dataset and export map, trajectories and report");
+  run->add_option("dataset", args->dataset, "Dataset file/folder, or \"demo\"")->required();
+  run->add_option("--preset", args->preset, "Preset name or JSON file (default: the dataset family's)");
+  run->add_option("--set", args->overrides, "Override an option: key.path=value (repeatable)");
+  run->add_option("--particles", args->particles, "Number of particles");
+  run->add_option("--seed", args->seed, "Random seed");
+  run->add_option("--engine", args->engine, "pf, dr or all")->check(CLI::IsMember({"pf", "dr", "all"}));
+  run->add_option("--out", args->out, "Output folder")->capture_default_str();
+  run->add_option("--start", args->start, "Start time, seconds from the dataset's first time stamp");
+  run->add_option("--end", args->end, "End time, seconds from the dataset's first time stamp");
+  run->add_option("--relations", args->relations, "Relations file to score against (default: beside the log)");
+  run->add_flag("--quiet", args->quiet, "No progress bar and no summary");
+  run->callback([args, &exitCode] { exitCode = runCommand(*args); });
+}
+
+}  // namespace pfslam::cli

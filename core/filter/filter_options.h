@@ -1,0 +1,23 @@
+#pragma once
+// Particle filter options: population size and resampling policy (reports 000–004:
+// resample when N_eff falls below a fraction of N).
+#include <cstddef>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace pfslam {
+
+enum class ResampleMethod { Stratified, Systematic, Multinomial };
+
+struct FilterOptions {
+  std::size_t particles = 100;
+  // Resample when N_eff < resampleRatio · N (report 000: 40 %).
+  double resampleRatio = 0.4;
+  ResampleMethod resampler = ResampleMethod::Stratified;
+};
+
+class JsonFields;
+void parseFilterOptions(JsonFields& fields, FilterOptions& options);
+nlohmann::json toJson(const FilterOptions& options);
+
+}  // namespace pfslam

@@ -1,0 +1,44 @@
+#pragma once
+// Occupancy-grid and scan-preparation options (reports 000–004).
+#include <cmath>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace pfslam {
+
+// Log-odds occupancy grid (Thrun et al., Probabilistic Robotics §9.2): each beam adds
+// logOddsHit at its endpoint cell and subtracts logOddsMiss along the ray (Bresenham),
+// each cell clamped to [logOddsMin, logOddsMax]; probability p = 1/(1 + e^-l).
+struct MappingOptions {
+  double resolution = 0.05;          // metres per cell
+  double initialSize = 20.0;         // metres, side of the square grid at the start
+  double growMargin = 10.0;          // metres added beyond what must fit when growing
+  double logOddsHit = std::log(4.0);   // trust in a hit: p(hit | occupied) = 0.8
+  double logOddsMiss = std::log(4.0);  // subtracted for each traversed free cell
+  double logOddsMin = -4.0 * std::log(4.0);  // clamps (report 003 thresholds at ±4 log 4)
+  double logOddsMax = 4.0 * std::log(4.0);
+  double occupiedThreshold = 0.65;   // p above: occupied (binarised map, export)
+  double freeThreshold = 0.35;       // p below: free; between: unknown
+};
+
+// Which beams of a scan are used and how they are placed in the body frame.
+struct ScanOptions {
+  double minRange = 0.1;   // metres; shorter returns are dropped
+  double maxRange = 30.0;  // metres; returns at or beyond are "no return" (also the scan's own max)
+  int beamStride = 1;      // use every n-th beam (decimation)
+  // Beams with no return clear free space along the ray up to this distance (metres);
+  // 0 skips them (the reports' choice).
+  double noReturnClearDistance = 0.0;
+  // Humanoid head (THOR): drop points whose world height is at or below groundHeight
+  // (metres) after rotating them by head pitch and neck yaw.
+  bool removeGround = true;
+  double groundHeight = 0.1;
+};
+
+class JsonFields;
+void parseMappingOptions(JsonFields& fields, MappingOptions& options);
+void parseScanOptions(JsonFields& fields, ScanOptions& options);
+nlohmann::json toJson(const MappingOptions& options);
+nlohmann::json toJson(const ScanOptions& options);
+
+}  // namespace pfslam

@@ -1,0 +1,200 @@
+#include "observation/correlation_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/angle.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace pfslam {
+namespace {
+
+constexpr double kFloorBias = 1 << 24;  // floor(v) = int(v + bias) − bias for |v| < bias
+
+// Raster offsets of the window corners (cell − k in x and y) of every endpoint whose
+// window lies inside the padded raster; returns how many were written. Endpoints
+// farther out would only read unknown (zero) cells.
+std::size_t windowStarts(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                         const Pose2& pose, int k, int readWidth, std::int32_t* out) {
+  const double inv = 1.0 / grid.resolution();
+  const double px = (pose.x - grid.originX()) * inv + kFloorBias;
+  const double py = (pose.y - grid.originY()) * inv + kFloorBias;
+  const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
+  const int pad = OccupancyGrid::kRasterPad;
+  const int stride = grid.rasterStride();
+  const int maxCol = stride - readWidth;          // last valid window start column
+  const int maxRow = grid.rasterRows() - (2 * k + 1);
+  const std::int64_t bias = static_cast<std::int64_t>(kFloorBias);
+  std::size_t n = 0;
+  for (const Eigen::Vector2f& b : body) {
+    const double fx = px + c * b.x() - s * b.y();
+    const double fy = py + s * b.x() + c * b.y();
+    if (!(fx > 0.0 && fy > 0.0 && fx < 2.0 * kFloorBias && fy < 2.0 * kFloorBias)) continue;
+    const int col = static_cast<int>(static_cast<std::int64_t>(fx) - bias) - k + pad;
+    const int row = static_cast<int>(static_cast<std::int64_t>(fy) - bias) - k + pad;
+    if (col < 0 || row < 0 || col > maxCol || row > maxRow) continue;
+    out[n++] = row * stride + col;
+  }
+  return n;
+}
+
+#if defined(__SSE2__)
+// Sums the Side×Side windows with byte adds; bytes are flushed to 16-bit lanes every
+// 255 endpoints (binary cells are 0 or 1, so a byte lane cannot overflow).
+template <int Side>
+void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_t* starts,
+                       std::size_t n, std::int32_t* scores) {
+  static_assert(Side <= 16, "one 16-byte load per window row");
+  const __m128i zero = _mm_setzero_si128();
+  __m128i lo[Side], hi[Side];
+  for (int r = 0; r < Side; ++r) lo[r] = hi[r] = zero;
+  for (std::size_t begin = 0; begin < n; begin += 255) {
+    const std::size_t end = std::min(n, begin + 255);
+    __m128i acc[Side];
+    for (int r = 0; r < Side; ++r) acc[r] = zero;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint8_t* p = raster + starts[i];
+      for (int r = 0; r < Side; ++r) {
+        acc[r] = _mm_add_epi8(acc[r], _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + r * stride)));
+      }
+    }
+    for (int r = 0; r < Side; ++r) {
+      lo[r] = _mm_add_epi16(lo[r], _mm_unpacklo_epi8(acc[r], zero));
+      hi[r] = _mm_add_epi16(hi[r], _mm_unpackhi_epi8(acc[r], zero));
+    }
+  }
+  alignas(16) std::uint16_t lanes[16];
+  for (int r = 0; r < Side; ++r) {
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), lo[r]);
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes + 8), hi[r]);
+    for (int c = 0; c < Side; ++c) scores[r * Side + c] = lanes[c];
+  }
+}
+#endif
+
+// Portable path for any window size.
+void accumulateWindowsScalar(const std::uint8_t* raster, int stride, int side, const std::int32_t* starts,
+                             std::size_t n, std::int32_t* scores) {
+  std::fill(scores, scores + side * side, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = raster + starts[i];
+    for (int r = 0; r < side; ++r) {
+      for (int c = 0; c < side; ++c) scores[r * side + c] += p[r * stride + c];
+    }
+  }
+}
+
+using Kernel = void (*)(const std::uint8_t*, int, const std::int32_t*, std::size_t, std::int32_t*);
+
+Kernel vectorKernel(int side) {
+#if defined(__SSE2__)
+  switch (side) {
+    case 1: return &accumulateWindows<1>;
+    case 3: return &accumulateWindows<3>;
+    case 5: return &accumulateWindows<5>;
+    case 7: return &accumulateWindows<7>;
+    case 9: return &accumulateWindows<9>;
+    case 11: return &accumulateWindows<11>;
+    case 13: return &accumulateWindows<13>;
+    case 15: return &accumulateWindows<15>;
+    default: return nullptr;
+  }
+#else
+  (void)side;
+  return nullptr;
+#endif
+}
+
+}  // namespace
+
+CorrelationMatcher::CorrelationMatcher(const CorrelationOptions& options) : options_(options) {}
+
+double CorrelationMatcher::yawOffset(int j) const {
+  return (j - 0.5 * (options_.yawOffsets - 1)) * options_.yawStep;
+}
+
+void CorrelationMatcher::binaryScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                                      const Pose2& pose, CorrelationWorkspace& work) const {
+  const int k = options_.windowHalfCells, side = windowSide();
+  const Kernel kernel = vectorKernel(side);
+  work.windowStart.resize(body.size());
+  work.scores.resize(static_cast<std::size_t>(side) * side);
+  const std::size_t n = windowStarts(grid, body, pose, k, kernel ? 16 : side, work.windowStart.data());
+  if (kernel) {
+    kernel(grid.raster(), grid.rasterStride(), work.windowStart.data(), n, work.scores.data());
+  } else {
+    accumulateWindowsScalar(grid.raster(), grid.rasterStride(), side, work.windowStart.data(), n,
+                            work.scores.data());
+  }
+}
+
+void CorrelationMatcher::logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                                       const Pose2& pose, CorrelationWorkspace& work) const {
+  const int k = options_.windowHalfCells, side = windowSide();
+  work.logOddsScores.assign(static_cast<std::size_t>(side) * side, 0.0F);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  for (const Eigen::Vector2f& b : body) {
+    const Eigen::Vector2i cell = grid.cellOf(pose.x + c * b.x() - s * b.y(), pose.y + s * b.x() + c * b.y());
+    for (int dy = -k; dy <= k; ++dy) {
+      for (int dx = -k; dx <= k; ++dx) {
+        if (!grid.contains(cell.x() + dx, cell.y() + dy)) continue;
+        work.logOddsScores[(dy + k) * side + dx + k] += grid.logOdds(cell.x() + dx, cell.y() + dy);
+      }
+    }
+  }
+}
+
+void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                                     const Pose2& pose, CorrelationWorkspace& work,
+                                     std::vector<double>& out) const {
+  const std::size_t cells = static_cast<std::size_t>(windowSide()) * windowSide();
+  out.resize(cells);
+  if (options_.score == CorrelationScore::Binary) {
+    binaryScores(grid, body, pose, work);
+    for (std::size_t i = 0; i < cells; ++i) out[i] = work.scores[i];
+  } else {
+    logOddsScores(grid, body, pose, work);
+    for (std::size_t i = 0; i < cells; ++i) out[i] = work.logOddsScores[i];
+  }
+}
+
+MatchResult CorrelationMatcher::match(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                                      const Pose2& pose, CorrelationWorkspace& work) const {
+  const int k = options_.windowHalfCells, side = windowSide();
+  const bool binary = options_.score == CorrelationScore::Binary;
+  MatchResult best;
+  best.pose = pose;
+  double bestScore = -1e300;
+  double bestDistance = 1e300;  // tie-break: squared shift in cells + squared yaw steps
+  for (int j = 0; j < options_.yawOffsets; ++j) {
+    const double yawSteps = j - 0.5 * (options_.yawOffsets - 1);
+    const Pose2 hypothesis{pose.x, pose.y, pose.theta + yawOffset(j)};
+    if (binary) {
+      binaryScores(grid, body, hypothesis, work);
+    } else {
+      logOddsScores(grid, body, hypothesis, work);
+    }
+    for (int r = 0; r < side; ++r) {
+      for (int col = 0; col < side; ++col) {
+        const double score = binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col];
+        const double distance = (r - k) * (r - k) + (col - k) * (col - k) + yawSteps * yawSteps;
+        if (score > bestScore || (score == bestScore && distance < bestDistance)) {
+          bestScore = score;
+          bestDistance = distance;
+          best.dx = col - k;
+          best.dy = r - k;
+          best.yawIndex = j;
+        }
+      }
+    }
+  }
+  best.score = bestScore;
+  best.pose = Pose2{pose.x + best.dx * grid.resolution(), pose.y + best.dy * grid.resolution(),
+                    wrapAngle(pose.theta + yawOffset(best.yawIndex))};
+  return best;
+}
+
+}  // namespace pfslam

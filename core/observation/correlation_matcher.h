@@ -1,0 +1,64 @@
+#pragma once
+// Laser-grid correlation (reports 000–004): for a pose hypothesis the scan's endpoints
+// are placed in the map and the map values under them are summed, for every cell shift
+// of a (2k+1)×(2k+1) neighbourhood and every yaw offset; the best shift is the match.
+//
+// Speed: for each yaw offset the endpoints are transformed once; for the binarised map
+// the window of an endpoint is 2k+1 contiguous 16-byte row segments of the raster, which
+// are added into 2k+1 byte vectors, so all (2k+1)² shifts cost 2k+1 vector adds per
+// endpoint (flushed to 16-bit sums every 255 endpoints).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/pose2.h"
+#include "mapping/occupancy_grid.h"
+#include "observation/correlation_options.h"
+
+namespace pfslam {
+
+struct MatchResult {
+  double score = 0.0;  // correlation at the best shift
+  int dx = 0, dy = 0;  // best shift, cells (world axes)
+  int yawIndex = 0;    // best yaw hypothesis, 0 … yawOffsets−1
+  Pose2 pose;          // the hypothesis moved to the best shift
+};
+
+// Scratch memory of one thread (reused, so steps do not allocate).
+struct CorrelationWorkspace {
+  std::vector<std::int32_t> windowStart;  // raster offset of each endpoint's window
+  std::vector<std::int32_t> scores;       // (2k+1)² sums of one yaw offset
+  std::vector<float> logOddsScores;
+};
+
+class CorrelationMatcher {
+ public:
+  explicit CorrelationMatcher(const CorrelationOptions& options);
+
+  const CorrelationOptions& options() const { return options_; }
+  int windowSide() const { return 2 * options_.windowHalfCells + 1; }
+  // Yaw offset of hypothesis j (radians).
+  double yawOffset(int j) const;
+
+  // Scores every shift of the window for the endpoints `body` (body frame) seen from
+  // `pose`: out[(dy + k)·(2k+1) + (dx + k)] for dx, dy in [−k, k].
+  void scoreWindow(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                   const Pose2& pose, CorrelationWorkspace& work, std::vector<double>& out) const;
+
+  // The best shift over all yaw offsets. Ties go to the hypothesis nearest the
+  // unshifted pose, so a flat correlation leaves the particle where it is.
+  MatchResult match(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                    const Pose2& pose, CorrelationWorkspace& work) const;
+
+ private:
+  // Sums of the binarised raster (work.scores) and of the log-odds (work.logOddsScores).
+  void binaryScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                    const Pose2& pose, CorrelationWorkspace& work) const;
+  void logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                     const Pose2& pose, CorrelationWorkspace& work) const;
+
+  CorrelationOptions options_;
+};
+
+}  // namespace pfslam

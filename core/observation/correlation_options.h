@@ -1,0 +1,27 @@
+#pragma once
+// Laser-grid correlation options (reports 000–004: the scan's endpoints, placed by a
+// particle's pose, are compared with the map over a 9×9 cell neighbourhood and a few yaw
+// offsets; the particle moves to the best one; weights by softmax of the scores).
+#include <nlohmann/json_fwd.hpp>
+
+namespace pfslam {
+
+enum class CorrelationScore {
+  Binary,   // Σ over endpoints of the binarised map (1 = occupied)
+  LogOdds,  // Σ over endpoints of the cells' log-odds
+};
+
+struct CorrelationOptions {
+  int windowHalfCells = 4;   // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
+  int yawOffsets = 5;        // number of yaw hypotheses, centred on the particle's heading
+  double yawStep = 0.0087266462599716477;  // radians between yaw hypotheses (0.5°)
+  CorrelationScore score = CorrelationScore::Binary;
+  // Weights are multiplied by softmax(score / temperature) (score units).
+  double temperature = 1.0;
+};
+
+class JsonFields;
+void parseCorrelationOptions(JsonFields& fields, CorrelationOptions& options);
+nlohmann::json toJson(const CorrelationOptions& options);
+
+}  // namespace pfslam

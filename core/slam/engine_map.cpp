@@ -1,0 +1,44 @@
+#include "slam/engine_map.h"
+
+#include <cmath>
+
+namespace pfslam {
+
+EngineMap::EngineMap(const SlamOptions& options) : options_(options), grid_(options.mapping) {}
+
+void EngineMap::reset() {
+  grid_ = OccupancyGrid(options_.mapping);
+  scan_.clear();
+  trajectory_.clear();
+  image_.reset();
+  imageRevision_ = ~std::uint64_t{0};
+}
+
+const PreparedScan& EngineMap::prepare(const Dataset& dataset, std::size_t index) {
+  prepareScan(dataset.scans.at(index), dataset.robot, options_.scan, scan_);
+  return scan_;
+}
+
+void EngineMap::integrate(double t, const Pose2& bodyPose) {
+  grid_.integrate(scan_, bodyPose);
+  trajectory_.push_back({t, bodyPose});
+}
+
+void EngineMap::fillSnapshot(Snapshot& s, const Pose2& bodyPose) const {
+  if (!image_ || imageRevision_ != grid_.revision()) {
+    image_ = std::make_shared<const GridImage>(grid_.toImage());
+    imageRevision_ = grid_.revision();
+  }
+  s.grid = image_;
+  s.trajectory = trajectory_;
+  s.scansProcessed = trajectory_.size();
+  const double c = std::cos(bodyPose.theta), sn = std::sin(bodyPose.theta);
+  s.scanWorld.clear();
+  s.scanWorld.reserve(scan_.hits.size());
+  for (const auto& p : scan_.hits) {
+    s.scanWorld.emplace_back(static_cast<float>(bodyPose.x + c * p.x() - sn * p.y()),
+                             static_cast<float>(bodyPose.y + sn * p.x() + c * p.y()));
+  }
+}
+
+}  // namespace pfslam

@@ -1,0 +1,42 @@
+#pragma once
+// EngineMap: the occupancy grid an engine builds, plus what both engines share around
+// it: the scan being integrated, the trajectory (one pose per scan) and the cached
+// GridImage of its snapshots (copied only when the grid changed since the last one).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "data/dataset.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/prepared_scan.h"
+#include "slam/slam_options.h"
+#include "slam/snapshot.h"
+
+namespace pfslam {
+
+class EngineMap {
+ public:
+  explicit EngineMap(const SlamOptions& options);
+
+  void reset();
+  // Prepares scan `index` of `dataset` into preparedScan().
+  const PreparedScan& prepare(const Dataset& dataset, std::size_t index);
+  const PreparedScan& preparedScan() const { return scan_; }
+  // Integrates the prepared scan at `bodyPose` and appends (t, bodyPose) to the trajectory.
+  void integrate(double t, const Pose2& bodyPose);
+
+  const OccupancyGrid& grid() const { return grid_; }
+  const std::vector<TimedPose>& trajectory() const { return trajectory_; }
+  // Fills the map-related fields of a snapshot (grid, trajectory, scan in world frame).
+  void fillSnapshot(Snapshot& snapshot, const Pose2& bodyPose) const;
+
+ private:
+  SlamOptions options_;
+  OccupancyGrid grid_;
+  PreparedScan scan_;
+  std::vector<TimedPose> trajectory_;
+  mutable std::shared_ptr<const GridImage> image_;
+  mutable std::uint64_t imageRevision_ = ~std::uint64_t{0};
+};
+
+}  // namespace pfslam

@@ -1,0 +1,153 @@
+#include "slam/particle_slam_engine.h"
+
+#include <chrono>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "filter/resampler.h"
+#include "motion/motion_model.h"
+
+namespace pfslam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+struct ParticleSlamEngine::Workspaces {
+  tbb::enumerable_thread_specific<CorrelationWorkspace> perThread;
+};
+
+ParticleSlamEngine::ParticleSlamEngine(const SlamOptions& options)
+    : options_(options), matcher_(options.correlation), map_(options), workspaces_(std::make_unique<Workspaces>()) {}
+
+ParticleSlamEngine::~ParticleSlamEngine() = default;
+
+void ParticleSlamEngine::reset(DatasetPtr dataset) {
+  dataset_ = std::move(dataset);
+  map_.reset();
+  particles_ = ParticleSet(options_.filter.particles, Pose2{});
+  matches_.assign(options_.filter.particles, MatchResult{});
+  steps_ = 0;
+  best_ = 0;
+  last_ = StepStats{};
+}
+
+StepStats ParticleSlamEngine::step(const Event& event) {
+  StepStats stats;
+  stats.step = steps_;
+  stats.t = event.t;
+  switch (event.kind) {
+    case EventKind::Motion:
+      predict(event.motion, steps_, stats);
+      break;
+    case EventKind::Scan:
+      update(event, stats);
+      break;
+    case EventKind::Rgbd:
+    case EventKind::Stereo:
+      imageStep(event, stats);
+      break;
+  }
+  ++steps_;
+  stats.neff = particles_.effectiveSampleSize();
+  stats.bestPose = particles_.poses()[best_];
+  last_ = stats;
+  return stats;
+}
+
+void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, StepStats& stats) {
+  const auto start = Clock::now();
+  const Pose2 increment = motionIncrement(motion);
+  auto& poses = particles_.poses();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    RandomStream random(options_.seed, step, i);
+    poses[i] = predictPose(poses[i], sampleIncrement(increment, options_.motion, random));
+  }
+  stats.predictMs = msSince(start);
+}
+
+void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
+  if (!dataset_) return;
+  const PreparedScan& scan = map_.prepare(*dataset_, event.index);
+  const bool first = map_.trajectory().empty();
+  if (!first && !scan.hits.empty()) {
+    correlate(stats);
+  }
+  const auto mapStart = Clock::now();
+  map_.integrate(event.t, particles_.poses()[best_]);
+  stats.mapMs = msSince(mapStart);
+  stats.updated = true;
+  if (!first) resampleIfNeeded(stats.step, stats);
+}
+
+void ParticleSlamEngine::correlate(StepStats& stats) {
+  const auto start = Clock::now();
+  const auto& hits = map_.preparedScan().hits;
+  const OccupancyGrid& grid = map_.grid();
+  auto& poses = particles_.poses();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    CorrelationWorkspace& work = workspaces_->perThread.local();
+    for (std::size_t i = r.begin(); i != r.end(); ++i) matches_[i] = matcher_.match(grid, hits, poses[i], work);
+  });
+  // w_i ← w_i · softmax(score_i / T): in log weights the softmax denominator is a
+  // constant that normalise() removes.
+  auto& logWeights = particles_.logWeights();
+  const double inverseTemperature = 1.0 / options_.correlation.temperature;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    poses[i] = matches_[i].pose;
+    logWeights[i] += matches_[i].score * inverseTemperature;
+  }
+  particles_.normalise();
+  best_ = particles_.bestIndex();
+  stats.updateMs = msSince(start);
+}
+
+void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
+  const auto start = Clock::now();
+  const double n = static_cast<double>(particles_.size());
+  if (particles_.effectiveSampleSize() < options_.filter.resampleRatio * n) {
+    // The resampler's stream uses index N, beyond every particle's.
+    RandomStream random(options_.seed, step, particles_.size());
+    weights_ = particles_.weights();
+    resampleIndices(weights_, particles_.size(), options_.filter.resampler, random, drawn_);
+    // Keep the best particle's copy as "best" so the trajectory stays continuous.
+    std::size_t newBest = 0;
+    for (std::size_t k = 0; k < drawn_.size(); ++k) {
+      if (drawn_[k] == best_) {
+        newBest = k;
+        break;
+      }
+    }
+    particles_.select(drawn_);
+    best_ = newBest;
+    stats.resampled = true;
+  }
+  stats.resampleMs = msSince(start);
+}
+
+void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {
+  (void)event;
+  stats.updated = false;
+}
+
+SnapshotPtr ParticleSlamEngine::snapshot() const {
+  auto s = std::make_shared<Snapshot>();
+  s->engine = name();
+  s->step = steps_;
+  s->t = last_.t;
+  s->bestPose = particles_.poses()[best_];
+  s->particles = particles_.poses();
+  s->weights = particles_.weights();
+  s->last = last_;
+  map_.fillSnapshot(*s, s->bestPose);
+  return s;
+}
+
+}  // namespace pfslam

@@ -1,0 +1,59 @@
+#pragma once
+// ParticleSlamEngine ("pf"): the reports' particle-filter SLAM (reports 000–004).
+//  - predict: every particle composes the noisy motion increment (motion/motion_model.h)
+//    drawn from its own random stream (seed, step, particle index);
+//  - update: laser-grid correlation of the scan against the map for every particle (in
+//    parallel, TBB), the particle moves to its best cell/yaw shift and its weight is
+//    multiplied by softmax(score / temperature) (log weights, normalised);
+//  - map: the scan is integrated into the single occupancy grid at the pose of the
+//    particle with the largest weight; the first scan maps at the initial pose (report 004);
+//  - resample when N_eff = 1/Σw² < ratio·N (filter/resampler.h).
+#include <memory>
+#include <vector>
+
+#include "filter/particle_set.h"
+#include "observation/correlation_matcher.h"
+#include "slam/engine_map.h"
+#include "slam/slam_engine.h"
+
+namespace pfslam {
+
+class ParticleSlamEngine : public SlamEngine {
+ public:
+  explicit ParticleSlamEngine(const SlamOptions& options);
+  ~ParticleSlamEngine() override;
+
+  std::string name() const override { return "pf"; }
+  void reset(DatasetPtr dataset) override;
+  StepStats step(const Event& event) override;
+  SnapshotPtr snapshot() const override;
+
+  const ParticleSet& particles() const { return particles_; }
+  const EngineMap& map() const { return map_; }
+  const SlamOptions& options() const { return options_; }
+
+ private:
+  void predict(const MotionInput& motion, std::size_t step, StepStats& stats);
+  void update(const Event& event, StepStats& stats);
+  void correlate(StepStats& stats);
+  void resampleIfNeeded(std::size_t step, StepStats& stats);
+  // RGB-D and stereo frames: no SLAM update here (StepStats::updated stays false);
+  // texture mapping of the frame at the best pose belongs in this function.
+  void imageStep(const Event& event, StepStats& stats);
+
+  struct Workspaces;
+  SlamOptions options_;
+  CorrelationMatcher matcher_;
+  DatasetPtr dataset_;
+  EngineMap map_;
+  ParticleSet particles_;
+  std::vector<MatchResult> matches_;
+  std::vector<double> weights_;
+  std::vector<std::size_t> drawn_;
+  std::unique_ptr<Workspaces> workspaces_;
+  std::size_t steps_ = 0;
+  std::size_t best_ = 0;
+  StepStats last_;
+};
+
+}  // namespace pfslam

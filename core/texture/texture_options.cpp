@@ -8,7 +8,6 @@ namespace pfslam {
 namespace {
 
 void validate(JsonFields& f, const TextureOptions& o) {
-  if (!(o.resolution > 0.0)) f.fail("resolution", "expected a positive number (metres)");
   if (!(o.floorHeightMin < o.floorHeightMax)) {
     f.fail("floorHeightMin", "expected floorHeightMin < floorHeightMax (metres)");
   }
@@ -37,7 +36,6 @@ void parseTextureOptions(JsonFields& f, TextureOptions& o) {
   using Blend = TextureOptions::Blend;
   using Matcher = TextureOptions::StereoMatcher;
   f.read("enabled", o.enabled);
-  f.read("resolution", o.resolution);
   f.read("floorHeightMax", o.floorHeightMax);
   f.read("floorHeightMin", o.floorHeightMin);
   f.read("maxDepth", o.maxDepth);
@@ -54,7 +52,6 @@ void parseTextureOptions(JsonFields& f, TextureOptions& o) {
 
 nlohmann::json toJson(const TextureOptions& o) {
   return {{"enabled", o.enabled},
-          {"resolution", o.resolution},
           {"floorHeightMax", o.floorHeightMax},
           {"floorHeightMin", o.floorHeightMin},
           {"maxDepth", o.maxDepth},

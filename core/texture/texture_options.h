@@ -7,7 +7,9 @@ namespace pfslam {
 
 struct TextureOptions {
   bool enabled = true;
-  double resolution = 0.05;       // metres per texture cell (the occupancy grid's)
+  // Metres per texture cell. Not a preset key: the SLAM engines set it to the occupancy
+  // grid's resolution (mapping.resolution) so that texture and map share their cells.
+  double resolution = 0.05;
   double floorHeightMax = 0.15;   // metres above ground (body z): points below are floor
   double floorHeightMin = -0.15;  // metres: points below are discarded as noise
   double maxDepth = 6.0;          // metres along the optical axis: farther points are discarded

@@ -1,6 +1,6 @@
 // Texture-mapping kernels (issue 6 targets): one 640×480 Kinect frame into the texture
 // grid (< 10 ms) and one 1280×560 KAIST Bayer stereo pair to floor points and texture
-// cells (< 200 ms).
+// cells (< 200 ms). CPU time is the whole process's (all threads).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -54,7 +54,12 @@ void rgbdFrameToTexture(benchmark::State& state) {
     x += 0.01;
   }
 }
-BENCHMARK(rgbdFrameToTexture)->Arg(2)->Arg(1)->ArgName("stride")->Unit(benchmark::kMillisecond);
+BENCHMARK(rgbdFrameToTexture)
+    ->Arg(2)
+    ->Arg(1)
+    ->ArgName("stride")
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 struct KaistPair {
   RobotModel robot;
@@ -100,6 +105,7 @@ BENCHMARK(stereoPairToTexture)
     ->Args({1, 50})
     ->Args({0, 100})
     ->ArgNames({"bm", "scale%"})
+    ->MeasureProcessCPUTime()  // SGBM runs on OpenCV's thread pool
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

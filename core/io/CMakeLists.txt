@@ -12,6 +12,9 @@ add_library(pfslam_io STATIC
   ground_truth_reader.cpp
   mat_reader.cpp
   thor_loader.cpp
+  kaist_param.cpp
+  stamped_csv.cpp
+  kaist_loader.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io

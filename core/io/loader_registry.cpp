@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "io/carmen_loader.h"
 #include "io/ece276a_loader.h"
+#include "io/kaist_loader.h"
 #include "io/load_options.h"
 #include "io/text_tokens.h"
 #include "io/thor_loader.h"
@@ -19,6 +20,7 @@ LoaderRegistry LoaderRegistry::withBuiltins() {
   r.add(std::make_unique<CarmenLoader>());
   r.add(std::make_unique<Ece276aLoader>());
   r.add(std::make_unique<ThorLoader>());
+  r.add(std::make_unique<KaistLoader>());
   return r;
 }
 

@@ -7,3 +7,5 @@ pfslam_add_test(test_ece276a_loader SOURCES test_ece276a_loader.cpp
   LIBS pfslam_io PkgConfig::LIBZIP opencv_imgcodecs LABELS io TIMEOUT 60)
 pfslam_add_test(test_thor_loader SOURCES test_thor_loader.cpp
   LIBS pfslam_io PkgConfig::MATIO LABELS io TIMEOUT 60)
+pfslam_add_test(test_kaist_loader SOURCES test_kaist_loader.cpp
+  LIBS pfslam_io opencv_imgcodecs LABELS io TIMEOUT 60)

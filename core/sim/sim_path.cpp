@@ -164,7 +164,7 @@ SimPath SimPath::drive(const std::vector<Eigen::Vector2d>& route, const PathOpti
     path.states_.push_back(integrate(cur, v, w, o.step));
     const PathState& now = path.states_.back();
     if (now.t >= endTime - 1e-12) return path;
-    if (stopAtEnd && pursuit.atEnd() && std::abs(now.v) < 1e-3) break;
+    if (stopAtEnd && pursuit.atEnd() && now.v == 0.0) break;
     if (now.t > maxTime) throw Error("sim path: the robot did not reach the end of its route");
   }
   for (long k = 0; k < standSteps; ++k)

@@ -15,7 +15,7 @@
 namespace pfslam::sim {
 
 struct PathOptions {
-  double cruiseSpeed = 0.4;      // m/s on straight corridor segments
+  double cruiseSpeed = 0.35;  // m/s on straight corridor segments
   double maxLateralAccel = 0.2;  // m/s²: speed in a turn of radius r is ≤ sqrt(a·r)
   double maxAccel = 0.3;         // m/s²
   double maxYawAccel = 1.5;      // rad/s²

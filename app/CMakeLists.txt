@@ -1,6 +1,7 @@
 # pfslam_cli_lib: the CLI's subcommands as a library (thin main over it, testable).
 add_library(pfslam_cli_lib STATIC
   cli/cli_app.cpp
+  cli/info_command.cpp
   cli/run_command.cpp
   cli/eval_command.cpp
   cli/sim_command.cpp)

@@ -12,6 +12,7 @@ namespace pfslam::cli {
 namespace {
 
 void registerCommands(CLI::App& app, int& exitCode) {
+  registerInfoCommand(app, exitCode);
   registerRunCommand(app, exitCode);
   registerEvalCommand(app, exitCode);
   registerSimCommand(app, exitCode);

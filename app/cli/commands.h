@@ -11,4 +11,5 @@ namespace pfslam::cli {
 void registerRunCommand(CLI::App& app, int& exitCode);   // run_command.cpp
 void registerEvalCommand(CLI::App& app, int& exitCode);  // eval_command.cpp
 void registerSimCommand(CLI::App& app, int& exitCode);   // sim_command.cpp
+void registerInfoCommand(CLI::App& app, int& exitCode);  // info_command.cpp
 }  // namespace pfslam::cli

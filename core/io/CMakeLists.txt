@@ -15,6 +15,7 @@ add_library(pfslam_io STATIC
   kaist_param.cpp
   stamped_csv.cpp
   kaist_loader.cpp
+  dataset_summary.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io

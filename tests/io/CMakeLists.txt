@@ -9,3 +9,8 @@ pfslam_add_test(test_thor_loader SOURCES test_thor_loader.cpp
   LIBS pfslam_io PkgConfig::MATIO LABELS io TIMEOUT 60)
 pfslam_add_test(test_kaist_loader SOURCES test_kaist_loader.cpp
   LIBS pfslam_io opencv_imgcodecs LABELS io TIMEOUT 60)
+pfslam_add_test(test_loader_registry SOURCES test_loader_registry.cpp
+  LIBS pfslam_io PkgConfig::LIBZIP LABELS io TIMEOUT 120)
+pfslam_add_test(test_info_command SOURCES test_info_command.cpp
+  LIBS pfslam_io PkgConfig::LIBZIP LABELS io TIMEOUT 120)
+add_dependencies(test_info_command pfslam)

@@ -1,6 +1,7 @@
 // `pfslam run DATASET`: runs the particle filter and/or dead reckoning over a dataset and
 // writes map.pgm + map.yaml (ROS map_server), trajectory_<engine>.tum (one pose per
-// scan), and report.json, all atomically, into --out.
+// scan), texture.png (when the dataset has images) and report.json, all atomically,
+// into --out.
 #include <unistd.h>
 
 #include <chrono>
@@ -20,6 +21,7 @@
 #include "slam/run_report.h"
 #include "slam/run_session.h"
 #include "slam/slam_options.h"
+#include "texture/texture_export.h"
 
 namespace pfslam::cli {
 namespace {
@@ -89,6 +91,10 @@ void writeOutputs(RunSession& session, const std::filesystem::path& out) {
     // map.pgm is the first engine's (the particle filter's when it runs); others get a suffix.
     const std::string base = i == 0 ? "map" : "map_" + snap->engine;
     if (snap->grid) writeMap(out / (base + ".pgm"), out / (base + ".yaml"), *snap->grid);
+    // texture.png (same grid lattice, map.pgm orientation) when the dataset has images.
+    if (snap->texture && !snap->texture->colour.empty()) {
+      writeTexturePng(out / (i == 0 ? "texture.png" : "texture_" + snap->engine + ".png"), *snap->texture);
+    }
   }
 }
 

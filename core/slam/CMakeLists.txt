@@ -12,5 +12,6 @@ target_compile_definitions(pfslam_slam PRIVATE
   PFSLAM_INSTALL_PRESETS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pfslam/presets")
 target_link_libraries(pfslam_slam
   PUBLIC pfslam_data pfslam_eval pfslam_motion pfslam_mapping pfslam_observation pfslam_filter
+         pfslam_texture
          nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb pfslam_warnings)

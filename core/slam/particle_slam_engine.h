@@ -15,6 +15,7 @@
 #include "observation/correlation_matcher.h"
 #include "slam/engine_map.h"
 #include "slam/slam_engine.h"
+#include "texture/texture_mapper.h"
 
 namespace pfslam {
 
@@ -37,9 +38,13 @@ class ParticleSlamEngine : public SlamEngine {
   void update(const Event& event, StepStats& stats);
   void correlate(StepStats& stats);
   void resampleIfNeeded(std::size_t step, StepStats& stats);
-  // RGB-D and stereo frames: no SLAM update here (StepStats::updated stays false);
-  // texture mapping of the frame at the best pose belongs in this function.
+  // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
+  // texture-mapped at the best particle's pose at its time: interpolated between the
+  // best poses of the scans around it (so it waits for the next scan), or the current,
+  // predicted pose when no scan precedes or follows it.
   void imageStep(const Event& event, StepStats& stats);
+  void flushImages(StepStats& stats);
+  void integrateImage(const Event& event, const Pose2& bodyPose);
 
   struct Workspaces;
   SlamOptions options_;
@@ -54,6 +59,8 @@ class ParticleSlamEngine : public SlamEngine {
   std::size_t steps_ = 0;
   std::size_t best_ = 0;
   StepStats last_;
+  std::unique_ptr<TextureMapper> texture_;  // null: texture off or no calibrated images
+  std::vector<Event> pendingImages_;
 };
 
 }  // namespace pfslam

@@ -25,6 +25,8 @@ SlamOptions parseSlamOptions(const nlohmann::json& document) {
   section("scan", [&](JsonFields& f) { parseScanOptions(f, o.scan); });
   section("mapping", [&](JsonFields& f) { parseMappingOptions(f, o.mapping); });
   section("correlation", [&](JsonFields& f) { parseCorrelationOptions(f, o.correlation); });
+  section("texture", [&](JsonFields& f) { parseTextureOptions(f, o.texture); });
+  o.texture.resolution = o.mapping.resolution;
   root.finish();
   return o;
 }
@@ -35,7 +37,8 @@ nlohmann::json toJson(const SlamOptions& o) {
           {"motion", toJson(o.motion)},
           {"scan", toJson(o.scan)},
           {"mapping", toJson(o.mapping)},
-          {"correlation", toJson(o.correlation)}};
+          {"correlation", toJson(o.correlation)},
+          {"texture", toJson(o.texture)}};
 }
 
 nlohmann::json readPresetDocument(const std::filesystem::path& file) {

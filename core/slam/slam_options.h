@@ -13,6 +13,7 @@
 #include "mapping/mapping_options.h"
 #include "motion/motion_options.h"
 #include "observation/correlation_options.h"
+#include "texture/texture_options.h"
 
 namespace pfslam {
 
@@ -23,10 +24,12 @@ struct SlamOptions {
   ScanOptions scan;
   MappingOptions mapping;
   CorrelationOptions correlation;
+  TextureOptions texture;  // texture.resolution is set to mapping.resolution by the engine
 };
 
 // Parses a preset document ({"seed", "filter", "motion", "scan", "mapping",
-// "correlation"}, every section optional; "description" is free text). Throws ConfigError.
+// "correlation", "texture"}, every section optional; "description" is free text). Throws
+// ConfigError.
 SlamOptions parseSlamOptions(const nlohmann::json& document);
 nlohmann::json toJson(const SlamOptions& options);
 

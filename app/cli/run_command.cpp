@@ -93,7 +93,8 @@ void writeOutputs(RunSession& session, const std::filesystem::path& out) {
     if (snap->grid) writeMap(out / (base + ".pgm"), out / (base + ".yaml"), *snap->grid);
     // texture.png (same grid lattice, map.pgm orientation) when the dataset has images.
     if (snap->texture && !snap->texture->colour.empty()) {
-      writeTexturePng(out / (i == 0 ? "texture.png" : "texture_" + snap->engine + ".png"), *snap->texture);
+      const std::string name = i == 0 ? "texture.png" : "texture_" + snap->engine + ".png";
+      writeTexturePng(out / name, *snap->texture);
     }
   }
 }

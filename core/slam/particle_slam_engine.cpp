@@ -21,8 +21,12 @@ double msSince(Clock::time_point start) {
 }
 
 // Frames may carry only time stamps (a simulation run without rendering).
-bool hasImage(const RgbdFrame& f) { return !f.disparity.empty() || !f.disparityPath.empty(); }
-bool hasImage(const StereoFrame& f) { return !f.left.empty() || !f.leftPath.empty(); }
+bool hasImage(const RgbdFrame& f) {
+  return !f.disparity.empty() || !f.disparityPath.empty();
+}
+bool hasImage(const StereoFrame& f) {
+  return !f.left.empty() || !f.leftPath.empty();
+}
 
 // A texture mapper when texturing is on and the dataset has images its robot model is
 // calibrated for; null otherwise.

@@ -6,8 +6,10 @@ add_library(pfslam_scene STATIC
   scene/camera_2d.cpp
   scene/charts.cpp
   scene/figure_export.cpp
+  scene/history_recorder.cpp
   scene/map_scene.cpp
   scene/offscreen_render.cpp
+  scene/run_figures.cpp
   scene/detail/colour_maps.cpp
   scene/detail/glyph_shapes.cpp
   scene/detail/grid_layer.cpp
@@ -31,4 +33,30 @@ add_library(pfslam_vtkview STATIC bridge/vtk_view_widget.cpp)
 set_target_properties(pfslam_vtkview PROPERTIES AUTOMOC ON)
 target_include_directories(pfslam_vtkview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_vtkview PUBLIC pfslam_scene Qt6::OpenGLWidgets Qt6::Widgets
+  PRIVATE pfslam_warnings)
+
+# pfslam_widgets: the workbench's Qt widgets — panels, plots, views, the main window,
+# the SLAM worker and its controller (app → widgets → core).
+add_library(pfslam_widgets STATIC
+  panels/form_fields.cpp
+  panels/dataset_panel.cpp
+  panels/display_panel.cpp
+  panels/parameters_panel.cpp
+  panels/playback_panel.cpp
+  plots/plots_panel.cpp
+  workbench/export_dialog.cpp
+  workbench/figure_exporter.cpp
+  workbench/frame_mailbox.cpp
+  workbench/main_window.cpp
+  workbench/main_window_exports.cpp
+  workbench/map_view.cpp
+  workbench/recent_datasets.cpp
+  workbench/session_controller.cpp
+  workbench/slam_worker.cpp
+  workbench/snapshot_history.cpp
+  workbench/workbench_actions.cpp)
+set_target_properties(pfslam_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(pfslam_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfslam_widgets
+  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE pfslam_warnings)

@@ -1,0 +1,149 @@
+// Panels driven as a user would: typed values reach the options, display-only fields do
+// not ask for a restart, presets round-trip through slam's JSON functions, the playback
+// timeline follows the run until the user moves it.
+#include <QtTest>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+
+#include <fstream>
+
+#include "common/error.h"
+#include "panels/dataset_panel.h"
+#include "panels/parameters_panel.h"
+#include "panels/playback_panel.h"
+#include "support/temp_dir.h"
+#include "workbench/metatypes.h"
+
+using namespace pfslam;
+
+namespace {
+
+void typeInto(QAbstractSpinBox* box, const QString& text) {
+  box->setFocus();
+  box->selectAll();
+  QTest::keyClicks(box, text);
+  QTest::keyClick(box, Qt::Key_Enter);
+}
+
+}  // namespace
+
+class TestPanels : public QObject {
+  Q_OBJECT
+ private slots:
+  void particleCountTypedRestarts() {
+    ParametersPanel panel;
+    panel.show();
+    QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("filter.particles"));
+    QVERIFY(particles);
+    QCOMPARE(particles->suffix(), QString(" particles"));
+    QVERIFY(!particles->toolTip().isEmpty());
+    typeInto(particles, "37");
+    QCOMPARE(panel.options().filter.particles, std::size_t{37});
+    QVERIFY(!spy.isEmpty());
+    QCOMPARE(spy.last().at(1).toBool(), true);
+  }
+
+  void rangesClampInput() {
+    ParametersPanel panel;
+    auto* ratio = qobject_cast<QDoubleSpinBox*>(panel.field("filter.resampleRatio"));
+    QVERIFY(ratio);
+    ratio->setValue(7.0);  // above the valid range [0, 1]
+    QCOMPARE(panel.options().filter.resampleRatio, 1.0);
+  }
+
+  void thresholdsAreDisplayOnly() {
+    ParametersPanel panel;
+    QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
+    auto* occupied = qobject_cast<QDoubleSpinBox*>(panel.field("mapping.occupiedThreshold"));
+    QVERIFY(occupied);
+    occupied->setValue(0.8);
+    QCOMPARE(spy.size(), 1);
+    QCOMPARE(spy.last().at(1).toBool(), false);
+    QCOMPARE(panel.options().mapping.occupiedThreshold, 0.8);
+  }
+
+  void degreesShownRadiansStored() {
+    ParametersPanel panel;
+    auto* yaw = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.yawStep"));
+    QVERIFY(yaw);
+    QCOMPARE(yaw->suffix(), QString(" °"));
+    yaw->setValue(1.0);
+    QVERIFY(std::abs(panel.options().correlation.yawStep - 3.14159265358979 / 180.0) < 1e-9);
+  }
+
+  void presetRoundTrip() {
+    test::TempDir dir;
+    ParametersPanel panel;
+    qobject_cast<QSpinBox*>(panel.field("filter.particles"))->setValue(123);
+    qobject_cast<QComboBox*>(panel.field("filter.resampler"))->setCurrentIndex(2);
+    const QString file = QString::fromStdString((dir / "mine.json").string());
+    panel.savePreset(file);
+    ParametersPanel other;
+    QSignalSpy applied(&other, &ParametersPanel::presetApplied);
+    other.loadPreset(file);
+    QCOMPARE(applied.size(), 1);
+    QCOMPARE(other.options().filter.particles, std::size_t{123});
+    QCOMPARE(other.options().filter.resampler, ResampleMethod::Multinomial);
+    QCOMPARE(qobject_cast<QSpinBox*>(other.field("filter.particles"))->value(), 123);
+  }
+
+  void unknownPresetKeyIsAnError() {
+    test::TempDir dir;
+    const auto file = dir / "bad.json";
+    std::ofstream(file) << R"({"filter": {"particels": 5}})";
+    ParametersPanel panel;
+    bool threw = false;
+    try {
+      panel.loadPreset(QString::fromStdString(file.string()));
+    } catch (const ConfigError& e) {
+      threw = true;
+      QVERIFY(QString(e.what()).contains("particels"));
+    }
+    QVERIFY(threw);
+    QCOMPARE(panel.options().filter.particles, SlamOptions{}.filter.particles);
+  }
+
+  void datasetPanelSettings() {
+    DatasetPanel panel;
+    QSignalSpy spy(&panel, &DatasetPanel::settingsEdited);
+    panel.timeBeginField()->setValue(2.5);
+    panel.decimationField()->setValue(3);
+    panel.maxRangeField()->setValue(12.0);
+    QCOMPARE(spy.size(), 3);
+    RunSettings settings;
+    panel.applyTo(settings);
+    QCOMPARE(settings.timeBegin, 2.5);
+    QVERIFY(std::isinf(settings.timeEnd));  // "end" until narrowed
+    QCOMPARE(settings.slam.scan.beamStride, 3);
+    QCOMPARE(settings.slam.scan.maxRange, 12.0);
+    panel.timeEndField()->setValue(10.0);
+    panel.applyTo(settings);
+    QCOMPARE(settings.timeEnd, 10.0);
+  }
+
+  void timelineFollowsUntilMoved() {
+    QAction run("Run"), step("Step"), restart("Restart");
+    PlaybackPanel panel({&run, &step, &restart});
+    panel.setRecordedCount(5);
+    QCOMPARE(panel.timeline()->value(), 4);
+    QVERIFY(panel.followsLive());
+    QSignalSpy spy(&panel, &PlaybackPanel::scrubbed);
+    panel.timeline()->setValue(1);
+    QCOMPARE(spy.size(), 1);
+    QCOMPARE(spy.last().at(0).toInt(), 1);
+    QCOMPARE(spy.last().at(1).toBool(), false);
+    panel.setRecordedCount(8);  // the run goes on: the slider stays where the user put it
+    QCOMPARE(panel.timeline()->value(), 1);
+    QCOMPARE(panel.speed(), 0.0);
+    panel.speedBox()->setCurrentIndex(2);
+    QCOMPARE(panel.speed(), 10.0);
+  }
+};
+
+QTEST_MAIN(TestPanels)
+#include "test_panels.moc"

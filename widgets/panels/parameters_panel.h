@@ -1,0 +1,86 @@
+#pragma once
+// ParametersPanel: the SLAM options as a form — particles and resampling, motion noise
+// (σ and α1–α4), laser-grid correlation, the occupancy grid — each field with its unit,
+// range and an explanatory tooltip; presets (load, save as, reset to default) through
+// slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
+// (the run restarts); the occupied/free thresholds only change the thresholded view
+// and the exported map and emit optionsChanged(…, false).
+#include <functional>
+#include <vector>
+
+#include <QString>
+#include <QWidget>
+
+#include "slam/slam_options.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QSpinBox;
+
+namespace pfslam {
+
+struct DoubleFieldSpec;
+struct IntFieldSpec;
+
+class ParametersPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParametersPanel(QWidget* parent = nullptr);
+
+  const SlamOptions& options() const { return options_; }
+  // The preset the form started from ("demo.json"; empty = built-in defaults).
+  const QString& presetName() const { return presetName_; }
+  // Shows `options` (no signal); `source` names the preset shown ("demo.json").
+  void setOptions(const SlamOptions& options, const QString& source);
+  // Loads a preset file into the form and emits optionsChanged; throws ConfigError.
+  void loadPreset(const QString& file);
+  // Writes the form as a preset file (atomically); throws on failure.
+  void savePreset(const QString& file) const;
+  // The preset family of the current dataset ("demo", "carmen", …) for Reset.
+  void setDefaultPreset(const QString& name) { defaultPreset_ = name; }
+  // Resets to the default preset of the dataset (or the built-in defaults).
+  void resetToDefault();
+
+  // The field with objectName `key` (the option's JSON path, e.g. "filter.particles").
+  QWidget* field(const QString& key) const;
+
+ signals:
+  void optionsChanged(const pfslam::SlamOptions& options, bool restartNeeded);
+  // A preset replaced the form (sent before optionsChanged): other panels showing
+  // parts of the options (the dataset panel's sensor fields) refresh from it.
+  void presetApplied();
+  // A preset action failed (message names the file and the problem).
+  void presetError(const QString& message);
+
+ private:
+  using DoubleRef = std::function<double&(SlamOptions&)>;
+  using IntGet = std::function<long long(const SlamOptions&)>;
+  using IntSet = std::function<void(SlamOptions&, long long)>;
+  void addDouble(QFormLayout* form, const QString& key, const QString& label,
+                 const DoubleFieldSpec& spec, DoubleRef ref, bool restart = true,
+                 double displayScale = 1.0);
+  void addInt(QFormLayout* form, const QString& key, const QString& label, const IntFieldSpec& spec,
+              IntGet get, IntSet set);
+  void addChoice(QFormLayout* form, const QString& key, const QString& label,
+                 const QStringList& items, const QString& tooltip,
+                 std::function<int(const SlamOptions&)> get,
+                 std::function<void(SlamOptions&, int)> set);
+  QWidget* buildPresetRow();
+  QWidget* buildFilterGroup();
+  QWidget* buildMotionGroup();
+  QWidget* buildCorrelationGroup();
+  QWidget* buildMapGroup();
+  QWidget* buildTextureGroup();
+  void refreshForm();
+  void changed(bool restart);
+
+  SlamOptions options_;
+  QString defaultPreset_ = "default";
+  QString presetName_;
+  QLabel* source_ = nullptr;
+  std::vector<std::function<void()>> loaders_;  // push options_ into each field
+};
+
+}  // namespace pfslam

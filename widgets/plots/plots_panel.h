@@ -1,0 +1,59 @@
+#pragma once
+// PlotsPanel: the run's figures as scene's vtkChartXY charts through the VTK bridge, one
+// tab each — N_eff over time with resampling marked, the weight histogram of the shown
+// step, wall time per step and phase, and the error against the ground truth (PF and
+// DR, simulated runs). Only the visible chart is rebuilt, at most every kRefreshMs.
+#include <memory>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+
+#include "slam/run_history.h"
+#include "slam/snapshot.h"
+
+class QTabWidget;
+
+namespace pfslam {
+
+class ChartFigure;
+class VtkViewWidget;
+
+enum class PlotKind { Neff = 0, Weights = 1, Timing = 2, Error = 3 };
+
+class PlotsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  static constexpr int kRefreshMs = 250;
+
+  explicit PlotsPanel(QWidget* parent = nullptr);
+  ~PlotsPanel() override;
+
+  // The histories grew (or were reset); the panel keeps the pointers.
+  void setHistories(const RunHistory* pf, const RunHistory* dr);
+  void historiesChanged();
+  // The snapshot whose weights the histogram shows.
+  void setSnapshot(SnapshotPtr snapshot);
+
+  ChartFigure& figure(PlotKind kind) { return *figures_[static_cast<int>(kind)]; }
+  VtkViewWidget* viewWidget(PlotKind kind) const { return views_[static_cast<int>(kind)]; }
+  QTabWidget* tabs() const { return tabs_; }
+  PlotKind currentKind() const;
+  // Rebuilds `kind`'s chart now from the current data.
+  void rebuild(PlotKind kind);
+
+ private:
+  void scheduleRefresh();
+  void refreshVisible();
+
+  QTabWidget* tabs_;
+  std::vector<std::unique_ptr<ChartFigure>> figures_;
+  std::vector<VtkViewWidget*> views_;
+  const RunHistory* pf_ = nullptr;
+  const RunHistory* dr_ = nullptr;
+  SnapshotPtr snapshot_;
+  QTimer refresh_;
+};
+
+}  // namespace pfslam

@@ -1,0 +1,90 @@
+#include "workbench/figure_exporter.h"
+
+#include <vector>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "common/error.h"
+#include "scene/charts.h"
+#include "scene/figure_export.h"
+#include "scene/map_scene.h"
+#include "scene/offscreen_render.h"
+#include "workbench/map_view.h"
+
+namespace pfslam {
+
+namespace {
+
+void writeRenderers(const std::vector<vtkRenderer*>& renderers, const FigureRequest& request) {
+  if (request.width < 16 || request.height < 16)
+    throw Error(request.target.string() + ": figure size must be at least 16×16 pixels");
+  if (request.format == FigureFormat::Png) {
+    writePng(renderToImage(renderers, request.width, request.height), request.target, request.dpi);
+  } else {
+    writeVectorFigure(renderers, request.width, request.height,
+                      request.format == FigureFormat::Svg ? VectorFormat::Svg : VectorFormat::Pdf,
+                      request.target);
+  }
+}
+
+}  // namespace
+
+FigureFormat formatForPath(const std::filesystem::path& path, FigureFormat fallback) {
+  const std::string ext = path.extension().string();
+  if (ext == ".png" || ext == ".PNG") return FigureFormat::Png;
+  if (ext == ".svg" || ext == ".SVG") return FigureFormat::Svg;
+  if (ext == ".pdf" || ext == ".PDF") return FigureFormat::Pdf;
+  return fallback;
+}
+
+void exportMapFigure(const MapView& view, const FigureRequest& request) {
+  MapScene pf;
+  MapScene dr;
+  pf.fitOnFirstData = false;
+  dr.fitOnFirstData = false;
+  pf.setOptions(view.sceneOptions());
+  dr.setOptions(view.sceneOptions());
+  std::vector<vtkRenderer*> renderers;
+  if (view.layout() == MapLayout::SideBySide) {
+    dr.update(view.drInput());
+    pf.update(view.pfInput());
+    dr.setTitle("Dead reckoning");
+    pf.setTitle("Particle filter");
+    dr.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
+    pf.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
+    dr.renderer()->SetActiveCamera(pf.renderer()->GetActiveCamera());
+    renderers = {dr.renderer(), pf.renderer()};
+  } else {
+    pf.update(view.overlayInput());
+    renderers = {pf.renderer()};
+  }
+  // The camera as shown in the window (pan and zoom kept).
+  pf.renderer()->GetActiveCamera()->DeepCopy(view.camera());
+  writeRenderers(renderers, request);
+}
+
+void exportChartFigure(const FigureRequest& request, const RunHistory& pf, const RunHistory& dr,
+                       const SnapshotPtr& snapshot) {
+  ChartFigure figure;
+  switch (request.source) {
+    case FigureSource::Neff:
+      buildNeffChart(figure, pf);
+      break;
+    case FigureSource::Weights:
+      if (!snapshot) throw Error(request.target.string() + ": no particle weights to plot yet");
+      buildWeightHistogram(figure, *snapshot);
+      break;
+    case FigureSource::Timing:
+      buildTimingChart(figure, pf);
+      break;
+    case FigureSource::Error:
+      buildErrorChart(figure, {&pf, &dr});
+      break;
+    case FigureSource::MapView:
+      throw Error("exportChartFigure: the map view is not a chart");
+  }
+  writeRenderers({figure.renderer()}, request);
+}
+
+}  // namespace pfslam

@@ -1,0 +1,315 @@
+#include "workbench/main_window.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "common/version.h"
+#include "panels/dataset_panel.h"
+#include "panels/display_panel.h"
+#include "panels/parameters_panel.h"
+#include "panels/playback_panel.h"
+#include "plots/plots_panel.h"
+#include "slam/slam_options.h"
+#include "workbench/map_view.h"
+#include "workbench/recent_datasets.h"
+#include "workbench/session_controller.h"
+#include "workbench/snapshot_history.h"
+
+namespace pfslam {
+
+namespace {
+
+QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name,
+                      QWidget* content, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, window);
+  dock->setObjectName(name);  // saveState() keys docks by object name
+  dock->setWidget(content);
+  window->addDockWidget(area, dock);
+  return dock;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const StartupOptions& startup, QWidget* parent)
+    : QMainWindow(parent),
+      session_(new SessionController(this)),
+      actions_(WorkbenchActions::create(this)),
+      mapView_(new MapView(this)) {
+  setObjectName("MainWindow");
+  setWindowTitle(tr("PF-SLAM Workbench"));
+  setWindowIcon(QIcon(":/icons/pfslam.svg"));
+  setAcceptDrops(true);
+  setCentralWidget(mapView_);
+  buildDocks();
+  buildMenus();
+  connectPanels();
+  connectSession();
+  fpsLabel_ = new QLabel(tr("View — fps"), this);
+  fpsLabel_->setToolTip(tr("Repaints per second of the map view"));
+  statusBar()->addPermanentWidget(fpsLabel_);
+  fpsTimer_.setInterval(1000);
+  connect(&fpsTimer_, &QTimer::timeout, this, &MainWindow::updateFps);
+  fpsTimer_.start();
+  resize(1600, 1000);
+  restoreWindowState();
+  datasetPanel_->setRecent(RecentDatasets::load());
+  applySettings();
+  if (!startup.path.isEmpty()) openPath(startup.path, startup.autoRun);
+}
+
+MainWindow::~MainWindow() {
+  session_->shutdown();
+}
+
+void MainWindow::buildDocks() {
+  datasetPanel_ = new DatasetPanel(this);
+  parametersPanel_ = new ParametersPanel(this);
+  displayPanel_ = new DisplayPanel(this);
+  playbackPanel_ = new PlaybackPanel({actions_.runPause, actions_.step, actions_.restart}, this);
+  plotsPanel_ = new PlotsPanel(this);
+  plotsPanel_->setHistories(&session_->pfHistory(), &session_->drHistory());
+  auto* dataset =
+      makeDock(this, tr("Dataset"), "datasetDock", datasetPanel_, Qt::LeftDockWidgetArea);
+  auto* params =
+      makeDock(this, tr("Parameters"), "parametersDock", parametersPanel_, Qt::LeftDockWidgetArea);
+  auto* display =
+      makeDock(this, tr("Display"), "displayDock", displayPanel_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(dataset, params);
+  tabifyDockWidget(params, display);
+  dataset->raise();
+  makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
+  makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
+  resizeDocks({dataset}, {430}, Qt::Horizontal);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo});
+  file->addSeparator();
+  file->addActions({actions_.exportFigure, actions_.exportMap, actions_.exportTrajectories,
+                    actions_.exportReport});
+  file->addSeparator();
+  file->addAction(actions_.quit);
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addActions({actions_.runPause, actions_.step, actions_.restart});
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addActions({actions_.fit, actions_.sideBySide});
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(actions_.about);
+
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("mainToolBar");
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->addActions({actions_.openFile, actions_.openDemo});
+  bar->addSeparator();
+  bar->addActions({actions_.runPause, actions_.step, actions_.restart});
+  bar->addSeparator();
+  bar->addActions({actions_.fit, actions_.sideBySide, actions_.exportFigure});
+
+  connect(actions_.openFolder, &QAction::triggered, this, &MainWindow::chooseFolder);
+  connect(actions_.openFile, &QAction::triggered, this, &MainWindow::chooseFile);
+  connect(actions_.openDemo, &QAction::triggered, this, [this] { openPath("demo"); });
+  connect(actions_.quit, &QAction::triggered, this, &QWidget::close);
+  connect(actions_.runPause, &QAction::triggered, session_, &SessionController::togglePause);
+  connect(actions_.step, &QAction::triggered, session_, &SessionController::stepOnce);
+  connect(actions_.restart, &QAction::triggered, session_, &SessionController::restart);
+  connect(actions_.fit, &QAction::triggered, mapView_, &MapView::fitView);
+  connect(actions_.sideBySide, &QAction::toggled, this, [this](bool on) {
+    mapView_->setLayout(on ? MapLayout::SideBySide : MapLayout::Overlay);
+  });
+  connect(actions_.exportFigure, &QAction::triggered, this, &MainWindow::exportFigure);
+  connect(actions_.exportMap, &QAction::triggered, this, &MainWindow::exportMap);
+  connect(actions_.exportTrajectories, &QAction::triggered, this, &MainWindow::exportTrajectories);
+  connect(actions_.exportReport, &QAction::triggered, this, &MainWindow::exportReport);
+  connect(actions_.about, &QAction::triggered, this, [this] {
+    QMessageBox::about(this, tr("About PF-SLAM Workbench"),
+                       tr("PF-SLAM Workbench %1\nParticle-filter SLAM for 2D LiDAR: occupancy "
+                          "grids, laser-grid correlation, dead reckoning beside the filter.")
+                           .arg(QString::fromStdString(versionString())));
+  });
+}
+
+void MainWindow::connectPanels() {
+  connect(datasetPanel_, &DatasetPanel::openFolderRequested, this, &MainWindow::chooseFolder);
+  connect(datasetPanel_, &DatasetPanel::openFileRequested, this, &MainWindow::chooseFile);
+  connect(datasetPanel_, &DatasetPanel::demoRequested, this, [this] { openPath("demo"); });
+  connect(datasetPanel_, &DatasetPanel::recentRequested, this,
+          [this](const QString& path) { openPath(path); });
+  connect(datasetPanel_, &DatasetPanel::settingsEdited, this, &MainWindow::applySettings);
+  connect(parametersPanel_, &ParametersPanel::optionsChanged, this,
+          [this](const SlamOptions&, bool restart) { onParametersChanged(restart); });
+  connect(parametersPanel_, &ParametersPanel::presetApplied, this, [this] {
+    RunSettings shown = settings_;
+    shown.slam = parametersPanel_->options();
+    datasetPanel_->showSettings(shown);
+  });
+  connect(parametersPanel_, &ParametersPanel::presetError, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+  connect(displayPanel_, &DisplayPanel::sceneOptionsChanged, mapView_, &MapView::setSceneOptions);
+  connect(playbackPanel_, &PlaybackPanel::speedChanged, session_, &SessionController::setSpeed);
+  connect(playbackPanel_, &PlaybackPanel::scrubbed, this, &MainWindow::onScrub);
+}
+
+void MainWindow::connectSession() {
+  connect(session_, &SessionController::frameReady, this, &MainWindow::onFrame);
+  connect(session_, &SessionController::historyGrew, plotsPanel_, &PlotsPanel::historiesChanged);
+  connect(session_, &SessionController::loadStarted, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Loading %1 …").arg(path == "demo" ? tr("the demo world") : path));
+  });
+  connect(session_, &SessionController::datasetOpened, this,
+          [this](DatasetPtr, const QString& path, const QString& summary) {
+            onDatasetOpened(path, summary);
+          });
+  connect(session_, &SessionController::openFailed, this, &MainWindow::onOpenFailed);
+  connect(session_, &SessionController::runningChanged, this, [this](bool running) {
+    actions_.showRunning(running);
+    statusBar()->showMessage(running ? tr("Running") : tr("Paused"), 3000);
+  });
+  connect(session_, &SessionController::runFinished, this,
+          [this] { statusBar()->showMessage(tr("Run complete"), 8000); });
+  connect(session_, &SessionController::reportWritten, this,
+          [this](const QString& file, const QString& error) {
+            if (error.isEmpty())
+              statusBar()->showMessage(tr("Wrote %1").arg(file), 8000);
+            else
+              showError(tr("Export failed"), error);
+          });
+  connect(session_, &SessionController::runFailed, this,
+          [this](const QString& message) { showError(tr("The run stopped"), message); });
+}
+
+void MainWindow::restoreWindowState() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+void MainWindow::openPath(const QString& path, bool autoRun) {
+  session_->openDataset(path, autoRun);
+}
+
+void MainWindow::chooseFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"));
+  if (!folder.isEmpty()) openPath(folder);
+}
+
+void MainWindow::chooseFile() {
+  const QString file = QFileDialog::getOpenFileName(
+      this, tr("Open dataset file"), QString(),
+      tr("Datasets (*.clf *.log *.gz *.bz2 *.mat *.npz);;All files (*)"));
+  if (!file.isEmpty()) openPath(file);
+}
+
+void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
+  datasetPath_ = path;
+  const DatasetPtr dataset = session_->dataset();
+  datasetPanel_->setSummary(path == "demo" ? tr("Built-in demo world") : path, summary);
+  datasetPanel_->setRecent(RecentDatasets::add(path));
+  mapView_->clear();
+  if (dataset->groundTruth)
+    mapView_->setGroundTruth(std::shared_ptr<const GroundTruth>(dataset, &*dataset->groundTruth));
+  playbackPanel_->resetTimeline();
+  setWindowTitle(tr("%1 — PF-SLAM Workbench").arg(QString::fromStdString(dataset->name)));
+  statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s")
+                               .arg(QString::fromStdString(dataset->name))
+                               .arg(dataset->scans.size())
+                               .arg(dataset->endTime() - dataset->startTime(), 0, 'f', 1),
+                           8000);
+  // The dataset family's preset (demo.json, carmen.json, …) becomes the form's start.
+  parametersPanel_->setDefaultPreset(QString::fromStdString(presetForFormat(dataset->format)));
+  parametersPanel_->resetToDefault();
+}
+
+void MainWindow::onOpenFailed(const QString& path, const QString& message) {
+  statusBar()->showMessage(tr("Could not open %1").arg(path), 8000);
+  showError(tr("Cannot open dataset"), message);
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  // Window-modal but not blocking: the event loop (and the worker's frames) go on.
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+  box->setObjectName("errorBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::onFrame() {
+  const RunFramePtr frame = session_->latestFrame();
+  if (!frame) return;
+  playbackPanel_->setRecordedCount(static_cast<int>(session_->history().size()));
+  if (!playbackPanel_->followsLive()) return;  // the user is looking at a recorded step
+  mapView_->setFrame(frame);
+  playbackPanel_->showProgress(*frame, session_->etaSeconds());
+  plotsPanel_->setSnapshot(frame->pf);
+}
+
+void MainWindow::onScrub(int index, bool live) {
+  const RunFramePtr frame =
+      live ? session_->latestFrame() : session_->history().at(static_cast<std::size_t>(index));
+  if (!frame) return;
+  mapView_->setFrame(frame);
+  playbackPanel_->showProgress(*frame, session_->etaSeconds());
+  plotsPanel_->setSnapshot(frame->pf);
+}
+
+void MainWindow::onParametersChanged(bool restartNeeded) {
+  if (restartNeeded) {
+    applySettings();
+    return;
+  }
+  // Display-only: the thresholds of the thresholded view and the exported map.
+  const MappingOptions& m = parametersPanel_->options().mapping;
+  settings_.slam.mapping.occupiedThreshold = m.occupiedThreshold;
+  settings_.slam.mapping.freeThreshold = m.freeThreshold;
+  mapView_->setThresholds(m.occupiedThreshold, m.freeThreshold);
+}
+
+void MainWindow::applySettings() {
+  settings_.slam = parametersPanel_->options();
+  datasetPanel_->applyTo(settings_);
+  mapView_->setThresholds(settings_.slam.mapping.occupiedThreshold,
+                          settings_.slam.mapping.freeThreshold);
+  session_->setSettings(settings_);
+}
+
+void MainWindow::updateFps() {
+  const long long count = mapView_->paintCount();
+  fpsLabel_->setText(tr("View %1 fps").arg(count - lastPaintCount_));
+  lastPaintCount_ = count;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  session_->shutdown();  // stop token, QThread::quit + wait: no thread outlives the window
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QMimeData* mime = event->mimeData();
+  if (mime->hasUrls() && !mime->urls().isEmpty() && mime->urls().first().isLocalFile())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  openPath(urls.first().toLocalFile());
+  event->acceptProposedAction();
+}
+
+}  // namespace pfslam

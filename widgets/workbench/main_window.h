@@ -1,0 +1,108 @@
+#pragma once
+// MainWindow: the workbench — the map views in the centre; docks for the dataset, the
+// parameters, the display options, playback and the plots; menus and shortcuts;
+// status-bar messages. Opening (dialog, drag and drop, recent list, demo) goes through
+// the worker; a loader error is shown in a message box and the previous dataset and
+// run stay. Geometry and dock state are saved in QSettings; closing stops the worker
+// thread (SessionController::shutdown) before the window goes.
+#include <QMainWindow>
+#include <QString>
+#include <QTimer>
+
+#include <functional>
+
+#include "workbench/figure_exporter.h"
+#include "workbench/run_frame.h"
+#include "workbench/run_settings.h"
+#include "workbench/workbench_actions.h"
+
+class QLabel;
+
+namespace pfslam {
+
+class DatasetPanel;
+class DisplayPanel;
+class MapView;
+class ParametersPanel;
+class PlaybackPanel;
+class PlotsPanel;
+class SessionController;
+
+struct StartupOptions {
+  QString path = "demo";  // dataset to open at start ("demo" = the built-in world)
+  bool autoRun = false;   // start running once opened
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(const StartupOptions& startup = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void openPath(const QString& path, bool autoRun = false);
+
+  // Exports (throw pfslam::Error naming the file on failure); the File menu's slots
+  // ask for the target and call these.
+  void writeFigure(const FigureRequest& request);
+  // Writes <pgm> and the YAML beside it (same base name).
+  void writeMapFiles(const QString& pgm);
+  // Writes pf.tum, dr.tum and (with ground truth) truth.tum into `folder`.
+  void writeTrajectories(const QString& folder);
+  // Asks the worker for slam's run report (asynchronous: SessionController::reportWritten).
+  void writeReport(const QString& file);
+
+  SessionController& session() { return *session_; }
+  MapView* mapView() const { return mapView_; }
+  DatasetPanel* datasetPanel() const { return datasetPanel_; }
+  ParametersPanel* parametersPanel() const { return parametersPanel_; }
+  DisplayPanel* displayPanel() const { return displayPanel_; }
+  PlaybackPanel* playbackPanel() const { return playbackPanel_; }
+  PlotsPanel* plotsPanel() const { return plotsPanel_; }
+  const WorkbenchActions& actions() const { return actions_; }
+  const RunSettings& settings() const { return settings_; }
+  QLabel* fpsLabel() const { return fpsLabel_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void connectPanels();
+  void connectSession();
+  void restoreWindowState();
+  void onDatasetOpened(const QString& path, const QString& summary);
+  void onOpenFailed(const QString& path, const QString& message);
+  void onFrame();
+  void onScrub(int index, bool live);
+  void onParametersChanged(bool restartNeeded);
+  void applySettings();
+  void showError(const QString& title, const QString& message);
+  void chooseFolder();
+  void chooseFile();
+  void exportFigure();
+  void exportMap();
+  void exportTrajectories();
+  void exportReport();
+  void updateFps();
+  RunFramePtr shownFrame() const;
+  void guarded(const std::function<void()>& write, const QString& target);
+
+  SessionController* session_;
+  WorkbenchActions actions_;
+  MapView* mapView_;
+  DatasetPanel* datasetPanel_ = nullptr;
+  ParametersPanel* parametersPanel_ = nullptr;
+  DisplayPanel* displayPanel_ = nullptr;
+  PlaybackPanel* playbackPanel_ = nullptr;
+  PlotsPanel* plotsPanel_ = nullptr;
+  QLabel* fpsLabel_ = nullptr;
+  QTimer fpsTimer_;
+  RunSettings settings_;
+  QString datasetPath_;
+  long long lastPaintCount_ = 0;
+};
+
+}  // namespace pfslam

@@ -1,0 +1,96 @@
+// MainWindow's exports (File menu): figures, the map, trajectories, the report. The
+// write* functions do the work and throw on failure (tests call them); the slots ask
+// for the file and show errors in a message box.
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QStatusBar>
+
+#include "common/error.h"
+#include "io/map_writer.h"
+#include "io/trajectory_io.h"
+#include "panels/parameters_panel.h"
+#include "workbench/export_dialog.h"
+#include "workbench/figure_exporter.h"
+#include "workbench/main_window.h"
+#include "workbench/map_view.h"
+#include "workbench/session_controller.h"
+
+namespace pfslam {
+
+RunFramePtr MainWindow::shownFrame() const {
+  return mapView_->frame() ? mapView_->frame() : session_->latestFrame();
+}
+
+void MainWindow::writeFigure(const FigureRequest& request) {
+  if (request.source == FigureSource::MapView) {
+    exportMapFigure(*mapView_, request);
+    return;
+  }
+  const RunFramePtr frame = shownFrame();
+  exportChartFigure(request, session_->pfHistory(), session_->drHistory(),
+                    frame ? frame->pf : nullptr);
+}
+
+void MainWindow::writeMapFiles(const QString& pgm) {
+  const RunFramePtr frame = shownFrame();
+  if (!frame || !frame->pf || !frame->pf->grid)
+    throw Error(pgm.toStdString() + ": there is no map yet (run at least one step)");
+  GridImage grid = *frame->pf->grid;  // with the thresholds set in the Parameters panel
+  grid.occupiedThreshold = settings_.slam.mapping.occupiedThreshold;
+  grid.freeThreshold = settings_.slam.mapping.freeThreshold;
+  const QFileInfo info(pgm);
+  const QString yaml = info.dir().filePath(info.completeBaseName() + ".yaml");
+  writeMap(pgm.toStdString(), yaml.toStdString(), grid);
+}
+
+void MainWindow::writeTrajectories(const QString& folder) {
+  const RunFramePtr frame = shownFrame();
+  if (!frame || !frame->pf)
+    throw Error(folder.toStdString() + ": there is no trajectory yet (run at least one step)");
+  const QDir dir(folder);
+  writeTumTrajectory(dir.filePath("pf.tum").toStdString(), frame->pf->trajectory);
+  if (frame->dr) writeTumTrajectory(dir.filePath("dr.tum").toStdString(), frame->dr->trajectory);
+  const DatasetPtr dataset = session_->dataset();
+  if (dataset && dataset->groundTruth)
+    writeTumTrajectory(dir.filePath("truth.tum").toStdString(), dataset->groundTruth->poses);
+}
+
+void MainWindow::writeReport(const QString& file) {
+  session_->writeReport(file, parametersPanel_->presetName());
+}
+
+void MainWindow::exportFigure() {
+  ExportDialog dialog(this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const FigureRequest request = dialog.request();
+  guarded([&] { writeFigure(request); }, QString::fromStdString(request.target.string()));
+}
+
+void MainWindow::exportMap() {
+  const QString pgm = QFileDialog::getSaveFileName(
+      this, tr("Export map"), QDir::home().filePath("map.pgm"), tr("PGM map (*.pgm)"));
+  if (!pgm.isEmpty()) guarded([&] { writeMapFiles(pgm); }, pgm);
+}
+
+void MainWindow::exportTrajectories() {
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Export trajectories to"));
+  if (!folder.isEmpty()) guarded([&] { writeTrajectories(folder); }, folder);
+}
+
+void MainWindow::exportReport() {
+  const QString file = QFileDialog::getSaveFileName(
+      this, tr("Export run report"), QDir::home().filePath("report.json"), tr("JSON (*.json)"));
+  if (!file.isEmpty()) writeReport(file);  // answered by SessionController::reportWritten
+}
+
+void MainWindow::guarded(const std::function<void()>& write, const QString& target) {
+  try {
+    write();
+    statusBar()->showMessage(tr("Wrote %1").arg(target), 8000);
+  } catch (const std::exception& e) {
+    showError(tr("Export failed"), QString::fromUtf8(e.what()));
+  }
+}
+
+}  // namespace pfslam

@@ -1,0 +1,105 @@
+#pragma once
+// SessionController: the GUI side of the worker thread. It starts the QThread with
+// its SlamWorker, forwards commands as queued signals, takes frames from the mailbox
+// and emits them to the views on a coalescing single-shot timer (kRepaintMs), keeps
+// the run's statistics for the plots, and stops the thread cleanly (stop token,
+// QThread::quit + wait) when destroyed.
+#include <memory>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QThread>
+#include <QTimer>
+
+#include "data/dataset.h"
+#include "slam/run_history.h"
+#include "workbench/metatypes.h"
+#include "workbench/run_frame.h"
+
+namespace pfslam {
+
+class FrameMailbox;
+class SlamWorker;
+class SnapshotHistory;
+
+class SessionController : public QObject {
+  Q_OBJECT
+ public:
+  static constexpr int kRepaintMs = 30;
+
+  explicit SessionController(QObject* parent = nullptr);
+  ~SessionController() override;
+
+  // Stops the worker and joins its thread; idempotent. Called before the window closes.
+  void shutdown();
+  bool threadFinished() const { return thread_.isFinished(); }
+  const QThread* thread() const { return &thread_; }
+
+  RunFramePtr latestFrame() const { return latest_; }
+  DatasetPtr dataset() const { return dataset_; }
+  const SnapshotHistory& history() const { return *history_; }
+  const RunHistory& pfHistory() const { return pfHistory_; }
+  const RunHistory& drHistory() const { return drHistory_; }
+  bool running() const { return running_; }
+  // Estimated wall-clock seconds to the end of the run, < 0 when unknown.
+  double etaSeconds() const;
+
+ public slots:
+  void openDataset(const QString& path, bool autoRun);
+  void setSettings(const pfslam::RunSettings& settings);
+  void run();
+  void pause();
+  void togglePause();
+  void stepOnce();
+  void restart();
+  void setSpeed(double factor);
+  // Asks the worker for slam's run report; the answer is reportWritten().
+  void writeReport(const QString& file, const QString& preset);
+
+ signals:
+  // To the worker (queued).
+  void openRequested(const QString& path, bool autoRun);
+  void settingsRequested(const pfslam::RunSettings& settings);
+  void runRequested();
+  void pauseRequested();
+  void stepRequested();
+  void restartRequested();
+  void speedRequested(double factor);
+  void reportRequested(const QString& file, const QString& preset);
+
+  // To the views.
+  void frameReady(pfslam::RunFramePtr frame);
+  void historyGrew();
+  void loadStarted(const QString& path);
+  void datasetOpened(pfslam::DatasetPtr dataset, const QString& path, const QString& summary);
+  void openFailed(const QString& path, const QString& message);
+  void runningChanged(bool running);
+  void runFinished();
+  void runFailed(const QString& message);
+  void reportWritten(const QString& file, const QString& error);
+
+ private:
+  void connectWorker();
+  void onFrameAvailable();
+  void onRepaintTimer();
+  void onStats(const pfslam::StepBatchPtr& batch);
+  void onDatasetOpened(pfslam::DatasetPtr dataset, const QString& path, const QString& summary);
+  void appendHistory(RunHistory& history, const StepStats& stats) const;
+
+  QThread thread_;
+  std::shared_ptr<FrameMailbox> mailbox_;
+  std::shared_ptr<SnapshotHistory> history_;
+  SlamWorker* worker_;  // lives in thread_, deleted on thread finish
+  QTimer repaint_;
+  RunFramePtr latest_;
+  DatasetPtr dataset_;
+  RunHistory pfHistory_;
+  RunHistory drHistory_;
+  QElapsedTimer rateClock_;
+  std::size_t rateDone_ = 0;
+  double eventsPerSecond_ = 0.0;
+  bool running_ = false;
+  bool shutDown_ = false;
+};
+
+}  // namespace pfslam

@@ -1,0 +1,236 @@
+#include "workbench/slam_worker.h"
+
+#include <algorithm>
+#include <exception>
+
+#include <QTimer>
+
+#include "common/error.h"
+#include "io/dataset_summary.h"
+#include "io/loader_registry.h"
+#include "io/report_writer.h"
+#include "slam/engine_factory.h"
+#include "slam/run_report.h"
+#include "slam/run_session.h"
+#include "workbench/frame_mailbox.h"
+#include "workbench/snapshot_history.h"
+#include "workbench/stats_tap_engine.h"
+
+namespace pfslam {
+
+SlamWorker::SlamWorker(std::shared_ptr<FrameMailbox> mailbox,
+                       std::shared_ptr<SnapshotHistory> history)
+    : mailbox_(std::move(mailbox)), history_(std::move(history)), timer_(new QTimer(this)) {
+  // A child of the worker, so it moves to the worker thread with it.
+  timer_->setInterval(0);
+  connect(timer_, &QTimer::timeout, this, &SlamWorker::tick);
+}
+
+SlamWorker::~SlamWorker() = default;
+
+void SlamWorker::requestStop() {
+  stop_.request_stop();
+}
+
+void SlamWorker::openDataset(const QString& path, bool autoRun) {
+  if (stop_.stop_requested()) return;
+  emit loadStarted(path);
+  try {
+    auto dataset = std::make_shared<const Dataset>(
+        pfslam::openDataset(path.toStdString(), LoadOptions{}, {}, stop_.get_token()));
+    PreparedRun prepared = prepareRun(dataset);  // may throw: the current run is kept
+    const QString summary = QString::fromStdString(summaryText(summarizeDataset(*dataset)));
+    setRunning(false);
+    dataset_ = std::move(dataset);
+    emit datasetOpened(dataset_, path, summary);
+    beginRun(std::move(prepared));
+    if (autoRun) run();
+  } catch (const Cancelled&) {
+    // The window is closing; nothing to report.
+  } catch (const std::exception& e) {
+    emit openFailed(path, QString::fromUtf8(e.what()));
+  }
+}
+
+SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset) const {
+  PreparedRun prepared;
+  prepared.pfTap = std::make_shared<std::vector<StepStats>>();
+  prepared.drTap = std::make_shared<std::vector<StepStats>>();
+  std::vector<std::unique_ptr<SlamEngine>> engines;
+  engines.push_back(
+      std::make_unique<StatsTapEngine>(makeEngine("pf", settings_.slam), prepared.pfTap));
+  engines.push_back(
+      std::make_unique<StatsTapEngine>(makeEngine("dr", settings_.slam), prepared.drTap));
+  prepared.session =
+      std::make_unique<RunSession>(dataset, std::move(engines), settings_.streamOptions(*dataset));
+  return prepared;
+}
+
+void SlamWorker::beginRun(PreparedRun prepared) {
+  session_ = std::move(prepared.session);
+  pfTap_ = std::move(prepared.pfTap);
+  drTap_ = std::move(prepared.drTap);
+  lastFrame_.reset();
+  mailbox_->clear();
+  history_->clear(std::max<std::size_t>(1, session_->events().size() / kTargetRecorded));
+  pending_ = std::make_shared<StepBatch>();
+  pending_->restart = true;
+  pending_->particleCount = settings_.slam.filter.particles;
+  history_->add(frameNow());  // step 0: the state before the first event
+  restartPacing();
+  publish(true);
+}
+
+void SlamWorker::setSettings(const RunSettings& settings) {
+  settings_ = settings;
+  if (!dataset_ || stop_.stop_requested()) return;
+  try {
+    beginRun(prepareRun(dataset_));
+  } catch (const std::exception& e) {
+    setRunning(false);
+    emit runFailed(QString::fromUtf8(e.what()));
+  }
+}
+
+void SlamWorker::run() {
+  if (!session_ || session_->finished() || stop_.stop_requested()) return;
+  restartPacing();
+  setRunning(true);
+}
+
+void SlamWorker::pause() {
+  setRunning(false);
+  publish(true);
+}
+
+void SlamWorker::stepOnce() {
+  if (!session_ || stop_.stop_requested()) return;
+  setRunning(false);
+  const std::size_t updates = session_->stats(0).scanUpdates;
+  while (!session_->finished() && session_->stats(0).scanUpdates == updates && stepEvent()) {
+  }
+  publish(true);
+  if (session_->finished()) emit runFinished();
+}
+
+void SlamWorker::restart() {
+  if (!session_) return;
+  const bool wasRunning = running_;
+  session_->restart();
+  pfTap_->clear();
+  drTap_->clear();
+  PreparedRun same{std::move(session_), pfTap_, drTap_};
+  beginRun(std::move(same));
+  if (wasRunning) run();
+}
+
+void SlamWorker::setSpeed(double factor) {
+  speed_ = std::max(0.0, factor);
+  timer_->setInterval(speed_ > 0.0 ? kPacedTickMs : 0);
+  restartPacing();
+}
+
+void SlamWorker::writeReport(const QString& file, const QString& preset) {
+  try {
+    if (!session_) throw Error(file.toStdString() + ": open a dataset and run first");
+    writeJsonReport(file.toStdString(),
+                    buildRunReport(*session_, settings_.slam, preset.toStdString(), nullptr));
+    emit reportWritten(file, QString());
+  } catch (const std::exception& e) {
+    emit reportWritten(file, QString::fromUtf8(e.what()));
+  }
+}
+
+void SlamWorker::restartPacing() {
+  pacingClock_.start();
+  pacingStartT_ = 0.0;
+  if (session_ && !session_->events().empty()) {
+    const auto& events = session_->events();
+    pacingStartT_ = events[std::min(session_->position(), events.size() - 1)].t;
+  }
+}
+
+void SlamWorker::setRunning(bool running) {
+  if (running == running_) return;
+  running_ = running;
+  if (running)
+    timer_->start();
+  else
+    timer_->stop();
+  emit runningChanged(running);
+}
+
+void SlamWorker::tick() {
+  if (!running_ || !session_ || stop_.stop_requested()) {
+    setRunning(false);
+    return;
+  }
+  QElapsedTimer slice;
+  slice.start();
+  const auto& events = session_->events();
+  const double target = pacingStartT_ + speed_ * pacingClock_.elapsed() / 1000.0;
+  while (!session_->finished() && slice.elapsed() < kSliceMs && !stop_.stop_requested()) {
+    if (speed_ > 0.0 && events[session_->position()].t > target) break;
+    if (!stepEvent()) return;
+  }
+  if (session_->finished()) {
+    setRunning(false);
+    publish(true);
+    emit runFinished();
+    return;
+  }
+  publish(false);
+}
+
+bool SlamWorker::stepEvent() {
+  try {
+    session_->advance(1, stop_.get_token());
+  } catch (const std::exception& e) {
+    setRunning(false);
+    publish(true);
+    emit runFailed(QString::fromUtf8(e.what()));
+    return false;
+  }
+  const std::size_t done = session_->position();
+  if (history_->wants(done)) history_->add(frameNow());
+  return true;
+}
+
+RunFramePtr SlamWorker::frameNow() {
+  const std::size_t done = session_->position();
+  if (lastFrame_ && lastFrame_->done == done) return lastFrame_;
+  auto frame = std::make_shared<RunFrame>();
+  frame->pf = session_->find("pf") ? session_->find("pf")->snapshot() : nullptr;
+  frame->dr = session_->find("dr") ? session_->find("dr")->snapshot() : nullptr;
+  const auto& events = session_->events();
+  frame->done = done;
+  frame->total = events.size();
+  if (!events.empty()) {
+    frame->tBegin = events.front().t;
+    frame->tEnd = events.back().t;
+    frame->t = done > 0 ? events[done - 1].t : events.front().t;
+  }
+  lastFrame_ = frame;
+  return lastFrame_;
+}
+
+void SlamWorker::flushStats() {
+  pending_->pf.insert(pending_->pf.end(), pfTap_->begin(), pfTap_->end());
+  pending_->dr.insert(pending_->dr.end(), drTap_->begin(), drTap_->end());
+  pfTap_->clear();
+  drTap_->clear();
+  if (pending_->pf.empty() && !pending_->restart) return;
+  emit statsAvailable(pending_);
+  pending_ = std::make_shared<StepBatch>();
+  pending_->particleCount = settings_.slam.filter.particles;
+}
+
+void SlamWorker::publish(bool force) {
+  if (!session_) return;
+  if (!force && sincePublish_.isValid() && sincePublish_.elapsed() < kPublishEveryMs) return;
+  sincePublish_.start();
+  flushStats();
+  if (mailbox_->post(frameNow())) emit frameAvailable();
+}
+
+}  // namespace pfslam

@@ -1,0 +1,33 @@
+#pragma once
+// The main window's actions with their shortcuts (Space run/pause, S step, R restart,
+// Ctrl+O open, F fit, Ctrl+E export, …), created once and shared by menus, toolbar and
+// the playback panel.
+#include <QObject>
+
+class QAction;
+
+namespace pfslam {
+
+struct WorkbenchActions {
+  QAction* openFolder = nullptr;
+  QAction* openFile = nullptr;
+  QAction* openDemo = nullptr;
+  QAction* quit = nullptr;
+  QAction* runPause = nullptr;
+  QAction* step = nullptr;
+  QAction* restart = nullptr;
+  QAction* fit = nullptr;
+  QAction* sideBySide = nullptr;
+  QAction* exportFigure = nullptr;
+  QAction* exportMap = nullptr;
+  QAction* exportTrajectories = nullptr;
+  QAction* exportReport = nullptr;
+  QAction* about = nullptr;
+
+  // Creates every action as a child of `owner`.
+  static WorkbenchActions create(QObject* owner);
+  // Shows "Run" or "Pause" on the run/pause action.
+  void showRunning(bool running) const;
+};
+
+}  // namespace pfslam

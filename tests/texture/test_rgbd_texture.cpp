@@ -11,60 +11,10 @@
 #include "geometry/pose2.h"
 #include "sim/demo_dataset.h"
 #include "texture/texture_mapper.h"
+#include "texture_agreement.h"
 
 using namespace pfslam;
-
-namespace {
-
-// The true body pose at time t, linearly interpolated between the ground-truth samples.
-Pose2 truePose(const std::vector<TimedPose>& poses, double t) {
-  const auto it = std::lower_bound(poses.begin(), poses.end(), t,
-                                   [](const TimedPose& p, double x) { return p.t < x; });
-  if (it == poses.begin()) return poses.front().pose;
-  if (it == poses.end()) return poses.back().pose;
-  const TimedPose& a = *(it - 1);
-  const TimedPose& b = *it;
-  return interpolate(a.pose, b.pose, (t - a.t) / (b.t - a.t));
-}
-
-struct Agreement {
-  double meanError = 0.0;  // mean absolute colour difference per channel (0…255)
-  double within20 = 0.0;   // fraction of cells whose mean channel error is below 20
-  double coverage = 0.0;   // observed free floor cells / free floor cells of the world
-  int cells = 0;           // observed cells compared
-};
-
-// Compares every observed texture cell with the true floor cell at its centre; cells
-// that are solid in the truth (walls, furniture) are skipped (they have no floor colour).
-Agreement compare(const TextureImage& tex, const GroundTruth& gt) {
-  Agreement a;
-  double sum = 0.0;
-  int good = 0;
-  for (int r = 0; r < tex.colour.rows; ++r) {
-    for (int c = 0; c < tex.colour.cols; ++c) {
-      if (!tex.observed.at<std::uint8_t>(r, c)) continue;
-      const double x = tex.originX + (c + 0.5) * tex.resolution;
-      const double y = tex.originY + (r + 0.5) * tex.resolution;
-      const int gc = static_cast<int>(std::floor((x - gt.originX) / gt.resolution));
-      const int gr = static_cast<int>(std::floor((y - gt.originY) / gt.resolution));
-      if (gc < 0 || gr < 0 || gc >= gt.floorColour.cols || gr >= gt.floorColour.rows) continue;
-      if (gt.occupancy.at<std::uint8_t>(gr, gc)) continue;
-      const cv::Vec3b t = gt.floorColour.at<cv::Vec3b>(gr, gc), m = tex.colour.at<cv::Vec3b>(r, c);
-      const double e =
-          (std::abs(t[0] - m[0]) + std::abs(t[1] - m[1]) + std::abs(t[2] - m[2])) / 3.0;
-      sum += e;
-      good += e < 20.0 ? 1 : 0;
-      ++a.cells;
-    }
-  }
-  const int freeCells = cv::countNonZero(gt.occupancy == 0);
-  a.meanError = a.cells ? sum / a.cells : 255.0;
-  a.within20 = a.cells ? static_cast<double>(good) / a.cells : 0.0;
-  a.coverage = static_cast<double>(a.cells) / freeCells;
-  return a;
-}
-
-}  // namespace
+using pfslam::test::Agreement;
 
 class TestRgbdTexture : public QObject {
   Q_OBJECT
@@ -101,13 +51,13 @@ class TestRgbdTexture : public QObject {
     TextureMapper mapper(o, dataset_.robot);
     std::size_t written = 0;
     for (const RgbdFrame& f : dataset_.rgbd) {
-      written += mapper.integrateRgbd(f, truePose(gt.poses, f.t));
+      written += mapper.integrateRgbd(f, test::truePose(gt.poses, f.t));
     }
     const auto tex = mapper.image();
     QVERIFY(tex);
     // The texture lattice is the ground truth's (both at multiples of 5 cm).
     QVERIFY(std::abs(std::remainder(tex->originX - gt.originX, gt.resolution)) < 1e-6);
-    const Agreement a = compare(*tex, gt);
+    const Agreement a = test::compareWithTruth(*tex, gt);
     qInfo(
         "%s: %zu frames, %zu cell writes, %d cells, mean colour error %.2f, within 20: %.3f, "
         "coverage %.3f",

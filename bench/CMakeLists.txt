@@ -6,3 +6,10 @@ add_executable(bench_texture bench_texture.cpp ${PROJECT_SOURCE_DIR}/tests/textu
 target_include_directories(bench_texture PRIVATE ${PROJECT_SOURCE_DIR}/tests/texture)
 target_link_libraries(bench_texture PRIVATE pfslam_texture pfslam_sim opencv_imgcodecs
   benchmark::benchmark pfslam_warnings)
+
+# Map view repaint: MapScene update + offscreen render, 1000 × 1000 grid, 100 particles
+# (fps counter). GUI builds only; run under xvfb-run.
+if(PFSLAM_BUILD_GUI)
+  add_executable(bench_scene bench_scene.cpp)
+  target_link_libraries(bench_scene PRIVATE pfslam_scene benchmark::benchmark pfslam_warnings)
+endif()

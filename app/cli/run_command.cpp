@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/run_figures_option.h"
 #include "common/error.h"
 #include "io/loader_registry.h"
 #include "io/map_writer.h"
@@ -37,6 +38,7 @@ struct RunArgs {
   std::optional<double> start, end;
   std::string relations;  // empty: <dataset stem>.relations beside the dataset, if any
   bool quiet = false;
+  bool figures = false;  // also write the run figures (run_figures_option.h)
 };
 
 // A progress bar on stderr, redrawn at most every 0.1 s, only when stderr is a terminal.
@@ -135,10 +137,13 @@ int runCommand(const RunArgs& a) {
   const std::filesystem::path relationsFile = 
       a.relations.empty() ? defaultRelations(dataset->sourcePath) : std::filesystem::path(a.relations);
   if (!relationsFile.empty()) relations = readRelations(relationsFile);
+  RunFiguresOption figures(a.figures);
+  figures.wrap(engines);
   RunSession session(dataset, std::move(engines));
   ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
   session.run([&](std::size_t done, std::size_t total) { return bar(done, total); });
   writeOutputs(session, a.out);
+  figures.write(session, a.out);
   nlohmann::json report = buildRunReport(session, options, presetName, relationsFile.empty() ? nullptr : &relations);
   if (!relationsFile.empty()) report["relationsFile"] = relationsFile.string();
   writeJsonReport(std::filesystem::path(a.out) / "report.json", report);
@@ -162,6 +167,8 @@ void registerRunCommand(CLI::App& app, int& exitCode) {
   run->add_option("--end", args->end, "End time, seconds from the dataset's first time stamp");
   run->add_option("--relations", args->relations, "Relations file to score against (default: beside the log)");
   run->add_flag("--quiet", args->quiet, "No progress bar and no summary");
+  run->add_flag("--figures", args->figures,
+                "Also write map/comparison/neff/timing figures (PNG; map also SVG, PDF)");
   run->callback([args, &exitCode] { exitCode = runCommand(*args); });
 }
 

@@ -20,8 +20,8 @@ struct RunHistoryEntry {
 };
 
 struct RunHistory {
-  std::string engine;            // "pf", "dr", ...
-  std::size_t particleCount = 0; // N, for the N_eff axis (0 = unknown)
+  std::string engine;             // "pf", "dr", ...
+  std::size_t particleCount = 0;  // N, for the N_eff axis (0 = unknown)
   std::vector<RunHistoryEntry> entries;
 
   void add(const StepStats& stats, double positionError = std::numeric_limits<double>::quiet_NaN(),

@@ -84,7 +84,8 @@ RoomRun makeRoomRun() {
     const Pose2 truth = loopPose(t);
     run.groundTruth->poses.push_back({i * 0.5, truth});
     // PF: a small periodic error; DR: a growing drift in heading and scale.
-    const Pose2 pf{truth.x + 0.05 * std::sin(0.3 * i), truth.y + 0.05 * std::cos(0.2 * i), truth.theta};
+    const Pose2 pf{truth.x + 0.05 * std::sin(0.3 * i), truth.y + 0.05 * std::cos(0.2 * i),
+                   truth.theta};
     const double drift = 0.004 * i;
     const Pose2 dr{5.0 + (truth.x - 5.0) * (1.0 + drift) + 0.6 * drift,
                    4.0 + (truth.y - 4.0) * (1.0 - 0.5 * drift), truth.theta + 0.5 * drift};
@@ -167,7 +168,8 @@ SceneOptions plainOptions() {
 int colourDistance(const cv::Vec3b& rgb, const Rgb& colour) {
   int d = 0;
   for (int c = 0; c < 3; ++c)
-    d = std::max(d, std::abs(static_cast<int>(rgb[c]) - static_cast<int>(std::lround(255.0 * colour[c]))));
+    d = std::max(
+        d, std::abs(static_cast<int>(rgb[c]) - static_cast<int>(std::lround(255.0 * colour[c]))));
   return d;
 }
 

@@ -43,7 +43,8 @@ std::filesystem::path env(const char* name) {
 
 void compareWithBaseline(const cv::Mat& rgb, const std::string& name) {
   const auto baseline = env("PFSLAM_SOURCE_DIR") / "tests" / "baselines" / (name + ".png");
-  if (std::getenv("PFSLAM_UPDATE_BASELINES") && std::string(std::getenv("PFSLAM_UPDATE_BASELINES")) == "1") {
+  if (std::getenv("PFSLAM_UPDATE_BASELINES") &&
+      std::string(std::getenv("PFSLAM_UPDATE_BASELINES")) == "1") {
     writePng(rgb, baseline, 100.0);
     qInfo("baseline updated: %s", baseline.c_str());
     return;
@@ -64,9 +65,9 @@ void compareWithBaseline(const cv::Mat& rgb, const std::string& name) {
     writePng(amplified, out / (name + "_diff.png"));
     qWarning("%s: actual and diff written to %s", name.c_str(), out.c_str());
   }
-  QVERIFY2(mad <= kMaxMeanAbsDiff,
-           (name + ": mean absolute difference " + std::to_string(mad) + " > " +
-            std::to_string(kMaxMeanAbsDiff)).c_str());
+  QVERIFY2(mad <= kMaxMeanAbsDiff, (name + ": mean absolute difference " + std::to_string(mad) +
+                                    " > " + std::to_string(kMaxMeanAbsDiff))
+                                       .c_str());
 }
 
 }  // namespace

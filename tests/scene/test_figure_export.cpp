@@ -60,8 +60,10 @@ class TestFigureExport : public QObject {
     const std::size_t at = bytes.find("pHYs");
     QVERIFY(at != std::string::npos && at < bytes.find("IDAT"));
     const auto u32 = [&](std::size_t i) {
-      return (static_cast<unsigned char>(bytes[i]) << 24) | (static_cast<unsigned char>(bytes[i + 1]) << 16) |
-             (static_cast<unsigned char>(bytes[i + 2]) << 8) | static_cast<unsigned char>(bytes[i + 3]);
+      return (static_cast<unsigned char>(bytes[i]) << 24) |
+             (static_cast<unsigned char>(bytes[i + 1]) << 16) |
+             (static_cast<unsigned char>(bytes[i + 2]) << 8) |
+             static_cast<unsigned char>(bytes[i + 3]);
     };
     QCOMPARE(u32(at + 4), 11811);
     QCOMPARE(u32(at + 8), 11811);
@@ -75,6 +77,7 @@ class TestFigureExport : public QObject {
     scene.fitCamera();
     const auto target = dir.path() / "map.svg";
     writeVectorFigure({scene.renderer()}, 400, 300, VectorFormat::Svg, target);
+    if (qEnvironmentVariableIsSet("PFSLAM_KEEP_SVG")) std::filesystem::copy_file(target, qEnvironmentVariable("PFSLAM_KEEP_SVG").toStdString(), std::filesystem::copy_options::overwrite_existing);
     QCOMPARE(fileCount(dir.path()), std::size_t{1});
     QFile file(QString::fromStdString(target.string()));
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -92,8 +95,8 @@ class TestFigureExport : public QObject {
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
     QCOMPARE(root, QString("svg"));
-    QVERIFY(shapes > 0);          // trajectory, legend symbols, scale bar
-    QVERIFY(images > 0);          // the grid, embedded as a raster image
+    QVERIFY(shapes > 0);  // trajectory, legend symbols, scale bar
+    QVERIFY(images > 0);  // the grid, embedded as a raster image
     QVERIFY2(texts.join('|').contains("Particle filter"), qPrintable(texts.join('|')));
     QVERIFY(texts.join('|').contains(" m"));  // the scale bar label
   }
@@ -108,7 +111,8 @@ class TestFigureExport : public QObject {
     QCOMPARE(fileCount(dir.path()), std::size_t{1});
     const std::string pdf = readAll(target);
     QVERIFY(pdf.rfind("%PDF-", 0) == 0);
-    QVERIFY(pdf.find("/Type /Page") != std::string::npos || pdf.find("/Type/Page") != std::string::npos);
+    QVERIFY(pdf.find("/Type /Page") != std::string::npos ||
+            pdf.find("/Type/Page") != std::string::npos);
     QVERIFY(pdf.find("%%EOF") != std::string::npos);
   }
 

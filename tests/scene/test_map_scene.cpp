@@ -24,7 +24,9 @@ cv::Vec3b pixelAt(const cv::Mat& image, double x, double y) {
   return image.at<cv::Vec3b>(p.y, p.x);
 }
 
-int grey(const cv::Vec3b& p) { return (p[0] + p[1] + p[2]) / 3; }
+int grey(const cv::Vec3b& p) {
+  return (p[0] + p[1] + p[2]) / 3;
+}
 
 cv::Mat render(MapScene& scene) {
   scene.fitCamera(kBox);
@@ -47,12 +49,12 @@ class TestMapScene : public QObject {
     QCOMPARE(image.cols, kSize);
     QCOMPARE(image.rows, kSize);
     QCOMPARE(image.type(), CV_8UC3);
-    QVERIFY(grey(pixelAt(image, 3.0, 3.0)) <= 5);        // occupied block: black
-    QVERIFY(grey(pixelAt(image, 1.0, 1.0)) >= 250);      // free: white
+    QVERIFY(grey(pixelAt(image, 3.0, 3.0)) <= 5);    // occupied block: black
+    QVERIFY(grey(pixelAt(image, 1.0, 1.0)) >= 250);  // free: white
     QVERIFY(grey(pixelAt(image, 5.0, 1.0)) >= 250);
     QVERIFY(std::abs(grey(pixelAt(image, 8.0, 5.0)) - 127) <= 4);  // unknown: mid grey
     QVERIFY(colourDistance(pixelAt(image, 3.0, 8.5), ScenePalette{}.pfTrajectory) <= 20);
-    QVERIFY(grey(pixelAt(image, 3.0, 7.5)) >= 250);      // 1 m off the line: free again
+    QVERIFY(grey(pixelAt(image, 3.0, 7.5)) >= 250);  // 1 m off the line: free again
   }
 
   void deadReckoningPrimaryUsesItsColour() {
@@ -109,14 +111,14 @@ class TestMapScene : public QObject {
     scene.update(SceneInput{snap, nullptr, {}, nullptr});
     cv::Mat image = render(scene);
     const int lowProb = grey(pixelAt(image, 1.0, 7.0)), midProb = grey(pixelAt(image, 4.0, 7.0));
-    QVERIFY(std::abs(lowProb - 186) <= 5);   // 255 · (1 − 0.269)
-    QVERIFY(std::abs(midProb - 109) <= 5);   // 255 · (1 − 0.574)
+    QVERIFY(std::abs(lowProb - 186) <= 5);  // 255 · (1 − 0.269)
+    QVERIFY(std::abs(midProb - 109) <= 5);  // 255 · (1 − 0.574)
     o.gridStyle = GridStyle::Thresholded;
     scene.setOptions(o);
     image = render(scene);
-    QVERIFY(grey(pixelAt(image, 1.0, 7.0)) >= 250);                  // free class
-    QVERIFY(std::abs(grey(pixelAt(image, 4.0, 7.0)) - 127) <= 3);    // unknown class
-    QVERIFY(grey(pixelAt(image, 3.0, 3.0)) <= 3);                    // occupied class
+    QVERIFY(grey(pixelAt(image, 1.0, 7.0)) >= 250);                // free class
+    QVERIFY(std::abs(grey(pixelAt(image, 4.0, 7.0)) - 127) <= 3);  // unknown class
+    QVERIFY(grey(pixelAt(image, 3.0, 3.0)) <= 3);                  // occupied class
   }
 
   void updateReplacesGridAndTrajectory() {

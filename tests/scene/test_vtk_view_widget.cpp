@@ -54,12 +54,13 @@ class TestVtkViewWidget : public QObject {
   void grabbedFrameShowsTheScene() {
     const QImage image = view_->grabImage();
     QCOMPARE(image.width(), qRound(320 * view_->devicePixelRatioF()));
-    QVERIFY(greyAt(image, 3.0, 3.0) <= 5);      // occupied block
-    QVERIFY(greyAt(image, 1.0, 1.0) >= 250);    // free
+    QVERIFY(greyAt(image, 3.0, 3.0) <= 5);                  // occupied block
+    QVERIFY(greyAt(image, 1.0, 1.0) >= 250);                // free
     QVERIFY(std::abs(greyAt(image, 8.0, 5.0) - 127) <= 4);  // unknown
     const cv::Point p = worldToPixel(kBox, image.width(), image.height(), 3.0, 8.5);
     const QColor c = image.pixelColor(p.x, p.y);
-    QVERIFY(colourDistance(cv::Vec3b(c.red(), c.green(), c.blue()), ScenePalette{}.pfTrajectory) <= 20);
+    QVERIFY(colourDistance(cv::Vec3b(c.red(), c.green(), c.blue()), ScenePalette{}.pfTrajectory) <=
+            20);
   }
 
   void wheelZoomsAndDoubleClickFits() {
@@ -84,7 +85,8 @@ class TestVtkViewWidget : public QObject {
     vtkCamera* camera = scene_->renderer()->GetActiveCamera();
     double before[3], after[3];
     camera->GetFocalPoint(before);
-    const double metresPerPixel = 2.0 * camera->GetParallelScale() / (240 * view_->devicePixelRatioF());
+    const double metresPerPixel =
+        2.0 * camera->GetParallelScale() / (240 * view_->devicePixelRatioF());
     auto send = [&](QEvent::Type type, QPointF pos, Qt::MouseButtons buttons) {
       QMouseEvent e(type, pos, view_->mapToGlobal(pos), Qt::LeftButton, buttons, Qt::NoModifier);
       QApplication::sendEvent(view_.get(), &e);

@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -55,8 +57,11 @@ VtkViewWidget::VtkViewWidget(QWidget* parent)
   setMouseTracking(false);
   window_->SetReadyForRendering(false);
   window_->SetOwnContext(false);
-  window_->SetFrameBlitModeToBlitToCurrent();
-  window_->SetMultiSamples(4);
+  // VTK renders into its own framebuffers; paintGL() blits its display framebuffer
+  // into the widget's (SwapBuffers on makes Frame() fill the display framebuffer).
+  window_->SetFrameBlitModeToNoBlit();
+  window_->SwapBuffersOn();
+  window_->SetMultiSamples(0);  // Mesa cannot blit a multisampled VTK framebuffer here
   const std::pair<unsigned long, void (*)(vtkObject*, unsigned long, void*, void*)> hooks[] = {
       {vtkCommand::WindowMakeCurrentEvent, onMakeCurrent},
       {vtkCommand::WindowIsCurrentEvent, onIsCurrent},
@@ -119,9 +124,13 @@ void VtkViewWidget::setFitFunction(std::function<void(vtkRenderer*)> fit) {
   fit_ = fit ? std::move(fit) : defaultFit;
 }
 
-vtkGenericOpenGLRenderWindow* VtkViewWidget::renderWindow() const { return window_; }
+vtkGenericOpenGLRenderWindow* VtkViewWidget::renderWindow() const {
+  return window_;
+}
 
-QImage VtkViewWidget::grabImage() { return grabFramebuffer(); }
+QImage VtkViewWidget::grabImage() {
+  return grabFramebuffer();
+}
 
 void VtkViewWidget::fitView() {
   updateWindowSize();
@@ -146,18 +155,38 @@ void VtkViewWidget::updateWindowSize() {
   if (size[0] != w || size[1] != h) window_->SetSize(w, h);
 }
 
-void VtkViewWidget::resizeGL(int, int) { updateWindowSize(); }
+void VtkViewWidget::resizeGL(int, int) {
+  updateWindowSize();
+}
 
 void VtkViewWidget::paintGL() {
   updateWindowSize();
   // Qt changed GL state behind VTK's cache (it bound this widget's framebuffer, among
-  // others): re-read it so that VTK restores and blits to the right framebuffer.
+  // others): re-read it before VTK renders.
   vtkOpenGLState* state = window_->GetState();
   state->Reset();
   state->Push();
   state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS; VTK expects GL_LEQUAL
   window_->Render();
   state->Pop();
+  blitToWidget();
+}
+
+void VtkViewWidget::blitToWidget() {
+  QOpenGLExtraFunctions* gl = context()->extraFunctions();
+  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  const GLenum colour0 = GL_COLOR_ATTACHMENT0;
+  gl->glDrawBuffers(1, &colour0);
+  gl->glDisable(GL_SCISSOR_TEST);
+  window_->GetState()->vtkglDisable(GL_SCISSOR_TEST);
+  const int* size = window_->GetRenderFramebuffer()->GetLastSize();
+  window_->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1],
+                                  GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // Opaque alpha: Qt composes the widget's framebuffer with what lies below it.
+  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 vtkRenderer* VtkViewWidget::rendererAt(double x, double y, double& vx, double& vy, int& vw,

@@ -2,8 +2,8 @@
 // VtkViewWidget: the Qt ↔ VTK bridge (DESIGN.md, Views). Debian's VTK 9.1 has no Qt 6
 // module, so this QOpenGLWidget owns a vtkGenericOpenGLRenderWindow that draws into
 // the widget's context: own-context off, OpenGLInitContext() in initializeGL(),
-// Render() in paintGL(), and VTK's frame blitted into the widget's framebuffer (the
-// one bound when paintGL() runs).
+// Render() in paintGL(), then VTK's display framebuffer blitted into the widget's
+// framebuffer (defaultFramebufferObject()).
 //
 // Shows any set of vtkRenderers (a MapScene, a ChartFigure, several side by side).
 // With 2D navigation on (the default), left/middle drag pans, the wheel zooms about
@@ -72,6 +72,8 @@ class VtkViewWidget : public QOpenGLWidget {
   // the point relative to the viewport's lower-left corner.
   vtkRenderer* rendererAt(double x, double y, double& vx, double& vy, int& vw, int& vh) const;
   void updateWindowSize();
+  // Copies VTK's display framebuffer into the widget's framebuffer.
+  void blitToWidget();
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   std::vector<vtkSmartPointer<vtkRenderer>> renderers_;

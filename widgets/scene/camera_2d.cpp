@@ -21,8 +21,9 @@ void fitCamera2d(vtkRenderer* renderer, const Bounds2& bounds, int viewportWidth
   Bounds2 b = bounds;
   if (b.empty()) b = Bounds2{-5.0, 5.0, -5.0, 5.0};
   const double cx = 0.5 * (b.xmin + b.xmax), cy = 0.5 * (b.ymin + b.ymax);
-  const double aspect =
-      viewportHeight > 0 && viewportWidth > 0 ? static_cast<double>(viewportWidth) / viewportHeight : 1.0;
+  const double aspect = viewportHeight > 0 && viewportWidth > 0
+                            ? static_cast<double>(viewportWidth) / viewportHeight
+                            : 1.0;
   const double halfW = std::max(0.5 * (b.xmax - b.xmin), 0.5);
   const double halfH = std::max(0.5 * (b.ymax - b.ymin), 0.5);
   const double extent = std::max(halfW, halfH);
@@ -50,7 +51,8 @@ void panCamera2d(vtkRenderer* renderer, double dxPixels, double dyPixels, int vi
 void pixelToWorld2d(vtkRenderer* renderer, double px, double py, int viewportWidth,
                     int viewportHeight, double& x, double& y) {
   vtkCamera* camera = renderer->GetActiveCamera();
-  const double metresPerPixel = viewportHeight > 0 ? 2.0 * camera->GetParallelScale() / viewportHeight : 0.0;
+  const double metresPerPixel =
+      viewportHeight > 0 ? 2.0 * camera->GetParallelScale() / viewportHeight : 0.0;
   double f[3];
   camera->GetFocalPoint(f);
   x = f[0] + (px - 0.5 * viewportWidth) * metresPerPixel;

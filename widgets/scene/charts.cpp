@@ -116,10 +116,18 @@ ChartFigure::ChartFigure() : impl_(std::make_unique<Impl>()) {
 
 ChartFigure::~ChartFigure() = default;
 
-vtkRenderer* ChartFigure::renderer() const { return impl_->renderer; }
-vtkChartXY* ChartFigure::chart() const { return impl_->chart; }
-void ChartFigure::setFontSize(int pixels) { impl_->fontSize = pixels; }
-int ChartFigure::fontSize() const { return impl_->fontSize; }
+vtkRenderer* ChartFigure::renderer() const {
+  return impl_->renderer;
+}
+vtkChartXY* ChartFigure::chart() const {
+  return impl_->chart;
+}
+void ChartFigure::setFontSize(int pixels) {
+  impl_->fontSize = pixels;
+}
+int ChartFigure::fontSize() const {
+  return impl_->fontSize;
+}
 
 void buildNeffChart(ChartFigure& figure, const RunHistory& history) {
   std::vector<double> t, neff, tResampled, neffResampled;
@@ -157,7 +165,8 @@ void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bin
   double hi = 0.0;
   for (double w : snapshot.weights) hi = std::max(hi, w * n);
   if (hi <= 0.0) hi = 1.0;
-  std::vector<double> centre(static_cast<std::size_t>(bins)), count(static_cast<std::size_t>(bins), 0.0);
+  std::vector<double> centre(static_cast<std::size_t>(bins)),
+      count(static_cast<std::size_t>(bins), 0.0);
   const double width = hi / bins;
   for (int b = 0; b < bins; ++b) centre[static_cast<std::size_t>(b)] = (b + 0.5) * width;
   for (double w : snapshot.weights) {
@@ -194,11 +203,18 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
     std::fill(std::begin(sums), std::end(sums), 0.0);
   }
   prepare(figure, "Time per scan", "time (s)", "wall time (ms)");
-  vtkSmartPointer<vtkTable> table =
-      makeTable({{"t", t}, {"predict", predict}, {"scan match", update}, {"map update", map},
-                 {"resample", resample}, {"texture", texture}, {"total", total}});
-  static constexpr Rgb kColours[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
-                                     {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}};
+  vtkSmartPointer<vtkTable> table = makeTable({{"t", t},
+                                               {"predict", predict},
+                                               {"scan match", update},
+                                               {"map update", map},
+                                               {"resample", resample},
+                                               {"texture", texture},
+                                               {"total", total}});
+  static constexpr Rgb kColours[] = {{0.12, 0.47, 0.71},
+                                     {1.0, 0.5, 0.05},
+                                     {0.17, 0.63, 0.17},
+                                     {0.84, 0.15, 0.16},
+                                     {0.58, 0.40, 0.74}};
   for (int c = 0; c < 5; ++c) addLine(figure.chart(), table, c + 1, kColours[c], 1.5f);
   addLine(figure.chart(), table, 6, {0.1, 0.1, 0.1}, 2.5f);
   figure.chart()->SetShowLegend(true);

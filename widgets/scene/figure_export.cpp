@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <cstring>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <vtkGL2PSExporter.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <zlib.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -19,7 +19,8 @@ namespace pfslam {
 namespace {
 
 void appendBigEndian(std::vector<unsigned char>& out, std::uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
+  for (int shift = 24; shift >= 0; shift -= 8)
+    out.push_back(static_cast<unsigned char>(v >> shift));
 }
 
 // A PNG pHYs chunk (PNG spec 11.3.5.3): pixels per metre in x and y, unit = metre.
@@ -41,7 +42,8 @@ std::vector<unsigned char> physChunk(double dpi) {
 }  // namespace
 
 std::vector<unsigned char> encodePng(const cv::Mat& rgb, double dpi) {
-  if (rgb.empty() || rgb.type() != CV_8UC3) throw Error("encodePng expects a non-empty CV_8UC3 RGB image");
+  if (rgb.empty() || rgb.type() != CV_8UC3)
+    throw Error("encodePng expects a non-empty CV_8UC3 RGB image");
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   std::vector<unsigned char> png;
@@ -57,7 +59,8 @@ std::vector<unsigned char> encodePng(const cv::Mat& rgb, double dpi) {
 
 void writePng(const cv::Mat& rgb, const std::filesystem::path& target, double dpi) {
   const std::vector<unsigned char> png = encodePng(rgb, dpi);
-  writeFileAtomically(target, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  writeFileAtomically(target,
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 void writeVectorFigure(const std::vector<vtkRenderer*>& renderers, int width, int height,

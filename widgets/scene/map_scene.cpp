@@ -45,7 +45,9 @@ namespace {
 constexpr double kTextureZ = 0.01, kGroundTruthZ = 0.02, kDrZ = 0.03, kPfZ = 0.04,
                  kParticleZ = 0.05, kScanZ = 0.06, kSecondaryRobotZ = 0.07, kRobotZ = 0.08;
 
-bool isDeadReckoning(const SnapshotPtr& s) { return s && s->engine == "dr"; }
+bool isDeadReckoning(const SnapshotPtr& s) {
+  return s && s->engine == "dr";
+}
 
 }  // namespace
 
@@ -164,13 +166,25 @@ Bounds2 MapScene::Impl::dataBounds() const {
 
 void MapScene::Impl::prepareRender() {
   const int* size = renderer->GetSize();
-  if (fitPending && size[0] > 0 && size[1] > 0) {
-    fitCamera2d(renderer, fitBounds.empty() ? dataBounds() : fitBounds, size[0], size[1]);
+  const bool hasTitle = title->GetVisibility() != 0;
+  const double titleHeight = hasTitle ? 2.0 * options.fontSize : 0.0;
+  if (fitPending && size[0] > 0 && size[1] > titleHeight + 1) {
+    // Fit into the viewport below the title, then extend the view upwards over it at
+    // the same scale.
+    const int mapHeight = static_cast<int>(size[1] - titleHeight);
+    fitCamera2d(renderer, fitBounds.empty() ? dataBounds() : fitBounds, size[0], mapHeight);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double metresPerPixel = 2.0 * camera->GetParallelScale() / mapHeight;
+    camera->SetParallelScale(0.5 * size[1] * metresPerPixel);
+    double f[3], p[3];
+    camera->GetFocalPoint(f);
+    camera->GetPosition(p);
+    const double up = 0.5 * titleHeight * metresPerPixel;
+    camera->SetFocalPoint(f[0], f[1] + up, f[2]);
+    camera->SetPosition(p[0], p[1] + up, p[2]);
     fitPending = false;
   }
   scaleBar.refresh(renderer);
-  const bool hasTitle = title->GetVisibility() != 0;
-  const double titleHeight = hasTitle ? 2.0 * options.fontSize : 0.0;
   legend.refresh(renderer, titleHeight);
   title->SetPosition(0.5 * size[0], size[1] - 0.5 * options.fontSize);
 }
@@ -215,14 +229,18 @@ void MapScene::setOptions(const SceneOptions& options) {
   impl_->applyOptions();
 }
 
-const SceneOptions& MapScene::options() const { return impl_->options; }
+const SceneOptions& MapScene::options() const {
+  return impl_->options;
+}
 
 void MapScene::setTitle(const std::string& title) {
   impl_->title->SetInput(title.c_str());
   impl_->title->SetVisibility(!title.empty());
 }
 
-Bounds2 MapScene::dataBounds() const { return impl_->dataBounds(); }
+Bounds2 MapScene::dataBounds() const {
+  return impl_->dataBounds();
+}
 
 void MapScene::fitCamera() {
   impl_->fitBounds = Bounds2{};
@@ -236,6 +254,8 @@ void MapScene::fitCamera(const Bounds2& bounds) {
   impl_->fitted = true;
 }
 
-vtkRenderer* MapScene::renderer() const { return impl_->renderer; }
+vtkRenderer* MapScene::renderer() const {
+  return impl_->renderer;
+}
 
 }  // namespace pfslam

@@ -98,7 +98,8 @@ std::vector<std::filesystem::path> writeRunFigures(const std::filesystem::path& 
     if (options.vector) {
       MapScene scene;
       setUpMapScene(scene, in, options);
-      for (auto [format, name] : {std::pair{VectorFormat::Svg, "map.svg"}, {VectorFormat::Pdf, "map.pdf"}}) {
+      for (auto [format, name] :
+           {std::pair{VectorFormat::Svg, "map.svg"}, {VectorFormat::Pdf, "map.pdf"}}) {
         writeVectorFigure({scene.renderer()}, options.width, options.height, format, folder / name);
         written.push_back(folder / name);
       }

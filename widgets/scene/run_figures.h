@@ -20,19 +20,19 @@
 namespace pfslam {
 
 struct RunFigureInputs {
-  SnapshotPtr pf;                                 // may be null
-  SnapshotPtr dr;                                 // may be null
-  std::shared_ptr<const GroundTruth> groundTruth; // may be null
+  SnapshotPtr pf;                                  // may be null
+  SnapshotPtr dr;                                  // may be null
+  std::shared_ptr<const GroundTruth> groundTruth;  // may be null
   const RunHistory* pfHistory = nullptr;
   const RunHistory* drHistory = nullptr;
 };
 
 struct FigureOptions {
-  int width = 1600;      // pixels (the comparison figure is twice as wide)
+  int width = 1600;  // pixels (the comparison figure is twice as wide)
   int height = 1200;
-  double dpi = 150.0;    // written into the PNGs
-  int fontSize = 22;     // pixels
-  bool vector = true;    // also write map.svg and map.pdf
+  double dpi = 150.0;  // written into the PNGs
+  int fontSize = 22;   // pixels
+  bool vector = true;  // also write map.svg and map.pdf
 };
 
 cv::Mat renderMapFigure(const RunFigureInputs& in, const FigureOptions& options);

@@ -17,12 +17,12 @@ using Rgb = std::array<double, 3>;
 
 struct ScenePalette {
   Rgb background{1.0, 1.0, 1.0};
-  Rgb pfTrajectory{0.84, 0.15, 0.16};      // red
-  Rgb drTrajectory{0.12, 0.47, 0.71};      // blue
-  Rgb groundTruth{0.17, 0.63, 0.17};       // green
-  Rgb scan{1.0, 0.5, 0.05};                // orange
-  Rgb robot{0.58, 0.40, 0.74};             // purple
-  Rgb secondaryRobot{0.12, 0.47, 0.71};    // same hue as the DR trajectory
+  Rgb pfTrajectory{0.84, 0.15, 0.16};    // red
+  Rgb drTrajectory{0.12, 0.47, 0.71};    // blue
+  Rgb groundTruth{0.17, 0.63, 0.17};     // green
+  Rgb scan{1.0, 0.5, 0.05};              // orange
+  Rgb robot{0.58, 0.40, 0.74};           // purple
+  Rgb secondaryRobot{0.12, 0.47, 0.71};  // same hue as the DR trajectory
   Rgb text{0.1, 0.1, 0.1};
 };
 
@@ -32,7 +32,7 @@ struct SceneOptions {
   bool showTexture = true;
   double textureOpacity = 0.7;  // 0 = invisible, 1 = opaque (observed cells only)
   bool showParticles = true;
-  bool showWeightBar = true;    // scalar bar of the particle weight colour map
+  bool showWeightBar = true;  // scalar bar of the particle weight colour map
   bool showPfTrajectory = true;
   bool showDrTrajectory = true;
   bool showGroundTruth = true;
@@ -40,11 +40,11 @@ struct SceneOptions {
   bool showRobot = true;
   bool showLegend = true;
   bool showScaleBar = true;
-  double particleSize = 0.25;   // glyph length, metres
-  double robotSize = 0.6;       // robot triangle length, metres
-  double trajectoryWidth = 2.5; // line width, pixels
-  double scanPointSize = 3.0;   // pixels
-  int fontSize = 16;            // legend/scale bar text, pixels
+  double particleSize = 0.15;    // glyph length, metres
+  double robotSize = 0.6;        // robot triangle length, metres
+  double trajectoryWidth = 2.5;  // line width, pixels
+  double scanPointSize = 3.0;    // pixels
+  int fontSize = 16;             // legend/scale bar text, pixels
   ScenePalette palette;
 };
 

@@ -50,14 +50,14 @@ vtkSmartPointer<vtkLookupTable> makeViridisLut(int entries) {
   // viridis at t = 0, 1/8, ..., 1 (#440154 ... #FDE725; van der Walt & Smith, the
   // matplotlib 2.0 default map), linearly interpolated.
   static constexpr std::array<std::array<double, 3>, 9> kStops{{{0.267, 0.004, 0.329},
-{0.282, 0.157, 0.471},
-{0.243, 0.290, 0.537},
-{0.192, 0.408, 0.557},
-{0.149, 0.510, 0.557},
-{0.122, 0.620, 0.537},
-{0.208, 0.718, 0.475},
-{0.427, 0.804, 0.349},
-{0.992, 0.906, 0.145}}};
+                                                                {0.282, 0.157, 0.471},
+                                                                {0.243, 0.290, 0.537},
+                                                                {0.192, 0.408, 0.557},
+                                                                {0.149, 0.510, 0.557},
+                                                                {0.122, 0.620, 0.537},
+                                                                {0.208, 0.718, 0.475},
+                                                                {0.427, 0.804, 0.349},
+                                                                {0.992, 0.906, 0.145}}};
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->SetNumberOfTableValues(entries);
   for (int i = 0; i < entries; ++i) {

@@ -28,10 +28,10 @@ vtkSmartPointer<vtkPolyData> makeDart() {
   // Two triangles (tip, left wing, notch) and (tip, notch, right wing): a concave
   // polygon split so that every renderer fills it correctly.
   vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0.625, 0.0, 0.0);      // tip
-  points->InsertNextPoint(-0.375, 0.3125, 0.0);  // left wing
-  points->InsertNextPoint(-0.15, 0.0, 0.0);      // notch
-  points->InsertNextPoint(-0.375, -0.3125, 0.0); // right wing
+  points->InsertNextPoint(0.625, 0.0, 0.0);       // tip
+  points->InsertNextPoint(-0.375, 0.3125, 0.0);   // left wing
+  points->InsertNextPoint(-0.15, 0.0, 0.0);       // notch
+  points->InsertNextPoint(-0.375, -0.3125, 0.0);  // right wing
   vtkNew<vtkCellArray> polys;
   const vtkIdType a[3] = {0, 1, 2};
   const vtkIdType b[3] = {0, 2, 3};

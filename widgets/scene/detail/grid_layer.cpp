@@ -24,7 +24,9 @@ GridLayer::GridLayer() : probabilityLut_(makeProbabilityLut()) {
 
 GridLayer::~GridLayer() = default;
 
-void GridLayer::addTo(vtkRenderer* renderer) { renderer->AddViewProp(actor_); }
+void GridLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddViewProp(actor_);
+}
 
 void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
   if (grid == grid_) return;

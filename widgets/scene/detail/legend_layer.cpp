@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include <vtkCellData.h>
 #include <vtkCoordinate.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkPolyData.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "scene/detail/glyph_shapes.h"
 
@@ -19,7 +21,9 @@ LegendLayer::LegendLayer() {
   actor_->SetBackgroundColor(1.0, 1.0, 1.0);
   actor_->SetBackgroundOpacity(0.85);
   actor_->LockBorderOn();
-  actor_->ScalarVisibilityOff();
+  // Symbols carry their colour as cell scalars; the entry colour then only sets the
+  // (dark) text colour.
+  actor_->ScalarVisibilityOn();
   actor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   actor_->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
   actor_->VisibilityOff();
@@ -27,11 +31,14 @@ LegendLayer::LegendLayer() {
 
 LegendLayer::~LegendLayer() = default;
 
-void LegendLayer::addTo(vtkRenderer* renderer) { renderer->AddViewProp(actor_); }
+void LegendLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddViewProp(actor_);
+}
 
 void LegendLayer::apply(const SceneOptions& options) {
   visible_ = options.showLegend;
   fontSize_ = options.fontSize;
+  textColour_ = options.palette.text;
   vtkTextProperty* text = actor_->GetEntryTextProperty();
   text->SetColor(options.palette.text[0], options.palette.text[1], options.palette.text[2]);
   text->SetFontSize(fontSize_);
@@ -55,8 +62,14 @@ void LegendLayer::setEntries(const std::vector<LegendEntry>& entries) {
     vtkSmartPointer<vtkPolyData> symbol = e.symbol == LegendSymbol::Line  ? makeLineSymbol()
                                           : e.symbol == LegendSymbol::Dot ? makeDotSymbol()
                                                                           : makeDart();
-    double colour[3] = {e.colour[0], e.colour[1], e.colour[2]};
-    actor_->SetEntry(static_cast<int>(i), symbol, e.label.c_str(), colour);
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    const unsigned char rgb[3] = {static_cast<unsigned char>(255 * e.colour[0]),
+                                  static_cast<unsigned char>(255 * e.colour[1]),
+                                  static_cast<unsigned char>(255 * e.colour[2])};
+    for (vtkIdType c = 0; c < symbol->GetNumberOfCells(); ++c) colours->InsertNextTypedTuple(rgb);
+    symbol->GetCellData()->SetScalars(colours);
+    actor_->SetEntry(static_cast<int>(i), symbol, e.label.c_str(), textColour_.data());
   }
   actor_->SetVisibility(visible_ && !entries_.empty());
 }

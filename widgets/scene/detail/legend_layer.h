@@ -35,6 +35,7 @@ class LegendLayer {
  private:
   bool visible_ = true;
   int fontSize_ = 16;
+  Rgb textColour_{0.1, 0.1, 0.1};
   std::vector<LegendEntry> entries_;
   vtkNew<vtkLegendBoxActor> actor_;
 };

@@ -21,7 +21,9 @@ PolylineLayer::PolylineLayer(double z) : z_(z) {
 
 PolylineLayer::~PolylineLayer() = default;
 
-void PolylineLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+void PolylineLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddActor(actor_);
+}
 
 void PolylineLayer::set(const std::vector<TimedPose>& poses) {
   vtkNew<vtkPoints> points;
@@ -35,7 +37,8 @@ void PolylineLayer::set(const std::vector<TimedPose>& poses) {
   vtkNew<vtkCellArray> lines;
   if (poses.size() >= 2) {
     lines->InsertNextCell(static_cast<vtkIdType>(poses.size()));
-    for (std::size_t i = 0; i < poses.size(); ++i) lines->InsertCellPoint(static_cast<vtkIdType>(i));
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      lines->InsertCellPoint(static_cast<vtkIdType>(i));
   }
   polyData_->SetPoints(points);
   polyData_->SetLines(lines);

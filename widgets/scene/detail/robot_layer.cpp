@@ -23,7 +23,9 @@ RobotLayer::RobotLayer(double z) : z_(z) {
 
 RobotLayer::~RobotLayer() = default;
 
-void RobotLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+void RobotLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddActor(actor_);
+}
 
 void RobotLayer::set(const Pose2* pose) {
   hasPose_ = pose != nullptr;

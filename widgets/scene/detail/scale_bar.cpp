@@ -57,7 +57,8 @@ std::string scaleLabel(double metres) {
 }
 
 ScaleBar::ScaleBar() {
-  for (auto [poly, actor] : {std::pair{bar_.Get(), barActor_.Get()}, {box_.Get(), boxActor_.Get()}}) {
+  for (auto [poly, actor] :
+       {std::pair{bar_.Get(), barActor_.Get()}, {box_.Get(), boxActor_.Get()}}) {
     vtkNew<vtkPolyDataMapper2D> mapper;
     mapper->SetInputData(poly);
     vtkNew<vtkCoordinate> viewportPixels;  // points are pixels of this renderer's viewport
@@ -94,8 +95,9 @@ void ScaleBar::refresh(vtkRenderer* renderer) {
   const int* size = renderer->GetSize();
   vtkCamera* camera = renderer->GetActiveCamera();
   const bool show = visible_ && size[0] > 0 && size[1] > 0 && camera->GetParallelProjection();
-  for (vtkProp* prop : {static_cast<vtkProp*>(barActor_.Get()), static_cast<vtkProp*>(boxActor_.Get()),
-                        static_cast<vtkProp*>(label_.Get())})
+  for (vtkProp* prop :
+       {static_cast<vtkProp*>(barActor_.Get()), static_cast<vtkProp*>(boxActor_.Get()),
+        static_cast<vtkProp*>(label_.Get())})
     prop->SetVisibility(show);
   if (!show) return;
   // Parallel scale = half the viewport height in world units.
@@ -108,8 +110,9 @@ void ScaleBar::refresh(vtkRenderer* renderer) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
   auto rect = [&](double ax, double ay, double bx, double by) {
-    const vtkIdType ids[4] = {points->InsertNextPoint(ax, ay, 0), points->InsertNextPoint(bx, ay, 0),
-                              points->InsertNextPoint(bx, by, 0), points->InsertNextPoint(ax, by, 0)};
+    const vtkIdType ids[4] = {
+        points->InsertNextPoint(ax, ay, 0), points->InsertNextPoint(bx, ay, 0),
+        points->InsertNextPoint(bx, by, 0), points->InsertNextPoint(ax, by, 0)};
     polys->InsertNextCell(4, ids);
   };
   rect(x0, y0, x0 + px, y0 + thick);

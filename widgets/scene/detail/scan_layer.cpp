@@ -21,7 +21,9 @@ ScanLayer::ScanLayer(double z) : z_(z) {
 
 ScanLayer::~ScanLayer() = default;
 
-void ScanLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+void ScanLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddActor(actor_);
+}
 
 void ScanLayer::set(const std::vector<Eigen::Vector2f>& points) {
   vtkNew<vtkPoints> pts;

@@ -2,8 +2,8 @@
 // The current scan's end points (world frame) as round points.
 #include <vector>
 
-#include <Eigen/Core>
 #include <vtkNew.h>
+#include <Eigen/Core>
 
 #include "scene/map_scene.h"
 #include "scene/scene_options.h"

@@ -17,15 +17,17 @@ TextureLayer::TextureLayer(double z) : z_(z) {
 
 TextureLayer::~TextureLayer() = default;
 
-void TextureLayer::addTo(vtkRenderer* renderer) { renderer->AddViewProp(actor_); }
+void TextureLayer::addTo(vtkRenderer* renderer) {
+  renderer->AddViewProp(actor_);
+}
 
 void TextureLayer::set(const std::shared_ptr<const TextureImage>& texture) {
   if (texture == texture_) return;
   texture_ = texture;
-  const bool valid = texture_ && !texture_->colour.empty() &&
-                     texture_->colour.type() == CV_8UC3 &&
-                     (texture_->observed.empty() || (texture_->observed.type() == CV_8UC1 &&
-                                                     texture_->observed.size() == texture_->colour.size()));
+  const bool valid =
+      texture_ && !texture_->colour.empty() && texture_->colour.type() == CV_8UC3 &&
+      (texture_->observed.empty() || (texture_->observed.type() == CV_8UC1 &&
+                                      texture_->observed.size() == texture_->colour.size()));
   if (!valid) {
     texture_.reset();
     actor_->VisibilityOff();

@@ -2,9 +2,8 @@
 find_package(benchmark REQUIRED)
 
 # Texture mapping: one Kinect frame into the grid, one KAIST stereo pair to floor cells.
-add_executable(bench_texture bench_texture.cpp ${PROJECT_SOURCE_DIR}/tests/texture/kaist_calibration.cpp)
-target_include_directories(bench_texture PRIVATE ${PROJECT_SOURCE_DIR}/tests/texture)
-target_link_libraries(bench_texture PRIVATE pfslam_texture pfslam_sim opencv_imgcodecs
+add_executable(bench_texture bench_texture.cpp)
+target_link_libraries(bench_texture PRIVATE pfslam_texture pfslam_io pfslam_sim opencv_imgcodecs
   benchmark::benchmark pfslam_warnings)
 
 # Map view repaint: MapScene update + offscreen render, 1000 × 1000 grid, 100 particles

@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/data_locator.h"
-#include "kaist_calibration.h"
+#include "io/kaist_loader.h"
 #include "sim/sim_robot.h"
 #include "texture/kinect_model.h"
 #include "texture/stereo_processor.h"
@@ -71,11 +71,8 @@ std::optional<KaistPair> kaistPair() {
   const auto right = findDataFile("kaist_car/stereo_sample/image_right.png");
   const auto param = findDataFile("kaist_car/param");
   if (!left || !right || !param) return std::nullopt;
-  const test::KaistStereoCalibration c = test::readKaistStereoCalibration(*param);
   KaistPair p;
-  p.robot.name = "KAIST car";
-  p.robot.stereo = c.stereo;
-  p.robot.stereoToBody = c.leftToBody;
+  p.robot = readKaistCalibration(*param);
   p.frame.left = cv::imread(left->string(), cv::IMREAD_UNCHANGED);
   p.frame.right = cv::imread(right->string(), cv::IMREAD_UNCHANGED);
   return p;

@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "kaist_calibration.h"
+#include "io/kaist_loader.h"
 #include "support/test_data.h"
 #include "texture/stereo_processor.h"
 
@@ -200,12 +200,13 @@ class TestStereoDepth : public QObject {
     PFSLAM_DATA_FILE(leftPath, "kaist_car/stereo_sample/image_left.png");
     PFSLAM_DATA_FILE(rightPath, "kaist_car/stereo_sample/image_right.png");
     PFSLAM_DATA_FILE(paramDir, "kaist_car/param/left_camera.yaml");
-    const auto calib = test::readKaistStereoCalibration(paramDir.parent_path());
+    const RobotModel robot = readKaistCalibration(paramDir.parent_path());  // io's loader
+    QVERIFY(robot.stereo && robot.stereoToBody);
     const cv::Mat left = cv::imread(leftPath.string(), cv::IMREAD_UNCHANGED);
     const cv::Mat right = cv::imread(rightPath.string(), cv::IMREAD_UNCHANGED);
     QCOMPARE(left.type(), CV_8UC1);
     TextureOptions o;  // defaults: SGBM, half scale, 64 disparities, block 5
-    const RectifiedStereo s = StereoProcessor(calib.stereo, o).compute(left, right);
+    const RectifiedStereo s = StereoProcessor(*robot.stereo, o).compute(left, right);
     const int rows = s.disparity.rows, cols = s.disparity.cols;
     cv::Mat region(s.disparity.size(), CV_8UC1, cv::Scalar(0));
     region(cv::Range(rows * 3 / 4, rows), cv::Range(o.stereoNumDisparities, cols)).setTo(255);
@@ -219,7 +220,7 @@ class TestStereoDepth : public QObject {
     TextureOptions all = o;
     all.pixelStride = 1;
     all.maxDepth = 40.0;
-    const ColouredPoints pts = stereoBodyPoints(road, calib.leftToBody, all);
+    const ColouredPoints pts = stereoBodyPoints(road, *robot.stereoToBody, all);
     QVERIFY(pts.points.size() > 1000);
     const std::vector<Eigen::Vector3f> kept = inliers(pts.points, fitPlane(pts.points), 0.2);
     const PlaneFit fit = fitPlane(kept);

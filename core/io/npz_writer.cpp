@@ -96,7 +96,9 @@ void NpzWriter::write(const std::filesystem::path& file) const {
       zip_source_free(src);
       fail("array '" + m.name + "': " + zip_strerror(za));
     }
-    if (zip_set_file_compression(za, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 1) != 0) {
+    // A fixed modification time (2000-01-01) makes the archive a function of its content.
+    if (zip_file_set_mtime(za, static_cast<zip_uint64_t>(index), 946684800, 0) != 0 ||
+        zip_set_file_compression(za, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 1) != 0) {
       fail("array '" + m.name + "': " + zip_strerror(za));
     }
   }

@@ -6,6 +6,7 @@
 // then the dict "{'descr': '<f8', 'fortran_order': False, 'shape': (4, 4956), }" padded
 // with spaces and ended by '\n' so that the data starts at a multiple of 64 bytes.
 // Data is written in the host's (little-endian) byte order, in the order given.
+// Members carry a fixed time stamp, so equal content gives byte-identical files.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -12,3 +12,8 @@ if(PFSLAM_BUILD_GUI)
   add_executable(bench_scene bench_scene.cpp)
   target_link_libraries(bench_scene PRIVATE pfslam_scene benchmark::benchmark pfslam_warnings)
 endif()
+
+# Loaders: CARMEN log load wall time, npz reader throughput (MB/s).
+add_executable(bench_loaders bench_loaders.cpp)
+target_link_libraries(bench_loaders PRIVATE pfslam_io PkgConfig::LIBZIP benchmark::benchmark
+  pfslam_warnings)

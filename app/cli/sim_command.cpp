@@ -35,7 +35,9 @@ sim::SimOptions simOptions(const SimArgs& a) {
     o.path.duration = *a.duration;
   }
   if (a.rgbdRate) {
-    if (!(*a.rgbdRate >= 0.0)) throw ConfigError("--rgbd-rate: expected a rate >= 0 Hz");
+    if (!(*a.rgbdRate >= 0.0 && *a.rgbdRate <= 30.0)) {
+      throw ConfigError("--rgbd-rate: expected a rate from 0 to 30 Hz");
+    }
     o.sensors.rgbdRate = *a.rgbdRate;
   }
   o.renderImages = false;  // rendered frame by frame while writing
@@ -70,8 +72,9 @@ void registerSimCommand(CLI::App& app, int& exitCode) {
       "sim", "Simulate the ECE276A robot in a generated world; write an ECE276A dataset folder");
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--seed", args->seed, "World, path and noise seed (default 1)");
-  cmd->add_option("--duration", args->duration,
-                  "Seconds of driving (default: once round the route, about 2-3 min)");
+  cmd->add_option(
+      "--duration", args->duration,
+      "Seconds of driving, at most 1200 (default: once round the route, about 2-3 min)");
   cmd->add_option("--rgbd-rate", args->rgbdRate, "Kinect frames per second (default 0.5)");
   cmd->add_option("--number", args->number, "Dataset number N in the file names (default 20)")
       ->check(CLI::NonNegativeNumber);

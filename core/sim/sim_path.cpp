@@ -137,6 +137,10 @@ SimPath SimPath::drive(const std::vector<Eigen::Vector2d>& route, const PathOpti
   if (!(o.step > 0.0) || !(o.cruiseSpeed > 0.0)) {
     throw ConfigError("sim path: expected step > 0 s and cruiseSpeed > 0 m/s");
   }
+  if (!(o.duration <= kMaxDuration)) {
+    throw ConfigError("sim path duration " + std::to_string(o.duration) + " s: expected at most " +
+                      std::to_string(kMaxDuration) + " s");
+  }
   const Reference once = buildReference(route, o.cornerRadius, 1);
   const bool stopAtEnd = o.duration <= 0.0;
   const int laps = stopAtEnd ? 1 : 1 + static_cast<int>(o.duration * o.cruiseSpeed / once.length());

@@ -14,8 +14,12 @@
 
 namespace pfslam::sim {
 
+// Longest run the simulator drives (seconds): keeps the 1 kHz true states and the
+// sensor records within a few hundred megabytes.
+inline constexpr double kMaxDuration = 1200.0;
+
 struct PathOptions {
-  double cruiseSpeed = 0.35;  // m/s on straight corridor segments
+  double cruiseSpeed = 0.35;     // m/s on straight corridor segments
   double maxLateralAccel = 0.2;  // m/s²: speed in a turn of radius r is ≤ sqrt(a·r)
   double maxAccel = 0.3;         // m/s²
   double maxYawAccel = 1.5;      // rad/s²

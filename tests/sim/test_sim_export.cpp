@@ -161,6 +161,10 @@ class TestSimExport : public QObject {
     QCOMPARE(runCli({"sim", "--out", out, "--duration", "-3"}, &errors), 2);
     QVERIFY(errors.contains("--duration"));
     QCOMPARE(runCli({"sim"}), 2);  // --out is required
+    QCOMPARE(runCli({"sim", "--out", out, "--rgbd-rate", "500"}, &errors), 2);
+    QVERIFY(errors.contains("--rgbd-rate"));
+    QCOMPARE(runCli({"sim", "--out", out, "--duration", "99999"}, &errors), 2);
+    QVERIFY(errors.contains("duration"));
     QVERIFY(!std::filesystem::exists(dir / "x"));
   }
 };

@@ -72,7 +72,11 @@ class TestSimPath : public QObject {
     QCOMPARE(p.at(1e6).x, p.states().back().x);
   }
 
-  void rejectsOpenRoute() {
+  void rejectsOpenRouteAndOverlongRun() {
+    PathOptions o;
+    o.duration = kMaxDuration + 1.0;
+    QVERIFY_THROWS_EXCEPTION(pfslam::ConfigError,
+                             SimPath::drive(SimWorld::generate(1).layout().route, o));
     QVERIFY_THROWS_EXCEPTION(pfslam::ConfigError,
                              SimPath::drive({{0, 0}, {1, 0}, {1, 1}}, PathOptions{}));
   }

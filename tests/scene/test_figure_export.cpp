@@ -70,33 +70,40 @@ class TestFigureExport : public QObject {
     QCOMPARE(static_cast<int>(bytes[at + 12]), 1);
   }
 
-  void svgIsXmlWithGeometryAndLegendText() {
+  void svgIsXmlWithImageAndLegendText() {
     TempDir dir;
     MapScene scene;
     scene.update(SceneInput{makeBlockSnapshot(), nullptr, {}, nullptr});
     scene.fitCamera();
     const auto target = dir.path() / "map.svg";
     writeVectorFigure({scene.renderer()}, 400, 300, VectorFormat::Svg, target);
-    if (qEnvironmentVariableIsSet("PFSLAM_KEEP_SVG")) std::filesystem::copy_file(target, qEnvironmentVariable("PFSLAM_KEEP_SVG").toStdString(), std::filesystem::copy_options::overwrite_existing);
     QCOMPARE(fileCount(dir.path()), std::size_t{1});
     QFile file(QString::fromStdString(target.string()));
     QVERIFY(file.open(QIODevice::ReadOnly));
     QXmlStreamReader xml(&file);
     QString root;
-    int shapes = 0, images = 0;
+    int images = 0;
+    QString href;
     QStringList texts;
     while (!xml.atEnd()) {
       if (xml.readNext() != QXmlStreamReader::StartElement) continue;
       const QString name = xml.name().toString();
       if (root.isEmpty()) root = name;
-      if (name == "path" || name == "polygon" || name == "polyline" || name == "line") ++shapes;
-      if (name == "image") ++images;
+      if (name == "image") {
+        ++images;
+        href = xml.attributes().value("xlink:href").toString();
+      }
       if (name == "text") texts << xml.readElementText(QXmlStreamReader::IncludeChildElements);
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
     QCOMPARE(root, QString("svg"));
-    QVERIFY(shapes > 0);  // trajectory, legend symbols, scale bar
-    QVERIFY(images > 0);  // the grid, embedded as a raster image
+    QCOMPARE(images, 1);  // the render, embedded as a PNG data URI
+    QVERIFY(href.startsWith("data:image/png;base64,"));
+    const QByteArray png = QByteArray::fromBase64(href.mid(22).toLatin1());
+    const std::vector<unsigned char> bytes(png.begin(), png.end());
+    const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    QCOMPARE(decoded.cols, 400);
+    QCOMPARE(decoded.rows, 300);
     QVERIFY2(texts.join('|').contains("Particle filter"), qPrintable(texts.join('|')));
     QVERIFY(texts.join('|').contains(" m"));  // the scale bar label
   }

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <vtkGL2PSExporter.h>
 #include <vtkNew.h>
@@ -14,6 +17,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "scene/detail/offscreen_window.h"
+#include "scene/offscreen_render.h"
 
 namespace pfslam {
 namespace {
@@ -37,6 +41,24 @@ std::vector<unsigned char> physChunk(double dpi) {
                           static_cast<uInt>(chunk.size() - typeStart));
   appendBigEndian(chunk, static_cast<std::uint32_t>(crc));
   return chunk;
+}
+
+// RFC 4648 base64 (for the data: URI of the image embedded in SVG files).
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) |
+                            (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0u) |
+                            (i + 2 < bytes.size() ? std::uint32_t{bytes[i + 2]} : 0u);
+    out += kAlphabet[(n >> 18) & 63];
+    out += kAlphabet[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[n & 63] : '=';
+  }
+  return out;
 }
 
 }  // namespace
@@ -91,7 +113,29 @@ void writeVectorFigure(const std::vector<vtkRenderer*>& renderers, int width, in
     std::filesystem::remove(written, ec);
     throw Error("GL2PS export failed for '" + target.string() + "'");
   }
-  commitTemporary(written, target);
+  if (format == VectorFormat::Pdf) {
+    commitTemporary(written, target);
+    return;
+  }
+  // Debian's GL2PS has no PNG support and leaves raster layers (and, offscreen, the
+  // geometry) out of SVG: embed the full render as a PNG image under GL2PS's text,
+  // which stays as (transparent, searchable) SVG text.
+  std::ifstream in(written, std::ios::binary);
+  std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  in.close();
+  std::filesystem::remove(written, ec);
+  const std::vector<unsigned char> png = encodePng(renderToImage(renderers, width, height), 96.0);
+  const std::string image = "<image x=\"0\" y=\"0\" width=\"" + std::to_string(width) +
+                            "\" height=\"" + std::to_string(height) +
+                            "\" xlink:href=\"data:image/png;base64," + base64(png) + "\"/>\n";
+  const std::size_t group = svg.find("<g>");
+  if (group == std::string::npos)
+    throw Error("GL2PS wrote no SVG group for '" + target.string() + "'");
+  svg.insert(group + 4, image);
+  for (std::size_t at = svg.find("<text "); at != std::string::npos;
+       at = svg.find("<text ", at + 6))
+    svg.insert(at + 6, "fill-opacity=\"0\" ");
+  writeFileAtomically(target, svg);
 }
 
 }  // namespace pfslam

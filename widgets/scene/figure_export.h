@@ -1,6 +1,8 @@
 #pragma once
 // Figure files: PNG (chosen pixel size, DPI recorded in the pHYs chunk), and SVG/PDF
-// through VTK's GL2PS exporter (vector lines and text; images embedded as raster).
+// through VTK's GL2PS exporter. PDF: GL2PS output as is. SVG: Debian's GL2PS cannot
+// embed images, so the render is embedded as a PNG <image> under GL2PS's text
+// elements (kept as transparent, searchable SVG text).
 // Every file is written atomically (common/atomic_file.h). Errors throw pfslam::Error
 // naming the file.
 #include <filesystem>

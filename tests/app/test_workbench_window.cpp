@@ -233,6 +233,18 @@ class TestWorkbenchWindow : public QObject {
     window->actions().runPause->trigger();
     QVERIFY(QTest::qWaitFor([&] { return window->session().running(); }, kWaitMs));
     QVERIFY(waitForFrame(*window, [](const RunFrame& f) { return f.done > 50; }));
+    // The view repaints while the run goes on; the rate is reported, not asserted
+    // (speed belongs in benchmarks).
+    const long long paintsBefore = window->mapView()->paintCount();
+    const std::size_t doneBefore = window->session().latestFrame()->done;
+    QElapsedTimer clock;
+    clock.start();
+    QTest::qWait(5000);
+    const double seconds = clock.elapsed() / 1000.0;
+    const long long paints = window->mapView()->paintCount() - paintsBefore;
+    qInfo("map view: %.1f frames/s over %.1f s of run (%.0f events/s)", paints / seconds, seconds,
+          (window->session().latestFrame()->done - doneBefore) / seconds);
+    QVERIFY(paints > 0);
     const QThread* thread = window->session().thread();
     QVERIFY(thread->isRunning());
     QVERIFY(window->close());

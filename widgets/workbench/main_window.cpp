@@ -88,9 +88,11 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(dataset, params);
   tabifyDockWidget(params, display);
   dataset->raise();
-  makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
-  makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
-  resizeDocks({dataset}, {430}, Qt::Horizontal);
+  auto* playback =
+      makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
+  auto* plots = makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
+  resizeDocks({dataset, playback}, {420, 460}, Qt::Horizontal);
+  resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {

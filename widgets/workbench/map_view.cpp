@@ -1,6 +1,5 @@
 #include "workbench/map_view.h"
 
-#include <QEvent>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
@@ -10,9 +9,25 @@
 
 namespace pfslam {
 
+// The bridge widget, counting the frames it renders.
+class MapView::CountingView : public VtkViewWidget {
+ public:
+  using VtkViewWidget::VtkViewWidget;
+  long long frames() const { return frames_; }
+
+ protected:
+  void paintGL() override {
+    ++frames_;
+    VtkViewWidget::paintGL();
+  }
+
+ private:
+  long long frames_ = 0;
+};
+
 MapView::MapView(QWidget* parent)
     : QWidget(parent),
-      view_(new VtkViewWidget(this)),
+      view_(new CountingView(this)),
       pfScene_(std::make_unique<MapScene>()),
       drScene_(std::make_unique<MapScene>()) {
   auto* box = new QVBoxLayout(this);
@@ -27,8 +42,6 @@ MapView::MapView(QWidget* parent)
     if (layout_ == MapLayout::SideBySide) bounds.include(drScene_->dataBounds());
     pfScene_->fitCamera(bounds);
   });
-  view_->installEventFilter(this);
-  paintClock_.start();
   setLayout(MapLayout::Overlay);
 }
 
@@ -153,17 +166,12 @@ vtkCamera* MapView::camera() const {
   return pfScene_->renderer()->GetActiveCamera();
 }
 
-bool MapView::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == view_ && event->type() == QEvent::Paint) {
-    ++paintCount_;
-    ++paintsThisSecond_;
-    if (paintClock_.elapsed() >= 1000) {
-      paintsPerSecond_ = paintsThisSecond_;
-      paintsThisSecond_ = 0;
-      paintClock_.restart();
-    }
-  }
-  return QWidget::eventFilter(watched, event);
+long long MapView::paintCount() const {
+  return view_->frames();
+}
+
+VtkViewWidget* MapView::viewWidget() const {
+  return view_;
 }
 
 }  // namespace pfslam

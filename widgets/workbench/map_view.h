@@ -5,10 +5,9 @@
 //  - SideBySide: dead reckoning (left) and the particle filter (right), each on its own
 //    map, in two viewports of one render window sharing one vtkCamera (linked pan/zoom).
 // Frames arrive from the SessionController's repaint timer; setFrame() only updates the
-// scenes' arrays and schedules a repaint. Paints are counted for the fps figure.
+// scenes' arrays and schedules a repaint. Rendered frames are counted (the fps figure).
 #include <memory>
 
-#include <QElapsedTimer>
 #include <QWidget>
 
 #include "scene/map_scene.h"
@@ -47,26 +46,23 @@ class MapView : public QWidget {
   const SceneOptions& sceneOptions() const { return options_; }
   RunFramePtr frame() const { return frame_; }
 
-  VtkViewWidget* viewWidget() const { return view_; }
+  VtkViewWidget* viewWidget() const;
   // The camera both maps share.
   vtkCamera* camera() const;
   MapScene& pfScene() { return *pfScene_; }
   MapScene& drScene() { return *drScene_; }
-  // Paint events of the view over the last full second.
-  int paintsPerSecond() const { return paintsPerSecond_; }
-  long long paintCount() const { return paintCount_; }
+  // Frames the view has rendered (paintGL calls) since it was created.
+  long long paintCount() const;
 
  public slots:
   void fitView();
-
- protected:
-  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void applyInputs();
   SnapshotPtr withThresholds(const SnapshotPtr& snapshot) const;
 
-  VtkViewWidget* view_;
+  class CountingView;
+  CountingView* view_;
   std::unique_ptr<MapScene> pfScene_;
   std::unique_ptr<MapScene> drScene_;
   MapLayout layout_ = MapLayout::Overlay;
@@ -78,10 +74,6 @@ class MapView : public QWidget {
   // Grids re-thresholded for display, cached by the source grid.
   mutable std::shared_ptr<const GridImage> cachedSource_[2];
   mutable std::shared_ptr<const GridImage> cachedCopy_[2];
-  QElapsedTimer paintClock_;
-  int paintsThisSecond_ = 0;
-  int paintsPerSecond_ = 0;
-  long long paintCount_ = 0;
 };
 
 }  // namespace pfslam

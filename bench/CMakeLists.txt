@@ -6,14 +6,22 @@ add_executable(bench_texture bench_texture.cpp)
 target_link_libraries(bench_texture PRIVATE pfslam_texture pfslam_io pfslam_sim opencv_imgcodecs
   benchmark::benchmark pfslam_warnings)
 
+# SLAM kernels: laser-grid correlation (particle-beam evaluations/s), ray casting.
+add_executable(bench_slam bench_slam.cpp)
+target_link_libraries(bench_slam PRIVATE pfslam_observation benchmark::benchmark pfslam_warnings)
+
+# Loaders: CARMEN log load wall time, npz reader throughput (MB/s).
+add_executable(bench_loaders bench_loaders.cpp)
+target_link_libraries(bench_loaders PRIVATE pfslam_io PkgConfig::LIBZIP benchmark::benchmark
+  pfslam_warnings)
+
+# Simulator: world generation, path, LiDAR scans/s, one RGB-D frame, the demo dataset.
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE pfslam_sim benchmark::benchmark pfslam_warnings)
+
 # Map view repaint: MapScene update + offscreen render, 1000 × 1000 grid, 100 particles
 # (fps counter). GUI builds only; run under xvfb-run.
 if(PFSLAM_BUILD_GUI)
   add_executable(bench_scene bench_scene.cpp)
   target_link_libraries(bench_scene PRIVATE pfslam_scene benchmark::benchmark pfslam_warnings)
 endif()
-
-# Loaders: CARMEN log load wall time, npz reader throughput (MB/s).
-add_executable(bench_loaders bench_loaders.cpp)
-target_link_libraries(bench_loaders PRIVATE pfslam_io PkgConfig::LIBZIP benchmark::benchmark
-  pfslam_warnings)

@@ -52,7 +52,8 @@ class ProgressBar {
     last_ = now;
     const int width = 40, filled = static_cast<int>(width * done / total);
     std::fprintf(stderr, "\r[%s%s] %3d%% %zu/%zu events", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total), done, total);
+                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total),
+                 done, total);
     if (done == total) std::fputc('\n', stderr);
     return true;
   }
@@ -108,8 +109,9 @@ void printSummary(const nlohmann::json& report) {
     if (e["scores"].contains("relations")) {
       const auto& r = e["scores"]["relations"];
       std::cout << ", relations " << r["translationM"]["mean"].get<double>() << " ± "
-                << r["translationM"]["std"].get<double>() << " m, " << r["rotationDeg"]["mean"].get<double>()
-                << " ± " << r["rotationDeg"]["std"].get<double>() << " deg (" << r["scored"] << " scored)";
+                << r["translationM"]["std"].get<double>() << " m, "
+                << r["rotationDeg"]["mean"].get<double>() << " ± "
+                << r["rotationDeg"]["std"].get<double>() << " deg (" << r["scored"] << " scored)";
     }
     if (e["scores"].contains("groundTruth")) {
       std::cout << ", ATE " << e["scores"]["groundTruth"]["ate"]["rmse"].get<double>() << " m";
@@ -134,8 +136,9 @@ int runCommand(const RunArgs& a) {
     engines.push_back(makeEngine(a.engine, options));
   }
   std::vector<Relation> relations;
-  const std::filesystem::path relationsFile = 
-      a.relations.empty() ? defaultRelations(dataset->sourcePath) : std::filesystem::path(a.relations);
+  const std::filesystem::path relationsFile = a.relations.empty()
+                                                  ? defaultRelations(dataset->sourcePath)
+                                                  : std::filesystem::path(a.relations);
   if (!relationsFile.empty()) relations = readRelations(relationsFile);
   RunFiguresOption figures(a.figures);
   figures.wrap(engines);
@@ -144,7 +147,8 @@ int runCommand(const RunArgs& a) {
   session.run([&](std::size_t done, std::size_t total) { return bar(done, total); });
   writeOutputs(session, a.out);
   figures.write(session, a.out);
-  nlohmann::json report = buildRunReport(session, options, presetName, relationsFile.empty() ? nullptr : &relations);
+  nlohmann::json report =
+      buildRunReport(session, options, presetName, relationsFile.empty() ? nullptr : &relations);
   if (!relationsFile.empty()) report["relationsFile"] = relationsFile.string();
   writeJsonReport(std::filesystem::path(a.out) / "report.json", report);
   if (!a.quiet) printSummary(report);
@@ -155,17 +159,22 @@ int runCommand(const RunArgs& a) {
 
 void registerRunCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* run = app.add_subcommand("run", "Run SLAM over a dataset and export map, trajectories and report");
+  CLI::App* run =
+      app.add_subcommand("run", "Run SLAM over a dataset and export map, trajectories and report");
   run->add_option("dataset", args->dataset, "Dataset file/folder, or \"demo\"")->required();
-  run->add_option("--preset", args->preset, "Preset name or JSON file (default: the dataset family's)");
+  run->add_option("--preset", args->preset,
+                  "Preset name or JSON file (default: the dataset family's)");
   run->add_option("--set", args->overrides, "Override an option: key.path=value (repeatable)");
   run->add_option("--particles", args->particles, "Number of particles");
   run->add_option("--seed", args->seed, "Random seed");
-  run->add_option("--engine", args->engine, "pf, dr or all")->check(CLI::IsMember({"pf", "dr", "all"}));
+  run->add_option("--engine", args->engine, "pf, dr or all")
+      ->check(CLI::IsMember({"pf", "dr", "all"}));
   run->add_option("--out", args->out, "Output folder")->capture_default_str();
-  run->add_option("--start", args->start, "Start time, seconds from the dataset's first time stamp");
+  run->add_option("--start", args->start,
+                  "Start time, seconds from the dataset's first time stamp");
   run->add_option("--end", args->end, "End time, seconds from the dataset's first time stamp");
-  run->add_option("--relations", args->relations, "Relations file to score against (default: beside the log)");
+  run->add_option("--relations", args->relations,
+                  "Relations file to score against (default: beside the log)");
   run->add_flag("--quiet", args->quiet, "No progress bar and no summary");
   run->add_flag("--figures", args->figures,
                 "Also write map/comparison/neff/timing figures (PNG; map also SVG, PDF)");

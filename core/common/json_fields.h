@@ -18,7 +18,8 @@ namespace pfslam {
 class JsonFields {
  public:
   // `path` is the key path of `object` ("" for the root).
-  JsonFields(const nlohmann::json& object, std::string path) : json_(object), path_(std::move(path)) {
+  JsonFields(const nlohmann::json& object, std::string path)
+      : json_(object), path_(std::move(path)) {
     if (!json_.is_object()) throw ConfigError(where() + "expected an object");
   }
 

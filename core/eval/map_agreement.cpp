@@ -4,11 +4,13 @@
 
 namespace pfslam {
 
-MapAgreement compareMaps(const GridImage& est, const GroundTruth& truth, const Pose2& estimateToTruth) {
+MapAgreement compareMaps(const GridImage& est, const GroundTruth& truth,
+                         const Pose2& estimateToTruth) {
   MapAgreement out;
   if (truth.occupancy.empty() || est.width == 0) return out;
   const Pose2 truthToEstimate = estimateToTruth.inverse();
-  const float occupied = static_cast<float>(std::log(est.occupiedThreshold / (1.0 - est.occupiedThreshold)));
+  const float occupied =
+      static_cast<float>(std::log(est.occupiedThreshold / (1.0 - est.occupiedThreshold)));
   const float freeL = static_cast<float>(std::log(est.freeThreshold / (1.0 - est.freeThreshold)));
   std::size_t correct = 0, estOccupied = 0, truePositive = 0, trueOccupiedInside = 0;
   for (int r = 0; r < truth.occupancy.rows; ++r) {
@@ -33,7 +35,9 @@ MapAgreement compareMaps(const GridImage& est, const GroundTruth& truth, const P
       }
     }
   }
-  const auto ratio = [](std::size_t a, std::size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  const auto ratio = [](std::size_t a, std::size_t b) {
+    return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
+  };
   out.accuracy = ratio(correct, out.knownCells);
   out.occupiedPrecision = ratio(truePositive, estOccupied);
   out.occupiedRecall = ratio(truePositive, trueOccupiedInside);

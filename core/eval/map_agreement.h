@@ -12,13 +12,14 @@
 namespace pfslam {
 
 struct MapAgreement {
-  std::size_t knownCells = 0;       // true cells whose estimate is free or occupied
-  double accuracy = 0.0;            // fraction of known cells classified correctly
-  double occupiedPrecision = 0.0;   // estimated occupied cells that are truly occupied
-  double occupiedRecall = 0.0;      // truly occupied cells (inside the estimate) found occupied
+  std::size_t knownCells = 0;      // true cells whose estimate is free or occupied
+  double accuracy = 0.0;           // fraction of known cells classified correctly
+  double occupiedPrecision = 0.0;  // estimated occupied cells that are truly occupied
+  double occupiedRecall = 0.0;     // truly occupied cells (inside the estimate) found occupied
 };
 
 // `estimateToTruth` maps the estimate's world frame into the truth frame.
-MapAgreement compareMaps(const GridImage& estimate, const GroundTruth& truth, const Pose2& estimateToTruth = {});
+MapAgreement compareMaps(const GridImage& estimate, const GroundTruth& truth,
+                         const Pose2& estimateToTruth = {});
 
 }  // namespace pfslam

@@ -13,7 +13,8 @@ namespace pfslam {
 namespace {
 
 // Index of the pose nearest to t within tolerance.
-std::optional<std::size_t> nearestPose(const std::vector<TimedPose>& trajectory, double t, double tolerance) {
+std::optional<std::size_t> nearestPose(const std::vector<TimedPose>& trajectory, double t,
+                                       double tolerance) {
   const auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t,
                                    [](const TimedPose& p, double time) { return p.t < time; });
   std::optional<std::size_t> best;
@@ -42,7 +43,8 @@ std::vector<Relation> readRelations(const std::filesystem::path& file) {
     std::istringstream fields(line);
     Relation r;
     double dz = 0, roll = 0, pitch = 0;
-    if (!(fields >> r.t1 >> r.t2 >> r.delta.x >> r.delta.y >> dz >> roll >> pitch >> r.delta.theta) ||
+    if (!(fields >> r.t1 >> r.t2 >> r.delta.x >> r.delta.y >> dz >> roll >> pitch >>
+          r.delta.theta) ||
         !std::isfinite(r.t1) || !std::isfinite(r.t2) || !std::isfinite(r.delta.x) ||
         !std::isfinite(r.delta.y) || !std::isfinite(r.delta.theta)) {
       throw DataError(file.string() + ":" + std::to_string(number) +

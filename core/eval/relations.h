@@ -27,12 +27,12 @@ struct MeanStd {
 };
 
 struct RelationsError {
-  std::size_t scored = 0;     // relations whose two times matched trajectory poses
-  std::size_t unmatched = 0;  // relations with a time without a pose
-  MeanStd translation;        // m
-  MeanStd rotation;           // deg
-  MeanStd translationSquared; // m²
-  MeanStd rotationSquared;    // deg²
+  std::size_t scored = 0;      // relations whose two times matched trajectory poses
+  std::size_t unmatched = 0;   // relations with a time without a pose
+  MeanStd translation;         // m
+  MeanStd rotation;            // deg
+  MeanStd translationSquared;  // m²
+  MeanStd rotationSquared;     // deg²
 };
 
 // Scores `trajectory` (sorted by time). A relation time matches the pose with the

@@ -16,7 +16,8 @@ std::vector<PosePair> associateByTime(const std::vector<TimedPose>& estimate,
   for (const TimedPose& e : estimate) {
     auto it = std::lower_bound(reference.begin(), reference.end(), e.t,
                                [](const TimedPose& p, double t) { return p.t < t; });
-    if (it == reference.end() || (it != reference.begin() && e.t - std::prev(it)->t < it->t - e.t)) {
+    if (it == reference.end() ||
+        (it != reference.begin() && e.t - std::prev(it)->t < it->t - e.t)) {
       it = std::prev(it);
     }
     if (std::abs(it->t - e.t) <= tolerance) pairs.push_back({e.pose, it->pose});
@@ -43,7 +44,8 @@ Pose2 alignSE2(const std::vector<PosePair>& pairs) {
   }
   const double theta = std::atan2(sxy, sxx);
   const double c = std::cos(theta), s = std::sin(theta);
-  return {meanR.x() - (c * meanE.x() - s * meanE.y()), meanR.y() - (s * meanE.x() + c * meanE.y()), theta};
+  return {meanR.x() - (c * meanE.x() - s * meanE.y()), meanR.y() - (s * meanE.x() + c * meanE.y()),
+          theta};
 }
 
 TrajectoryError compareTrajectories(const std::vector<TimedPose>& estimate,

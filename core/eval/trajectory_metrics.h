@@ -20,18 +20,19 @@ struct PosePair {
 // Pairs each estimated pose with the reference pose nearest in time (within `tolerance`
 // seconds); unmatched estimates are left out.
 std::vector<PosePair> associateByTime(const std::vector<TimedPose>& estimate,
-                                      const std::vector<TimedPose>& reference, double tolerance = 0.02);
+                                      const std::vector<TimedPose>& reference,
+                                      double tolerance = 0.02);
 
 // The rigid transform A minimising Σ |A·p_est − p_ref|² over the positions.
 Pose2 alignSE2(const std::vector<PosePair>& pairs);
 
 struct TrajectoryError {
   std::size_t pairs = 0;
-  Pose2 alignment;        // estimate → reference frame
-  double ateRmse = 0.0;   // m, after alignment
-  MeanStd ate;            // m
-  double rpeTransRmse = 0.0;  // m
-  double rpeRotRmseDeg = 0.0; // deg
+  Pose2 alignment;             // estimate → reference frame
+  double ateRmse = 0.0;        // m, after alignment
+  MeanStd ate;                 // m
+  double rpeTransRmse = 0.0;   // m
+  double rpeRotRmseDeg = 0.0;  // deg
 };
 
 // ATE after alignment and RPE over pose pairs `delta` indices apart.

@@ -12,7 +12,8 @@ void parseFilterOptions(JsonFields& f, FilterOptions& o) {
               {"systematic", ResampleMethod::Systematic},
               {"multinomial", ResampleMethod::Multinomial}});
   if (o.particles == 0) f.fail("particles", "expected at least 1");
-  if (!(o.resampleRatio >= 0.0 && o.resampleRatio <= 1.0)) f.fail("resampleRatio", "expected a value in [0, 1]");
+  if (!(o.resampleRatio >= 0.0 && o.resampleRatio <= 1.0))
+    f.fail("resampleRatio", "expected a value in [0, 1]");
 }
 
 nlohmann::json toJson(const FilterOptions& o) {

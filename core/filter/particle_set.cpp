@@ -6,7 +6,8 @@
 namespace pfslam {
 
 ParticleSet::ParticleSet(std::size_t n, const Pose2& pose)
-    : poses_(n, pose), logWeights_(n, -std::log(static_cast<double>(std::max<std::size_t>(n, 1)))) {}
+    : poses_(n, pose),
+      logWeights_(n, -std::log(static_cast<double>(std::max<std::size_t>(n, 1)))) {}
 
 void ParticleSet::normalise() {
   if (logWeights_.empty()) return;
@@ -19,7 +20,8 @@ void ParticleSet::normalise() {
 
 std::vector<double> ParticleSet::weights() const {
   std::vector<double> w(logWeights_.size());
-  std::transform(logWeights_.begin(), logWeights_.end(), w.begin(), [](double lw) { return std::exp(lw); });
+  std::transform(logWeights_.begin(), logWeights_.end(), w.begin(),
+                 [](double lw) { return std::exp(lw); });
   return w;
 }
 
@@ -38,7 +40,8 @@ void ParticleSet::select(const std::vector<std::size_t>& indices) {
   scratch_.resize(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i) scratch_[i] = poses_[indices[i]];
   poses_.swap(scratch_);
-  logWeights_.assign(indices.size(), -std::log(static_cast<double>(std::max<std::size_t>(indices.size(), 1))));
+  logWeights_.assign(indices.size(),
+                     -std::log(static_cast<double>(std::max<std::size_t>(indices.size(), 1))));
 }
 
 double effectiveSampleSize(const std::vector<double>& weights) {

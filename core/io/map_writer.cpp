@@ -25,7 +25,7 @@ void writeMap(const std::filesystem::path& pgm, const std::filesystem::path& yam
     }
   });
   writeFileAtomically(yaml, [&](std::ostream& out) {
-    out.precision(std::numeric_limits<double>::max_digits10);
+    out.precision(15);  // 15 significant digits: exact for decimal inputs such as 0.05
     out << "image: " << pgm.filename().string() << "\n"
         << "resolution: " << g.resolution << "\n"
         << "origin: [" << g.originX << ", " << g.originY << ", 0.0]\n"

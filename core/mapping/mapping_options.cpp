@@ -17,8 +17,10 @@ void parseMappingOptions(JsonFields& f, MappingOptions& o) {
   if (!(o.resolution > 0.0)) f.fail("resolution", "expected a positive number");
   if (!(o.initialSize > 0.0)) f.fail("initialSize", "expected a positive number");
   if (!(o.growMargin >= 0.0)) f.fail("growMargin", "expected a non-negative number");
-  if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0)) f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
-  if (!(o.freeThreshold > 0.0 && o.freeThreshold <= o.occupiedThreshold && o.occupiedThreshold < 1.0)) {
+  if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))
+    f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
+  if (!(o.freeThreshold > 0.0 && o.freeThreshold <= o.occupiedThreshold &&
+        o.occupiedThreshold < 1.0)) {
     f.fail("occupiedThreshold", "expected 0 < freeThreshold <= occupiedThreshold < 1");
   }
 }
@@ -32,24 +34,22 @@ void parseScanOptions(JsonFields& f, ScanOptions& o) {
   f.read("groundHeight", o.groundHeight);
   if (!(o.maxRange > o.minRange)) f.fail("maxRange", "expected maxRange > minRange");
   if (o.beamStride < 1) f.fail("beamStride", "expected an integer >= 1");
-  if (!(o.noReturnClearDistance >= 0.0)) f.fail("noReturnClearDistance", "expected a non-negative number");
+  if (!(o.noReturnClearDistance >= 0.0))
+    f.fail("noReturnClearDistance", "expected a non-negative number");
 }
 
 nlohmann::json toJson(const MappingOptions& o) {
-  return {{"resolution", o.resolution},     {"initialSize", o.initialSize},
-          {"growMargin", o.growMargin},     {"logOddsHit", o.logOddsHit},
-          {"logOddsMiss", o.logOddsMiss},   {"logOddsMin", o.logOddsMin},
-          {"logOddsMax", o.logOddsMax},     {"occupiedThreshold", o.occupiedThreshold},
+  return {{"resolution", o.resolution},      {"initialSize", o.initialSize},
+          {"growMargin", o.growMargin},      {"logOddsHit", o.logOddsHit},
+          {"logOddsMiss", o.logOddsMiss},    {"logOddsMin", o.logOddsMin},
+          {"logOddsMax", o.logOddsMax},      {"occupiedThreshold", o.occupiedThreshold},
           {"freeThreshold", o.freeThreshold}};
 }
 
 nlohmann::json toJson(const ScanOptions& o) {
-  return {{"minRange", o.minRange},
-          {"maxRange", o.maxRange},
-          {"beamStride", o.beamStride},
-          {"noReturnClearDistance", o.noReturnClearDistance},
-          {"removeGround", o.removeGround},
-          {"groundHeight", o.groundHeight}};
+  return {{"minRange", o.minRange},         {"maxRange", o.maxRange},
+          {"beamStride", o.beamStride},     {"noReturnClearDistance", o.noReturnClearDistance},
+          {"removeGround", o.removeGround}, {"groundHeight", o.groundHeight}};
 }
 
 }  // namespace pfslam

@@ -10,15 +10,15 @@ namespace pfslam {
 // logOddsHit at its endpoint cell and subtracts logOddsMiss along the ray (Bresenham),
 // each cell clamped to [logOddsMin, logOddsMax]; probability p = 1/(1 + e^-l).
 struct MappingOptions {
-  double resolution = 0.05;          // metres per cell
-  double initialSize = 20.0;         // metres, side of the square grid at the start
-  double growMargin = 10.0;          // metres added beyond what must fit when growing
-  double logOddsHit = std::log(4.0);   // trust in a hit: p(hit | occupied) = 0.8
-  double logOddsMiss = std::log(4.0);  // subtracted for each traversed free cell
+  double resolution = 0.05;                  // metres per cell
+  double initialSize = 20.0;                 // metres, side of the square grid at the start
+  double growMargin = 10.0;                  // metres added beyond what must fit when growing
+  double logOddsHit = std::log(4.0);         // trust in a hit: p(hit | occupied) = 0.8
+  double logOddsMiss = std::log(4.0);        // subtracted for each traversed free cell
   double logOddsMin = -4.0 * std::log(4.0);  // clamps (report 003 thresholds at ±4 log 4)
   double logOddsMax = 4.0 * std::log(4.0);
-  double occupiedThreshold = 0.65;   // p above: occupied (binarised map, export)
-  double freeThreshold = 0.35;       // p below: free; between: unknown
+  double occupiedThreshold = 0.65;  // p above: occupied (binarised map, export)
+  double freeThreshold = 0.35;      // p below: free; between: unknown
 };
 
 // Which beams of a scan are used and how they are placed in the body frame.

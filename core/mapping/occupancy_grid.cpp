@@ -8,7 +8,9 @@
 namespace pfslam {
 namespace {
 
-float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
+float logit(double p) {
+  return static_cast<float>(std::log(p / (1.0 - p)));
+}
 
 }  // namespace
 
@@ -44,7 +46,8 @@ CellState OccupancyGrid::state(int col, int row) const {
 
 void OccupancyGrid::addLogOdds(int col, int row, float delta) {
   float& l = logOdds_[index(col, row)];
-  l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin), static_cast<float>(options_.logOddsMax));
+  l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin),
+                 static_cast<float>(options_.logOddsMax));
   raster_[rasterCell(col, row)] = l > occupiedLogOdds_ ? 1 : 0;
 }
 
@@ -73,7 +76,8 @@ void OccupancyGrid::resize(int col0, int row0, int newWidth, int newHeight) {
   height_ = newHeight;
   raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
   for (int r = 0; r < height_; ++r) {
-    for (int c = 0; c < width_; ++c) raster_[rasterCell(c, r)] = logOdds_[index(c, r)] > occupiedLogOdds_ ? 1 : 0;
+    for (int c = 0; c < width_; ++c)
+      raster_[rasterCell(c, r)] = logOdds_[index(c, r)] > occupiedLogOdds_ ? 1 : 0;
   }
   ++revision_;
 }

@@ -24,7 +24,8 @@ class OccupancyGrid {
  public:
   static constexpr int kRasterPad = 64;  // cells of zero border around the raster
 
-  explicit OccupancyGrid(const MappingOptions& options = {}, const Eigen::Vector2d& centre = {0.0, 0.0});
+  explicit OccupancyGrid(const MappingOptions& options = {},
+                         const Eigen::Vector2d& centre = {0.0, 0.0});
 
   double resolution() const { return resolution_; }
   double originX() const { return originX_; }
@@ -36,7 +37,9 @@ class OccupancyGrid {
 
   // Cell of a world point (may lie outside the grid).
   Eigen::Vector2i cellOf(double x, double y) const;
-  bool contains(int col, int row) const { return col >= 0 && row >= 0 && col < width_ && row < height_; }
+  bool contains(int col, int row) const {
+    return col >= 0 && row >= 0 && col < width_ && row < height_;
+  }
   float logOdds(int col, int row) const { return logOdds_[index(col, row)]; }
   double probability(int col, int row) const;
   CellState state(int col, int row) const;

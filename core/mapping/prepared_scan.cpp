@@ -20,12 +20,14 @@ Eigen::Isometry3d headTransform(const HeadAngles& head, const RobotModel& robot)
 
 }  // namespace
 
-void prepareScan(const Scan& scan, const RobotModel& robot, const ScanOptions& o, PreparedScan& out) {
+void prepareScan(const Scan& scan, const RobotModel& robot, const ScanOptions& o,
+                 PreparedScan& out) {
   out.clear();
   const float maxRange = std::min(static_cast<float>(o.maxRange), scan.rangeMax);
   const float minRange = std::max(static_cast<float>(o.minRange), scan.rangeMin);
   const bool useHead = scan.head.has_value();
-  const Eigen::Isometry3d head = useHead ? headTransform(*scan.head, robot) : Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d head =
+      useHead ? headTransform(*scan.head, robot) : Eigen::Isometry3d::Identity();
   const Pose2 mount = robot.lidarPose2();
   const auto toBody = [&](double r, double a, bool checkGround, bool& keep) -> Eigen::Vector2f {
     const Eigen::Vector2d local(r * std::cos(a), r * std::sin(a));
@@ -46,7 +48,8 @@ void prepareScan(const Scan& scan, const RobotModel& robot, const ScanOptions& o
       const Eigen::Vector2f p = toBody(r, a, true, keep);
       if (keep) out.hits.push_back(p);
     } else if (o.noReturnClearDistance > 0.0) {
-      const Eigen::Vector2f p = toBody(std::min<double>(o.noReturnClearDistance, maxRange), a, false, keep);
+      const Eigen::Vector2f p =
+          toBody(std::min<double>(o.noReturnClearDistance, maxRange), a, false, keep);
       out.clearRays.push_back(p);
     }
   }

@@ -26,6 +26,7 @@ struct PreparedScan {
 // frame goes to the body as Rz(neckYaw)·Ry(headPitch)·(p + lidarAboveHead·z) +
 // headAboveBody·z and is dropped when bodyHeight + z ≤ groundHeight (reports 000, 003);
 // otherwise the planar mount RobotModel::lidarPose2() is applied.
-void prepareScan(const Scan& scan, const RobotModel& robot, const ScanOptions& options, PreparedScan& out);
+void prepareScan(const Scan& scan, const RobotModel& robot, const ScanOptions& options,
+                 PreparedScan& out);
 
 }  // namespace pfslam

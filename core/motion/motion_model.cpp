@@ -30,7 +30,8 @@ Pose2 sampleIncrement(const Pose2& d, const MotionOptions& o, RandomStream& rand
   const double noisyRot1 = rot1 + sdRot1 * random.gaussian();
   const double noisyTrans = trans + sdTrans * random.gaussian();
   const double noisyRot2 = rot2 + sdRot2 * random.gaussian();
-  Pose2 out{noisyTrans * std::cos(noisyRot1), noisyTrans * std::sin(noisyRot1), noisyRot1 + noisyRot2};
+  Pose2 out{noisyTrans * std::cos(noisyRot1), noisyTrans * std::sin(noisyRot1),
+            noisyRot1 + noisyRot2};
   out.x += o.sigmaX * random.gaussian();
   out.y += o.sigmaY * random.gaussian();
   out.theta = wrapAngle(out.theta + o.sigmaTheta * random.gaussian());

@@ -14,7 +14,9 @@ namespace pfslam {
 Pose2 motionIncrement(const MotionInput& input);
 
 // Noise-free prediction: pose ⊕ increment.
-inline Pose2 predictPose(const Pose2& pose, const Pose2& increment) { return pose * increment; }
+inline Pose2 predictPose(const Pose2& pose, const Pose2& increment) {
+  return pose * increment;
+}
 
 // True when the increment is below the stationary thresholds.
 bool isStationary(const Pose2& increment, const MotionOptions& options);

@@ -25,7 +25,7 @@ std::size_t windowStarts(const OccupancyGrid& grid, const std::vector<Eigen::Vec
   const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
   const int pad = OccupancyGrid::kRasterPad;
   const int stride = grid.rasterStride();
-  const int maxCol = stride - readWidth;          // last valid window start column
+  const int maxCol = stride - readWidth;  // last valid window start column
   const int maxRow = grid.rasterRows() - (2 * k + 1);
   const std::int64_t bias = static_cast<std::int64_t>(kFloorBias);
   std::size_t n = 0;
@@ -58,7 +58,8 @@ void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint8_t* p = raster + starts[i];
       for (int r = 0; r < Side; ++r) {
-        acc[r] = _mm_add_epi8(acc[r], _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + r * stride)));
+        acc[r] =
+            _mm_add_epi8(acc[r], _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + r * stride)));
       }
     }
     for (int r = 0; r < Side; ++r) {
@@ -76,8 +77,8 @@ void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_
 #endif
 
 // Portable path for any window size.
-void accumulateWindowsScalar(const std::uint8_t* raster, int stride, int side, const std::int32_t* starts,
-                             std::size_t n, std::int32_t* scores) {
+void accumulateWindowsScalar(const std::uint8_t* raster, int stride, int side,
+                             const std::int32_t* starts, std::size_t n, std::int32_t* scores) {
   std::fill(scores, scores + side * side, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = raster + starts[i];
@@ -92,15 +93,24 @@ using Kernel = void (*)(const std::uint8_t*, int, const std::int32_t*, std::size
 Kernel vectorKernel(int side) {
 #if defined(__SSE2__)
   switch (side) {
-    case 1: return &accumulateWindows<1>;
-    case 3: return &accumulateWindows<3>;
-    case 5: return &accumulateWindows<5>;
-    case 7: return &accumulateWindows<7>;
-    case 9: return &accumulateWindows<9>;
-    case 11: return &accumulateWindows<11>;
-    case 13: return &accumulateWindows<13>;
-    case 15: return &accumulateWindows<15>;
-    default: return nullptr;
+    case 1:
+      return &accumulateWindows<1>;
+    case 3:
+      return &accumulateWindows<3>;
+    case 5:
+      return &accumulateWindows<5>;
+    case 7:
+      return &accumulateWindows<7>;
+    case 9:
+      return &accumulateWindows<9>;
+    case 11:
+      return &accumulateWindows<11>;
+    case 13:
+      return &accumulateWindows<13>;
+    case 15:
+      return &accumulateWindows<15>;
+    default:
+      return nullptr;
   }
 #else
   (void)side;
@@ -116,13 +126,15 @@ double CorrelationMatcher::yawOffset(int j) const {
   return (j - 0.5 * (options_.yawOffsets - 1)) * options_.yawStep;
 }
 
-void CorrelationMatcher::binaryScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
-                                      const Pose2& pose, CorrelationWorkspace& work) const {
+void CorrelationMatcher::binaryScores(const OccupancyGrid& grid,
+                                      const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                      CorrelationWorkspace& work) const {
   const int k = options_.windowHalfCells, side = windowSide();
   const Kernel kernel = vectorKernel(side);
   work.windowStart.resize(body.size());
   work.scores.resize(static_cast<std::size_t>(side) * side);
-  const std::size_t n = windowStarts(grid, body, pose, k, kernel ? 16 : side, work.windowStart.data());
+  const std::size_t n =
+      windowStarts(grid, body, pose, k, kernel ? 16 : side, work.windowStart.data());
   if (kernel) {
     kernel(grid.raster(), grid.rasterStride(), work.windowStart.data(), n, work.scores.data());
   } else {
@@ -131,13 +143,15 @@ void CorrelationMatcher::binaryScores(const OccupancyGrid& grid, const std::vect
   }
 }
 
-void CorrelationMatcher::logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
-                                       const Pose2& pose, CorrelationWorkspace& work) const {
+void CorrelationMatcher::logOddsScores(const OccupancyGrid& grid,
+                                       const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                       CorrelationWorkspace& work) const {
   const int k = options_.windowHalfCells, side = windowSide();
   work.logOddsScores.assign(static_cast<std::size_t>(side) * side, 0.0F);
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (const Eigen::Vector2f& b : body) {
-    const Eigen::Vector2i cell = grid.cellOf(pose.x + c * b.x() - s * b.y(), pose.y + s * b.x() + c * b.y());
+    const Eigen::Vector2i cell =
+        grid.cellOf(pose.x + c * b.x() - s * b.y(), pose.y + s * b.x() + c * b.y());
     for (int dy = -k; dy <= k; ++dy) {
       for (int dx = -k; dx <= k; ++dx) {
         if (!grid.contains(cell.x() + dx, cell.y() + dy)) continue;
@@ -147,9 +161,9 @@ void CorrelationMatcher::logOddsScores(const OccupancyGrid& grid, const std::vec
   }
 }
 
-void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
-                                     const Pose2& pose, CorrelationWorkspace& work,
-                                     std::vector<double>& out) const {
+void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid,
+                                     const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                     CorrelationWorkspace& work, std::vector<double>& out) const {
   const std::size_t cells = static_cast<std::size_t>(windowSide()) * windowSide();
   out.resize(cells);
   if (options_.score == CorrelationScore::Binary) {
@@ -161,8 +175,9 @@ void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid, const std::vecto
   }
 }
 
-MatchResult CorrelationMatcher::match(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
-                                      const Pose2& pose, CorrelationWorkspace& work) const {
+MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
+                                      const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                      CorrelationWorkspace& work) const {
   const int k = options_.windowHalfCells, side = windowSide();
   const bool binary = options_.score == CorrelationScore::Binary;
   MatchResult best;
@@ -179,8 +194,11 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid, const std::vect
     }
     for (int r = 0; r < side; ++r) {
       for (int col = 0; col < side; ++col) {
-        const double score = binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col];
         const double distance = (r - k) * (r - k) + (col - k) * (col - k) + yawSteps * yawSteps;
+        const double cells = (r - k) * (r - k) + (col - k) * (col - k);
+        const double score =
+            (binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col]) -
+            options_.shiftPenalty * cells - options_.yawPenalty * yawSteps * yawSteps;
         if (score > bestScore || (score == bestScore && distance < bestDistance)) {
           bestScore = score;
           bestDistance = distance;

@@ -19,7 +19,7 @@
 namespace pfslam {
 
 struct MatchResult {
-  double score = 0.0;  // correlation at the best shift
+  double score = 0.0;  // correlation at the best shift (less the shift penalty)
   int dx = 0, dy = 0;  // best shift, cells (world axes)
   int yawIndex = 0;    // best yaw hypothesis, 0 … yawOffsets−1
   Pose2 pose;          // the hypothesis moved to the best shift

@@ -8,12 +8,18 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   f.read("windowHalfCells", o.windowHalfCells);
   f.read("yawOffsets", o.yawOffsets);
   f.read("yawStep", o.yawStep);
-  f.readEnum("score", o.score, {{"binary", CorrelationScore::Binary}, {"logOdds", CorrelationScore::LogOdds}});
+  f.readEnum("score", o.score,
+             {{"binary", CorrelationScore::Binary}, {"logOdds", CorrelationScore::LogOdds}});
   f.read("temperature", o.temperature);
-  if (o.windowHalfCells < 0 || o.windowHalfCells > 24) f.fail("windowHalfCells", "expected an integer in [0, 24]");
+  f.read("shiftPenalty", o.shiftPenalty);
+  f.read("yawPenalty", o.yawPenalty);
+  if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
+    f.fail("windowHalfCells", "expected an integer in [0, 24]");
   if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
   if (!(o.yawStep >= 0.0)) f.fail("yawStep", "expected a non-negative number");
   if (!(o.temperature > 0.0)) f.fail("temperature", "expected a positive number");
+  if (!(o.shiftPenalty >= 0.0)) f.fail("shiftPenalty", "expected a non-negative number");
+  if (!(o.yawPenalty >= 0.0)) f.fail("yawPenalty", "expected a non-negative number");
 }
 
 nlohmann::json toJson(const CorrelationOptions& o) {
@@ -21,7 +27,9 @@ nlohmann::json toJson(const CorrelationOptions& o) {
           {"yawOffsets", o.yawOffsets},
           {"yawStep", o.yawStep},
           {"score", o.score == CorrelationScore::Binary ? "binary" : "logOdds"},
-          {"temperature", o.temperature}};
+          {"temperature", o.temperature},
+          {"shiftPenalty", o.shiftPenalty},
+          {"yawPenalty", o.yawPenalty}};
 }
 
 }  // namespace pfslam

@@ -12,12 +12,19 @@ enum class CorrelationScore {
 };
 
 struct CorrelationOptions {
-  int windowHalfCells = 4;   // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
-  int yawOffsets = 5;        // number of yaw hypotheses, centred on the particle's heading
+  int windowHalfCells = 4;  // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
+  int yawOffsets = 5;       // number of yaw hypotheses, centred on the particle's heading
   double yawStep = 0.0087266462599716477;  // radians between yaw hypotheses (0.5°)
   CorrelationScore score = CorrelationScore::Binary;
   // Weights are multiplied by softmax(score / temperature) (score units).
   double temperature = 1.0;
+  // Motion prior on the shift: the score of a hypothesis is reduced by
+  // shiftPenalty · (dx² + dy²) (dx, dy in cells) + yawPenalty · dyaw² (dyaw in yaw steps),
+  // so that along directions the scan does not constrain (corridors) particles are not
+  // dragged across the window by noise in a flat correlation. 0 = the reports' plain
+  // maximum.
+  double shiftPenalty = 0.0;
+  double yawPenalty = 0.0;
 };
 
 class JsonFields;

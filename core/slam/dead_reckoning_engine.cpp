@@ -8,12 +8,14 @@ namespace pfslam {
 namespace {
 
 double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
 
-DeadReckoningEngine::DeadReckoningEngine(const SlamOptions& options) : options_(options), map_(options) {}
+DeadReckoningEngine::DeadReckoningEngine(const SlamOptions& options)
+    : options_(options), map_(options) {}
 
 void DeadReckoningEngine::reset(DatasetPtr dataset) {
   dataset_ = std::move(dataset);

@@ -12,6 +12,8 @@ std::unique_ptr<SlamEngine> makeEngine(const std::string& name, const SlamOption
   throw ConfigError("engine " + name + ": expected one of pf, dr");
 }
 
-std::vector<std::string> engineNames() { return {"pf", "dr"}; }
+std::vector<std::string> engineNames() {
+  return {"pf", "dr"};
+}
 
 }  // namespace pfslam

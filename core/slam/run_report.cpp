@@ -7,7 +7,9 @@
 namespace pfslam {
 namespace {
 
-nlohmann::json meanStdJson(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+nlohmann::json meanStdJson(const MeanStd& m) {
+  return {{"mean", m.mean}, {"std", m.std}};
+}
 
 nlohmann::json datasetJson(const Dataset& d, const RunSession& session) {
   nlohmann::json j = {{"name", d.name},
@@ -33,12 +35,16 @@ nlohmann::json engineJson(const EngineRunStats& s, const Snapshot& snap, double 
           {"resamples", s.resamples},
           {"neff", {{"min", s.neffMin}, {"mean", s.neffMean}, {"max", s.neffMax}}},
           {"timingsMs",
-           {{"predict", s.predictMs}, {"update", s.updateMs}, {"map", s.mapMs},
-            {"resample", s.resampleMs}, {"texture", s.textureMs}}},
+           {{"predict", s.predictMs},
+            {"update", s.updateMs},
+            {"map", s.mapMs},
+            {"resample", s.resampleMs},
+            {"texture", s.textureMs}}},
           {"wallSeconds", s.wallSeconds},
           {"timesRealTime", s.wallSeconds > 0.0 ? datasetSeconds / s.wallSeconds : 0.0},
           {"finalPose", {snap.bestPose.x, snap.bestPose.y, snap.bestPose.theta}},
-          {"map", snap.grid ? nlohmann::json{{"width", snap.grid->width}, {"height", snap.grid->height},
+          {"map", snap.grid ? nlohmann::json{{"width", snap.grid->width},
+                                             {"height", snap.grid->height},
                                              {"resolution", snap.grid->resolution},
                                              {"origin", {snap.grid->originX, snap.grid->originY}}}
                             : nlohmann::json()}};
@@ -46,8 +52,10 @@ nlohmann::json engineJson(const EngineRunStats& s, const Snapshot& snap, double 
 
 nlohmann::json groundTruthScores(const GroundTruth& truth, const Snapshot& snap) {
   const TrajectoryError te = compareTrajectories(snap.trajectory, truth.poses);
-  nlohmann::json j = {{"ate", {{"pairs", te.pairs}, {"rmse", te.ateRmse}, {"mean", te.ate.mean}, {"std", te.ate.std}}},
-                      {"rpe", {{"transRmse", te.rpeTransRmse}, {"rotRmseDeg", te.rpeRotRmseDeg}}}};
+  nlohmann::json j = {
+      {"ate",
+       {{"pairs", te.pairs}, {"rmse", te.ateRmse}, {"mean", te.ate.mean}, {"std", te.ate.std}}},
+      {"rpe", {{"transRmse", te.rpeTransRmse}, {"rotRmseDeg", te.rpeRotRmseDeg}}}};
   if (snap.grid && !truth.occupancy.empty()) {
     const MapAgreement m = compareMaps(*snap.grid, truth, te.alignment);
     j["map"] = {{"knownCells", m.knownCells},
@@ -73,18 +81,20 @@ nlohmann::json buildRunReport(const RunSession& session, const SlamOptions& opti
                               const std::string& preset, const std::vector<Relation>* relations) {
   const Dataset& d = *session.dataset();
   const double seconds = session.datasetSecondsProcessed();
-  nlohmann::json report = {{"version", versionString()},
-                           {"preset", preset},
-                           {"parameters", toJson(options)},
-                           {"dataset", datasetJson(d, session)},
-                           {"wallSeconds", session.wallSeconds()},
-                           {"timesRealTime", session.wallSeconds() > 0.0 ? seconds / session.wallSeconds() : 0.0},
-                           {"engines", nlohmann::json::array()}};
+  nlohmann::json report = {
+      {"version", versionString()},
+      {"preset", preset},
+      {"parameters", toJson(options)},
+      {"dataset", datasetJson(d, session)},
+      {"wallSeconds", session.wallSeconds()},
+      {"timesRealTime", session.wallSeconds() > 0.0 ? seconds / session.wallSeconds() : 0.0},
+      {"engines", nlohmann::json::array()}};
   for (std::size_t i = 0; i < session.engineCount(); ++i) {
     const SnapshotPtr snap = session.engine(i).snapshot();
     nlohmann::json e = engineJson(session.stats(i), *snap, seconds);
     nlohmann::json scores = nlohmann::json::object();
-    if (relations) scores["relations"] = relationsJson(evaluateRelations(snap->trajectory, *relations));
+    if (relations)
+      scores["relations"] = relationsJson(evaluateRelations(snap->trajectory, *relations));
     if (d.groundTruth) scores["groundTruth"] = groundTruthScores(*d.groundTruth, *snap);
     e["scores"] = scores;
     report["engines"].push_back(e);

@@ -58,7 +58,8 @@ void RunSession::feed(const Event& event) {
 
 std::size_t RunSession::advance(std::size_t maxEvents, std::stop_token stop) {
   const auto start = Clock::now();
-  const std::size_t end = maxEvents == 0 ? events_.size() : std::min(events_.size(), position_ + maxEvents);
+  const std::size_t end =
+      maxEvents == 0 ? events_.size() : std::min(events_.size(), position_ + maxEvents);
   std::size_t fed = 0;
   while (position_ < end && !stop.stop_requested()) {
     feed(events_[position_++]);

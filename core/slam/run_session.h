@@ -20,7 +20,7 @@ struct EngineRunStats {
   std::size_t steps = 0;
   std::size_t scanUpdates = 0;
   std::size_t resamples = 0;
-  double neffMin = 0.0;   // over scan updates
+  double neffMin = 0.0;  // over scan updates
   double neffMean = 0.0;
   double neffMax = 0.0;
   double predictMs = 0.0, updateMs = 0.0, mapMs = 0.0, resampleMs = 0.0, textureMs = 0.0;

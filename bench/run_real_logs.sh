@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Runs `pfslam run` + `pfslam eval` on the CARMEN benchmark logs with the carmen preset
+# and prints relations errors (Kümmerle et al. 2009), wall time and × real time.
+# Builds nothing: PFSLAM_BIN points at the pfslam executable (default build/release).
+# Usage: bench/run_real_logs.sh [extra pfslam run arguments, e.g. --particles 50]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="${PFSLAM_BIN:-$here/build/release/app/pfslam}"
+data="${PFSLAM_DATA:-$here/../shared/data}"
+out="${PFSLAM_BENCH_OUT:-$(mktemp -d)}"
+[[ -x "$bin" ]] || { echo "pfslam not found at $bin (set PFSLAM_BIN)" >&2; exit 2; }
+
+printf '%-10s %-4s %9s %9s %10s %10s %8s %10s\n' log engine trans_m trans_sd rot_deg rot_sd wall_s x_realtime
+for log in intel aces mit-csail; do
+  clf="$data/carmen/$log.clf.bz2"
+  [[ -f "$clf" ]] || { echo "$log: $clf missing, skipped" >&2; continue; }
+  dir="$out/$log"
+  "$bin" run "$clf" --preset carmen --engine all --out "$dir" --quiet "$@"
+  for engine in pf dr; do
+    python3 - "$dir/report.json" "$engine" "$log" <<'PY'
+import json, sys
+report = json.load(open(sys.argv[1]))
+for e in report["engines"]:
+    if e["engine"] != sys.argv[2]:
+        continue
+    rel = e["scores"].get("relations")
+    t = rel["translationM"] if rel else {"mean": float("nan"), "std": float("nan")}
+    r = rel["rotationDeg"] if rel else {"mean": float("nan"), "std": float("nan")}
+    print(f'{sys.argv[3]:<10} {e["engine"]:<4} {t["mean"]:9.4f} {t["std"]:9.4f} {r["mean"]:10.4f} {r["std"]:10.4f} '
+          f'{e["wallSeconds"]:8.2f} {e["timesRealTime"]:10.1f}')
+PY
+    if [[ -f "$data/carmen/$log.relations" ]]; then
+      "$bin" eval "$dir/trajectory_$engine.tum" --relations "$data/carmen/$log.relations" > "$dir/eval_$engine.txt"
+    fi
+  done
+done
+echo "outputs in $out" >&2

@@ -1,0 +1,50 @@
+// End to end on the first 1500 scans of the Intel Research Lab log (CARMEN): dead
+// reckoning and the particle filter with the carmen preset, scored by the relations
+// of Kümmerle et al. 2009 that fall inside that span.
+#include <QtTest>
+
+#include "eval/relations.h"
+#include "io/loader_registry.h"
+#include "slam/engine_factory.h"
+#include "slam/run_session.h"
+#include "support/test_data.h"
+
+using namespace pfslam;
+
+class TestE2eIntel : public QObject {
+  Q_OBJECT
+ private slots:
+  void first1500ScansBeatTheBound() {
+    PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
+    PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
+    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
+    QVERIFY(d->scans.size() > 1500);
+    EventStreamOptions span;
+    span.endTime = d->scans[1499].t;
+    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("pf", o));
+    engines.push_back(makeEngine("dr", o));
+    RunSession session(d, std::move(engines), span);
+    QVERIFY(session.run());
+    const auto relations = readRelations(relationsFile);
+    const auto pf = evaluateRelations(session.engine(0).snapshot()->trajectory, relations);
+    const auto dr = evaluateRelations(session.engine(1).snapshot()->trajectory, relations);
+    qInfo("relations in span: %zu; pf %.4f m %.3f deg; dr %.4f m %.3f deg", pf.scored,
+          pf.translation.mean, pf.rotation.mean, dr.translation.mean, dr.rotation.mean);
+    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(1500));
+    QVERIFY(pf.scored > 100);
+    QCOMPARE(pf.scored, dr.scored);
+    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0183 m,
+    // 0.267°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
+    // seconds, so the odometry is already good in translation; the filter must keep that
+    // and remove most of the odometry's rotational error. Bounds: about 2× the measured
+    // PF error, and better than dead reckoning in rotation.
+    QVERIFY2(pf.translation.mean < 0.04, "relations translation");
+    QVERIFY2(pf.rotation.mean < 0.6, "relations rotation");
+    QVERIFY2(pf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestE2eIntel)
+#include "test_e2e_intel.moc"

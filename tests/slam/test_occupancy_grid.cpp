@@ -1,0 +1,107 @@
+// Bresenham rays, log-odds updates with clamping, thresholds and grid growth.
+#include <QtTest>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "mapping/bresenham.h"
+#include "mapping/occupancy_grid.h"
+
+using namespace pfslam;
+
+namespace {
+
+std::vector<std::pair<int, int>> line(int x0, int y0, int x1, int y1) {
+  std::vector<std::pair<int, int>> cells;
+  bresenhamLine(x0, y0, x1, y1, [&](int x, int y) { cells.emplace_back(x, y); });
+  return cells;
+}
+
+MappingOptions smallGrid() {
+  MappingOptions o;
+  o.resolution = 0.1;
+  o.initialSize = 2.0;  // 20 × 20 cells, origin (−1, −1)
+  o.growMargin = 1.0;
+  return o;
+}
+
+}  // namespace
+
+class TestOccupancyGrid : public QObject {
+  Q_OBJECT
+ private slots:
+  void bresenhamKnownSegments() {
+    using C = std::vector<std::pair<int, int>>;
+    QCOMPARE(line(0, 0, 3, 0), (C{{0, 0}, {1, 0}, {2, 0}, {3, 0}}));
+    QCOMPARE(line(0, 0, 3, 3), (C{{0, 0}, {1, 1}, {2, 2}, {3, 3}}));
+    // Exact midpoints (y = 0.5 at x = 1, y = 1.5 at x = 3) step towards the end point.
+    QCOMPARE(line(0, 0, 4, 2), (C{{0, 0}, {1, 1}, {2, 1}, {3, 2}, {4, 2}}));
+    QCOMPARE(line(0, 0, 5, 2), (C{{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 2}, {5, 2}}));
+    QCOMPARE(line(0, 0, -2, 5), (C{{0, 0}, {0, 1}, {-1, 2}, {-1, 3}, {-2, 4}, {-2, 5}}));
+    QCOMPARE(line(2, 2, 2, 2), (C{{2, 2}}));
+  }
+  void logOddsHitsMissesAndClamping() {
+    MappingOptions o = smallGrid();
+    o.logOddsMax = 3.0;
+    o.logOddsMin = -2.0;
+    OccupancyGrid g(o);
+    QCOMPARE(g.width(), 20);
+    QCOMPARE(g.originX(), -1.0);
+    // One beam from (0.05, 0.05) along +x hitting at x = 0.55: cells 10…14 of row 10
+    // are traversed, cell 15 is the hit.
+    PreparedScan scan;
+    scan.origin = {0.05F, 0.05F};
+    scan.hits = {{0.55F, 0.05F}};
+    g.integrate(scan, Pose2{});
+    const float l4 = static_cast<float>(std::log(4.0));
+    QCOMPARE(g.logOdds(15, 10), l4);
+    for (int c = 10; c < 15; ++c) QCOMPARE(g.logOdds(c, 10), -l4);
+    QCOMPARE(g.logOdds(16, 10), 0.0F);
+    QCOMPARE(g.state(15, 10), CellState::Occupied);
+    QCOMPARE(g.state(12, 10), CellState::Free);
+    QCOMPARE(g.state(16, 10), CellState::Unknown);
+    QVERIFY(std::abs(g.probability(15, 10) - 0.8) < 1e-6);  // logistic(log 4) = 0.8
+    // Three more hits clamp at logOddsMax = 3; misses clamp at −2.
+    for (int i = 0; i < 3; ++i) g.integrate(scan, Pose2{});
+    QCOMPARE(g.logOdds(15, 10), 3.0F);
+    QCOMPARE(g.logOdds(12, 10), -2.0F);
+    // The binarised raster follows.
+    QCOMPARE(int(g.raster()[g.rasterCell(15, 10)]), 1);
+    QCOMPARE(int(g.raster()[g.rasterCell(12, 10)]), 0);
+  }
+  void growthKeepsExistingCells() {
+    OccupancyGrid g(smallGrid());
+    g.addLogOdds(3, 4, 1.5F);
+    const double x = g.originX() + 3.5 * g.resolution(), y = g.originY() + 4.5 * g.resolution();
+    g.ensureContains(-5.0, -0.5, 0.5, 7.0);  // far beyond the left and top edges
+    QVERIFY(g.width() > 20 && g.height() > 20);
+    QVERIFY(g.originX() <= -5.0 && g.originY() <= -1.0);
+    const Eigen::Vector2i cell = g.cellOf(x, y);
+    QCOMPARE(g.logOdds(cell.x(), cell.y()), 1.5F);
+    QCOMPARE(int(g.raster()[g.rasterCell(cell.x(), cell.y())]), 1);
+    QVERIFY(g.contains(g.cellOf(-5.0, 7.0).x(), g.cellOf(-5.0, 7.0).y()));
+    // Origins stay whole multiples of the resolution.
+    QVERIFY(std::abs(std::remainder(g.originX(), g.resolution())) < 1e-9);
+  }
+  void scanBeyondTheGridGrowsIt() {
+    OccupancyGrid g(smallGrid());
+    PreparedScan scan;
+    scan.hits = {{4.0F, 0.0F}};
+    g.integrate(scan, Pose2{0.0, 0.0, M_PI / 2});  // beam points to +y: hit at (0, 4)
+    const Eigen::Vector2i hit = g.cellOf(0.0, 4.0);
+    QVERIFY(g.contains(hit.x(), hit.y()));
+    QCOMPARE(g.state(hit.x(), hit.y()), CellState::Occupied);
+  }
+  void imageCopiesGeometryAndValues() {
+    OccupancyGrid g(smallGrid());
+    g.addLogOdds(2, 3, -0.7F);
+    const GridImage im = g.toImage();
+    QCOMPARE(im.width, g.width());
+    QCOMPARE(im.at(2, 3), -0.7F);
+    QCOMPARE(im.originY, g.originY());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestOccupancyGrid)
+#include "test_occupancy_grid.moc"

@@ -1,0 +1,144 @@
+// Engines and RunSession: determinism across thread counts, first-scan map, dead
+// reckoning equals the integrated motion, snapshots share unchanged grids, image
+// events are no updates, cancellation.
+#include <QtTest>
+
+#include <tbb/global_control.h>
+
+#include "common/error.h"
+#include "motion/motion_model.h"
+#include "sim_fixture.h"
+#include "slam/dead_reckoning_engine.h"
+#include "slam/engine_factory.h"
+#include "slam/particle_slam_engine.h"
+#include "slam/run_session.h"
+
+using namespace pfslam;
+
+namespace {
+
+SlamOptions simOptions() {
+  SlamOptions o = loadSlamOptions(findPreset("demo"));
+  o.filter.particles = 40;
+  o.seed = 11;
+  return o;
+}
+
+std::vector<TimedPose> runPf(const DatasetPtr& d, std::size_t threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::vector<std::unique_ptr<SlamEngine>> engines;
+  engines.push_back(makeEngine("pf", simOptions()));
+  RunSession session(d, std::move(engines));
+  session.run();
+  return session.engine(0).snapshot()->trajectory;
+}
+
+}  // namespace
+
+class TestSlamEngines : public QObject {
+  Q_OBJECT
+ private:
+  DatasetPtr dataset_;
+
+ private slots:
+  void initTestCase() { dataset_ = test::shortSimRun(25.0); }
+
+  void seededRunIsIdenticalWithOneOrTwoThreads() {
+    const auto one = runPf(dataset_, 1);
+    const auto two = runPf(dataset_, 2);
+    QCOMPARE(one.size(), dataset_->scans.size());
+    QCOMPARE(two.size(), one.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      QCOMPARE(two[i].t, one[i].t);
+      QCOMPARE(two[i].pose.x, one[i].pose.x);  // bit for bit
+      QCOMPARE(two[i].pose.y, one[i].pose.y);
+      QCOMPARE(two[i].pose.theta, one[i].pose.theta);
+    }
+  }
+  void firstScanMapsAtTheInitialPose() {
+    ParticleSlamEngine pf(simOptions());
+    pf.reset(dataset_);
+    const auto events = buildEventStream(*dataset_);
+    std::size_t i = 0;
+    while (events[i].kind != EventKind::Scan) pf.step(events[i++]);
+    const Pose2 before = pf.particles().poses()[0];
+    const StepStats s = pf.step(events[i]);
+    QVERIFY(s.updated);
+    QVERIFY(!s.resampled);
+    const SnapshotPtr snap = pf.snapshot();
+    QCOMPARE(snap->trajectory.size(), std::size_t(1));
+    QCOMPARE(snap->trajectory[0].pose, before);  // no correlation on the first scan
+    std::size_t occupied = 0;
+    for (float v : snap->grid->logOdds) occupied += v > 0.6F ? 1 : 0;
+    QVERIFY(occupied > 100);
+    QCOMPARE(snap->particles.size(), std::size_t(40));
+    QCOMPARE(snap->weights.size(), std::size_t(40));
+  }
+  void deadReckoningIntegratesTheMotion() {
+    DeadReckoningEngine dr(simOptions());
+    dr.reset(dataset_);
+    Pose2 expected, atLastScan;
+    std::size_t scans = 0;
+    for (const Event& e : buildEventStream(*dataset_)) {
+      dr.step(e);
+      if (e.kind == EventKind::Motion) expected = expected * motionIncrement(e.motion);
+      if (e.kind == EventKind::Scan) {
+        ++scans;
+        atLastScan = expected;
+      }
+    }
+    QCOMPARE(dr.pose(), expected);
+    QCOMPARE(dr.map().trajectory().size(), scans);
+    QCOMPARE(dr.map().trajectory().back().pose, atLastScan);
+  }
+  void snapshotsShareAnUnchangedGrid() {
+    ParticleSlamEngine pf(simOptions());
+    pf.reset(dataset_);
+    const auto events = buildEventStream(*dataset_);
+    std::size_t i = 0;
+    while (events[i].kind != EventKind::Scan) pf.step(events[i++]);
+    pf.step(events[i++]);
+    const SnapshotPtr a = pf.snapshot();
+    const SnapshotPtr b = pf.snapshot();
+    QCOMPARE(a->grid.get(), b->grid.get());
+    while (events[i].kind != EventKind::Scan) pf.step(events[i++]);
+    pf.step(events[i]);
+    QVERIFY(pf.snapshot()->grid.get() != a->grid.get());
+    QCOMPARE(a->scansProcessed, std::size_t(1));  // the old snapshot is unchanged
+  }
+  void imageEventsAreNoUpdates() {
+    ParticleSlamEngine pf(simOptions());
+    pf.reset(dataset_);
+    Event image;
+    image.kind = EventKind::Rgbd;
+    image.t = 1.0;
+    const StepStats s = pf.step(image);
+    QVERIFY(!s.updated);
+    QVERIFY(!s.resampled);
+    QCOMPARE(pf.snapshot()->scansProcessed, std::size_t(0));
+  }
+  void sessionRunsEnginesSideBySideAndCancels() {
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("pf", simOptions()));
+    engines.push_back(makeEngine("dr", simOptions()));
+    RunSession session(dataset_, std::move(engines));
+    QCOMPARE(session.advance(10), std::size_t(10));
+    QCOMPARE(session.position(), std::size_t(10));
+    std::size_t calls = 0;
+    QVERIFY(!session.run([&](std::size_t, std::size_t) { return ++calls < 2; }));
+    QVERIFY(!session.finished());
+    std::stop_source stop;
+    stop.request_stop();
+    QVERIFY(!session.run({}, stop.get_token()));
+    QVERIFY(session.run());
+    QVERIFY(session.finished());
+    QCOMPARE(session.stats(0).scanUpdates, dataset_->scans.size());
+    QCOMPARE(session.stats(1).scanUpdates, dataset_->scans.size());
+    QVERIFY(session.find("dr") != nullptr);
+    QVERIFY(session.stats(0).neffMin > 0.0 && session.stats(0).neffMax <= 40.0 + 1e-9);
+    QVERIFY_THROWS_EXCEPTION(ConfigError, makeEngine("ekf", SlamOptions{}));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSlamEngines)
+#include "test_slam_engines.moc"

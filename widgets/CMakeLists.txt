@@ -7,10 +7,8 @@ add_library(pfslam_scene STATIC
   scene/charts.cpp
   scene/figure_export.cpp
   scene/history_recorder.cpp
-  scene/history_recorder.cpp
   scene/map_scene.cpp
   scene/offscreen_render.cpp
-  scene/run_figures.cpp
   scene/run_figures.cpp
   scene/detail/colour_maps.cpp
   scene/detail/glyph_shapes.cpp

@@ -11,6 +11,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -242,8 +243,9 @@ class TestWorkbenchWindow : public QObject {
     QTest::qWait(5000);
     const double seconds = clock.elapsed() / 1000.0;
     const long long paints = window->mapView()->paintCount() - paintsBefore;
-    qInfo("map view: %.1f frames/s over %.1f s of run (%.0f events/s)", paints / seconds, seconds,
-          (window->session().latestFrame()->done - doneBefore) / seconds);
+    std::fprintf(stderr, "map view: %.1f frames/s over %.1f s of run (%.0f events/s)\n",
+                 paints / seconds, seconds,
+                 (window->session().latestFrame()->done - doneBefore) / seconds);
     QVERIFY(paints > 0);
     const QThread* thread = window->session().thread();
     QVERIFY(thread->isRunning());

@@ -23,8 +23,15 @@ namespace {
 
 // vtkGenericOpenGLRenderWindow asks its host, through events, to make the context
 // current and whether it is current; the host here is the QOpenGLWidget.
+// Context-level makeCurrent, as VTK's own Qt adapter does: QOpenGLWidget::makeCurrent()
+// would also bind the widget's framebuffer behind VTK's state cache, so that VTK's
+// framebuffer set-up (which calls MakeCurrent() midway) attached its textures to Qt's
+// framebuffer and left its own ones incomplete.
 void onMakeCurrent(vtkObject*, unsigned long, void* widget, void*) {
-  static_cast<VtkViewWidget*>(widget)->makeCurrent();
+  auto* self = static_cast<VtkViewWidget*>(widget);
+  QOpenGLContext* context = self->context();
+  if (context == nullptr || QOpenGLContext::currentContext() == context) return;
+  context->makeCurrent(context->surface());
 }
 
 void onIsCurrent(vtkObject*, unsigned long, void* widget, void* answer) {

@@ -83,7 +83,9 @@ StepStats ParticleSlamEngine::step(const Event& event) {
       break;
   }
   ++steps_;
-  stats.neff = particles_.effectiveSampleSize();
+  // N_eff as the update left it: when it triggered resampling, resampleIfNeeded()
+  // already recorded the value before the weights were reset.
+  if (!stats.resampled) stats.neff = particles_.effectiveSampleSize();
   stats.bestPose = particles_.poses()[best_];
   last_ = stats;
   return stats;
@@ -140,7 +142,8 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
 void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
   const double n = static_cast<double>(particles_.size());
-  if (particles_.effectiveSampleSize() < options_.filter.resampleRatio * n) {
+  stats.neff = particles_.effectiveSampleSize();
+  if (stats.neff < options_.filter.resampleRatio * n) {
     // The resampler's stream uses index N, beyond every particle's.
     RandomStream random(options_.seed, step, particles_.size());
     weights_ = particles_.weights();

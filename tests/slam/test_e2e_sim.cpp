@@ -29,7 +29,8 @@ class TestE2eSim : public QObject {
     qInfo("ATE rmse: pf %.3f m, dr %.3f m over %zu poses", pfError.ateRmse, drError.ateRmse,
           pfError.pairs);
     QCOMPARE(pfError.pairs, d->scans.size());
-    // Measured (seed 3, 120 s, demo preset, 2400 scans): PF ATE RMSE 0.110 m, DR 0.389 m.
+    // Measured (seed 3, 120 s, demo preset, 2400 scans): PF ATE RMSE 0.047 m, DR 0.389 m
+    // (0.110 m with the earlier preset: 100 particles, every beam).
     // The bound leaves about 2× margin for other seeds of the noise and compilers.
     QVERIFY2(pfError.ateRmse < 0.25, "particle filter ATE");
     QVERIFY2(pfError.ateRmse < drError.ateRmse, "better than dead reckoning");

@@ -193,6 +193,25 @@ class TestWorkbenchWindow : public QObject {
     QCOMPARE(readTumTrajectory(dir / "dr.tum").size(), frame->dr->trajectory.size());
     QVERIFY(!readTumTrajectory(dir / "truth.tum").empty());
 
+    // Texture map: the demo's Kinect sees the floor every 2 s; step until the PF has a
+    // texture, then the PNG has its size and observed (opaque) cells.
+    for (std::size_t updates = 8; updates <= 200; updates += 8) {
+      const RunFramePtr f = window.mapView()->frame();
+      if (f && f->pf && f->pf->texture) break;
+      QVERIFY(stepUpdates(window, updates));
+      QTest::qWait(3 * SessionController::kRepaintMs);
+    }
+    const RunFramePtr textured = window.mapView()->frame();
+    QVERIFY(textured && textured->pf && textured->pf->texture);
+    window.writeTextureFile(QString::fromStdString((dir / "texture.png").string()));
+    const QImage texture(QString::fromStdString((dir / "texture.png").string()));
+    QCOMPARE(texture.width(), textured->pf->texture->colour.cols);
+    QCOMPARE(texture.height(), textured->pf->texture->colour.rows);
+    int opaque = 0;
+    for (int y = 0; y < texture.height(); ++y)
+      for (int x = 0; x < texture.width(); ++x) opaque += qAlpha(texture.pixel(x, y)) > 0 ? 1 : 0;
+    QVERIFY(opaque > 100);
+
     QSignalSpy reported(&window.session(), &SessionController::reportWritten);
     window.writeReport(QString::fromStdString((dir / "report.json").string()));
     QVERIFY(reported.wait(kWaitMs));

@@ -100,7 +100,7 @@ void MainWindow::buildMenus() {
   file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo});
   file->addSeparator();
   file->addActions({actions_.exportFigure, actions_.exportMap, actions_.exportTrajectories,
-                    actions_.exportReport});
+                    actions_.exportTexture, actions_.exportReport});
   file->addSeparator();
   file->addAction(actions_.quit);
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -135,6 +135,7 @@ void MainWindow::buildMenus() {
   connect(actions_.exportFigure, &QAction::triggered, this, &MainWindow::exportFigure);
   connect(actions_.exportMap, &QAction::triggered, this, &MainWindow::exportMap);
   connect(actions_.exportTrajectories, &QAction::triggered, this, &MainWindow::exportTrajectories);
+  connect(actions_.exportTexture, &QAction::triggered, this, &MainWindow::exportTexture);
   connect(actions_.exportReport, &QAction::triggered, this, &MainWindow::exportReport);
   connect(actions_.about, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About PF-SLAM Workbench"),

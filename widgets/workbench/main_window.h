@@ -46,6 +46,8 @@ class MainWindow : public QMainWindow {
   void writeFigure(const FigureRequest& request);
   // Writes <pgm> and the YAML beside it (same base name).
   void writeMapFiles(const QString& pgm);
+  // The texture map of the shown frame as PNG (map.pgm orientation); throws when none.
+  void writeTextureFile(const QString& png);
   // Writes pf.tum, dr.tum and (with ground truth) truth.tum into `folder`.
   void writeTrajectories(const QString& folder);
   // Asks the worker for slam's run report (asynchronous: SessionController::reportWritten).
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   void exportFigure();
   void exportMap();
   void exportTrajectories();
+  void exportTexture();
   void exportReport();
   void updateFps();
   RunFramePtr shownFrame() const;

@@ -10,6 +10,7 @@
 #include "io/map_writer.h"
 #include "io/trajectory_io.h"
 #include "panels/parameters_panel.h"
+#include "texture/texture_export.h"
 #include "workbench/export_dialog.h"
 #include "workbench/figure_exporter.h"
 #include "workbench/main_window.h"
@@ -56,6 +57,14 @@ void MainWindow::writeTrajectories(const QString& folder) {
     writeTumTrajectory(dir.filePath("truth.tum").toStdString(), dataset->groundTruth->poses);
 }
 
+void MainWindow::writeTextureFile(const QString& png) {
+  const RunFramePtr frame = shownFrame();
+  if (!frame || !frame->pf || !frame->pf->texture)
+    throw Error(png.toStdString() +
+                ": there is no texture map (the dataset has no images, or none was seen yet)");
+  writeTexturePng(png.toStdString(), *frame->pf->texture);
+}
+
 void MainWindow::writeReport(const QString& file) {
   session_->writeReport(file, parametersPanel_->presetName());
 }
@@ -71,6 +80,13 @@ void MainWindow::exportMap() {
   const QString pgm = QFileDialog::getSaveFileName(
       this, tr("Export map"), QDir::home().filePath("map.pgm"), tr("PGM map (*.pgm)"));
   if (!pgm.isEmpty()) guarded([&] { writeMapFiles(pgm); }, pgm);
+}
+
+void MainWindow::exportTexture() {
+  const QString png =
+      QFileDialog::getSaveFileName(this, tr("Export texture map"),
+                                   QDir::home().filePath("texture.png"), tr("PNG image (*.png)"));
+  if (!png.isEmpty()) guarded([&] { writeTextureFile(png); }, png);
 }
 
 void MainWindow::exportTrajectories() {

@@ -58,6 +58,10 @@ WorkbenchActions WorkbenchActions::create(QObject* owner) {
   a.exportTrajectories = makeAction(owner, QObject::tr("Export &trajectories (TUM)…"),
                                     QKeySequence(QObject::tr("Ctrl+T")),
                                     QObject::tr("Write the PF and DR trajectories as TUM files"));
+  a.exportTexture = makeAction(
+      owner, QObject::tr("Export te&xture map (PNG)…"), QKeySequence(),
+      QObject::tr(
+          "Write the floor texture map (RGB-D or stereo) as a PNG in the map's orientation"));
   a.exportReport = makeAction(owner, QObject::tr("Export run &report…"),
                               QKeySequence(QObject::tr("Ctrl+Shift+R")),
                               QObject::tr("Write the run report (JSON)"));

@@ -21,6 +21,7 @@ struct WorkbenchActions {
   QAction* exportFigure = nullptr;
   QAction* exportMap = nullptr;
   QAction* exportTrajectories = nullptr;
+  QAction* exportTexture = nullptr;
   QAction* exportReport = nullptr;
   QAction* about = nullptr;
 

@@ -44,8 +44,7 @@ struct StepStats {
   std::size_t step = 0;      // index of the event in the stream
   double t = 0.0;            // event time, seconds
   bool updated = false;      // a scan update happened in this step
-  double neff = 0.0;         // effective sample size 1/Σw² after the weight update,
-                             // before any resampling of this step
+  double neff = 0.0;         // effective sample size 1/Σw² after the update
   bool resampled = false;
   Pose2 bestPose;
   // Wall time per phase, milliseconds.

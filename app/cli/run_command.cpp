@@ -4,6 +4,7 @@
 // into --out.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -77,6 +78,28 @@ SlamOptions resolveOptions(const RunArgs& a, const Dataset& d, std::string& pres
   }
 }
 
+// "all" → every engine; otherwise a comma-separated list of engine names ("pf,rbpf"), in
+// that order, without duplicates. Throws ConfigError naming a bad entry.
+std::vector<std::string> engineList(const std::string& text) {
+  if (text == "all") return engineNames();
+  const auto known = engineNames();
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string name = text.substr(begin, comma - begin);
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += k + ", ";
+      throw ConfigError("--engine " + text + ": unknown engine \"" + name + "\" (expected " + list +
+                        "a comma-separated list of them, or all)");
+    }
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    begin = comma + 1;
+  }
+  return names;
+}
+
 // <folder>/<stem>.relations beside a CARMEN log such as intel.clf.bz2, if it exists.
 std::filesystem::path defaultRelations(const std::string& source) {
   std::filesystem::path p(source);
@@ -123,6 +146,7 @@ void printSummary(const nlohmann::json& report) {
 }
 
 int runCommand(const RunArgs& a) {
+  const std::vector<std::string> engineNamesToRun = engineList(a.engine);  // before loading
   LoadOptions load;
   if (a.start) load.timeBegin = *a.start;
   if (a.end) load.timeEnd = *a.end;
@@ -130,11 +154,7 @@ int runCommand(const RunArgs& a) {
   std::string presetName;
   const SlamOptions options = resolveOptions(a, *dataset, presetName);
   std::vector<std::unique_ptr<SlamEngine>> engines;
-  if (a.engine == "all") {
-    for (const auto& name : engineNames()) engines.push_back(makeEngine(name, options));
-  } else {
-    engines.push_back(makeEngine(a.engine, options));
-  }
+  for (const auto& name : engineNamesToRun) engines.push_back(makeEngine(name, options));
   std::vector<Relation> relations;
   const std::filesystem::path relationsFile = a.relations.empty()
                                                   ? defaultRelations(dataset->sourcePath)
@@ -167,8 +187,10 @@ void registerRunCommand(CLI::App& app, int& exitCode) {
   run->add_option("--set", args->overrides, "Override an option: key.path=value (repeatable)");
   run->add_option("--particles", args->particles, "Number of particles");
   run->add_option("--seed", args->seed, "Random seed");
-  run->add_option("--engine", args->engine, "pf, dr or all")
-      ->check(CLI::IsMember({"pf", "dr", "all"}));
+  run->add_option("--engine", args->engine,
+                  "Engines to run: pf, dr, rbpf, a comma-separated list of them (pf,rbpf), "
+                  "or all")
+      ->capture_default_str();
   run->add_option("--out", args->out, "Output folder")->capture_default_str();
   run->add_option("--start", args->start,
                   "Start time, seconds from the dataset's first time stamp");

@@ -3,6 +3,9 @@ add_library(pfslam_slam STATIC
   engine_map.cpp
   dead_reckoning_engine.cpp
   particle_slam_engine.cpp
+  rbpf_options.cpp
+  rbpf_proposal.cpp
+  rbpf_engine.cpp
   engine_factory.cpp
   run_session.cpp
   run_report.cpp)

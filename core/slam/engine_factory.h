@@ -9,7 +9,8 @@
 
 namespace pfslam {
 
-// "pf" → ParticleSlamEngine, "dr" → DeadReckoningEngine. Throws ConfigError otherwise.
+// "pf" → ParticleSlamEngine, "dr" → DeadReckoningEngine, "rbpf" → RbpfEngine. Throws
+// ConfigError otherwise.
 std::unique_ptr<SlamEngine> makeEngine(const std::string& name, const SlamOptions& options);
 // The names makeEngine() accepts.
 std::vector<std::string> engineNames();

@@ -26,6 +26,7 @@ SlamOptions parseSlamOptions(const nlohmann::json& document) {
   section("mapping", [&](JsonFields& f) { parseMappingOptions(f, o.mapping); });
   section("correlation", [&](JsonFields& f) { parseCorrelationOptions(f, o.correlation); });
   section("texture", [&](JsonFields& f) { parseTextureOptions(f, o.texture); });
+  section("rbpf", [&](JsonFields& f) { parseRbpfOptions(f, o.rbpf); });
   o.texture.resolution = o.mapping.resolution;
   root.finish();
   return o;
@@ -38,7 +39,8 @@ nlohmann::json toJson(const SlamOptions& o) {
           {"scan", toJson(o.scan)},
           {"mapping", toJson(o.mapping)},
           {"correlation", toJson(o.correlation)},
-          {"texture", toJson(o.texture)}};
+          {"texture", toJson(o.texture)},
+          {"rbpf", toJson(o.rbpf)}};
 }
 
 nlohmann::json readPresetDocument(const std::filesystem::path& file) {

@@ -13,6 +13,7 @@
 #include "mapping/mapping_options.h"
 #include "motion/motion_options.h"
 #include "observation/correlation_options.h"
+#include "slam/rbpf_options.h"
 #include "texture/texture_options.h"
 
 namespace pfslam {
@@ -25,10 +26,11 @@ struct SlamOptions {
   MappingOptions mapping;
   CorrelationOptions correlation;
   TextureOptions texture;  // texture.resolution is set to mapping.resolution by the engine
+  RbpfOptions rbpf;        // the "rbpf" engine (slam/rbpf_options.h)
 };
 
 // Parses a preset document ({"seed", "filter", "motion", "scan", "mapping",
-// "correlation", "texture"}, every section optional; "description" is free text). Throws
+// "correlation", "texture", "rbpf"}, every section optional; "description" is free text). Throws
 // ConfigError.
 SlamOptions parseSlamOptions(const nlohmann::json& document);
 nlohmann::json toJson(const SlamOptions& options);

@@ -7,6 +7,8 @@ pfslam_add_test(test_motion_model SOURCES test_motion_model.cpp
   LIBS pfslam_motion LABELS slam TIMEOUT 60)
 pfslam_add_test(test_correlation SOURCES test_correlation.cpp
   LIBS pfslam_observation LABELS slam TIMEOUT 60)
+pfslam_add_test(test_engine_map SOURCES test_engine_map.cpp
+  LIBS pfslam_slam LABELS slam TIMEOUT 60)
 pfslam_add_test(test_slam_options SOURCES test_slam_options.cpp
   LIBS pfslam_slam LABELS slam TIMEOUT 60)
 target_compile_definitions(test_slam_options PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
@@ -18,3 +20,13 @@ pfslam_add_test(test_e2e_sim SOURCES test_e2e_sim.cpp
   LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 240)
 pfslam_add_test(test_e2e_intel SOURCES test_e2e_intel.cpp
   LIBS pfslam_slam pfslam_io LABELS slam e2e TIMEOUT 240)
+pfslam_add_test(test_rbpf_tiled_grid SOURCES test_rbpf_tiled_grid.cpp
+  LIBS pfslam_mapping LABELS slam TIMEOUT 60)
+pfslam_add_test(test_rbpf_proposal SOURCES test_rbpf_proposal.cpp
+  LIBS pfslam_slam LABELS slam TIMEOUT 60)
+pfslam_add_test(test_rbpf_engine SOURCES test_rbpf_engine.cpp
+  LIBS pfslam_slam pfslam_sim TBB::tbb LABELS slam TIMEOUT 120)
+pfslam_add_test(test_e2e_rbpf_sim SOURCES test_e2e_rbpf_sim.cpp
+  LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 120)
+pfslam_add_test(test_e2e_rbpf_intel SOURCES test_e2e_rbpf_intel.cpp
+  LIBS pfslam_slam pfslam_io LABELS slam e2e TIMEOUT 120)

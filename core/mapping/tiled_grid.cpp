@@ -1,0 +1,260 @@
+#include "mapping/tiled_grid.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "mapping/bresenham.h"
+
+namespace pfslam {
+namespace {
+
+int localIndex(int cx, int cy) {
+  return ((cy & (TiledGrid::kTileSide - 1)) << TiledGrid::kTileShift) |
+         (cx & (TiledGrid::kTileSide - 1));
+}
+
+int floorDivTile(int c) {
+  return c >> TiledGrid::kTileShift;  // arithmetic shift: floor division for negatives
+}
+
+}  // namespace
+
+TiledGrid::TiledGrid(const TiledGridParams& params) : params_(params) {
+  const double cells = std::clamp(params.maxDistance / params.resolution, 0.0, 15.0);
+  maxDistanceCode_ = static_cast<std::uint8_t>(std::lround(cells * kDistanceScale));
+  // Offsets within the truncation radius, nearest first, so that the first occupied
+  // cell met in this order is the nearest one.
+  auto window = std::make_shared<std::vector<Offset>>();
+  const int r = static_cast<int>(std::ceil(cells));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const double d = std::hypot(dx, dy) * kDistanceScale;
+      if (d < maxDistanceCode_) {
+        window->push_back({dx, dy, static_cast<std::uint8_t>(std::lround(d))});
+      }
+    }
+  }
+  std::stable_sort(window->begin(), window->end(),
+                   [](const Offset& a, const Offset& b) { return a.code < b.code; });
+  window_ = std::move(window);
+}
+
+Eigen::Vector2i TiledGrid::cellOf(double x, double y) const {
+  return {static_cast<int>(std::floor(x / params_.resolution)),
+          static_cast<int>(std::floor(y / params_.resolution))};
+}
+
+int TiledGrid::tileIndex(int cx, int cy) const {
+  const int tx = floorDivTile(cx) - tx0_, ty = floorDivTile(cy) - ty0_;
+  if (tx < 0 || ty < 0 || tx >= tilesX_ || ty >= tilesY_) return -1;
+  return ty * tilesX_ + tx;
+}
+
+const TiledGrid::Tile* TiledGrid::tileOfCell(int cx, int cy) const {
+  const int i = tileIndex(cx, cy);
+  return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
+}
+
+float TiledGrid::logOdds(int cx, int cy) const {
+  const Tile* t = tileOfCell(cx, cy);
+  return t ? t->logOdds[localIndex(cx, cy)] : 0.0F;
+}
+
+float TiledGrid::distanceCells(int cx, int cy) const {
+  const Tile* t = tileOfCell(cx, cy);
+  return (t ? t->distance[localIndex(cx, cy)] : maxDistanceCode_) / kDistanceScale;
+}
+
+TiledGrid::Tile& TiledGrid::writableTile(int index) {
+  auto& slot = tiles_[static_cast<std::size_t>(index)];
+  if (!slot) {
+    slot = std::make_shared<Tile>();
+    slot->logOdds.fill(0.0F);
+    slot->distance.fill(maxDistanceCode_);
+  } else if (slot.use_count() > 1) {
+    slot = std::make_shared<Tile>(*slot);  // copy on write
+  } else {
+    // Sole owner: whatever other grids read from this tile before they let go of it
+    // happened before this write.
+    std::atomic_thread_fence(std::memory_order_acquire);
+  }
+  return *slot;
+}
+
+void TiledGrid::ensureCells(int minCx, int minCy, int maxCx, int maxCy) {
+  const int ax = floorDivTile(minCx), ay = floorDivTile(minCy);
+  const int bx = floorDivTile(maxCx), by = floorDivTile(maxCy);
+  const bool empty = tilesX_ == 0;
+  if (!empty && ax >= tx0_ && ay >= ty0_ && bx < tx0_ + tilesX_ && by < ty0_ + tilesY_) return;
+  constexpr int kMargin = 4;  // tiles added on a side that has to grow
+  const int nx0 = empty ? ax - kMargin : std::min(tx0_, ax - kMargin);
+  const int ny0 = empty ? ay - kMargin : std::min(ty0_, ay - kMargin);
+  const int nx1 = empty ? bx + kMargin : std::max(tx0_ + tilesX_ - 1, bx + kMargin);
+  const int ny1 = empty ? by + kMargin : std::max(ty0_ + tilesY_ - 1, by + kMargin);
+  std::vector<std::shared_ptr<Tile>> table(static_cast<std::size_t>(nx1 - nx0 + 1) *
+                                           (ny1 - ny0 + 1));
+  for (int ty = 0; ty < tilesY_; ++ty) {
+    for (int tx = 0; tx < tilesX_; ++tx) {
+      const auto to =
+          static_cast<std::size_t>(ty + ty0_ - ny0) * (nx1 - nx0 + 1) + (tx + tx0_ - nx0);
+      table[to] = std::move(tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx]);
+    }
+  }
+  tiles_.swap(table);
+  tx0_ = nx0;
+  ty0_ = ny0;
+  tilesX_ = nx1 - nx0 + 1;
+  tilesY_ = ny1 - ny0 + 1;
+}
+
+void TiledGrid::setDistance(int cx, int cy, std::uint8_t code) {
+  const int i = tileIndex(cx, cy);
+  const Tile* t = tiles_[static_cast<std::size_t>(i)].get();
+  const int li = localIndex(cx, cy);
+  if ((t ? t->distance[li] : maxDistanceCode_) == code) return;
+  writableTile(i).distance[li] = code;
+}
+
+void TiledGrid::markOccupied(int cx, int cy) {
+  for (const Offset& o : *window_) {
+    const int x = cx + o.dx, y = cy + o.dy;
+    const Tile* t = tiles_[static_cast<std::size_t>(tileIndex(x, y))].get();
+    if ((t ? t->distance[localIndex(x, y)] : maxDistanceCode_) > o.code) setDistance(x, y, o.code);
+  }
+}
+
+void TiledGrid::markCleared(int cx, int cy) {
+  // Cells whose distance may have come from (cx, cy) look for their nearest occupied cell
+  // again (brute force over the window, nearest first).
+  for (const Offset& o : *window_) {
+    const int x = cx + o.dx, y = cy + o.dy;
+    const Tile* t = tiles_[static_cast<std::size_t>(tileIndex(x, y))].get();
+    if (!t || t->distance[localIndex(x, y)] != o.code) continue;
+    std::uint8_t best = maxDistanceCode_;
+    for (const Offset& p : *window_) {
+      if (occupied(x + p.dx, y + p.dy)) {
+        best = p.code;
+        break;
+      }
+    }
+    setDistance(x, y, best);
+  }
+}
+
+void TiledGrid::addLogOdds(int cx, int cy, float delta) {
+  const int r = 2 * static_cast<int>(std::ceil(maxDistanceCells())) + 1;
+  ensureCells(cx - r, cy - r, cx + r, cy + r);
+  updateCell(cx, cy, delta);
+}
+
+void TiledGrid::updateCell(int cx, int cy, float delta) {
+  const int i = tileIndex(cx, cy);
+  const int li = localIndex(cx, cy);
+  const Tile* t = tiles_[static_cast<std::size_t>(i)].get();
+  const float old = t ? t->logOdds[li] : 0.0F;
+  const float now = std::clamp(old + delta, params_.logOddsMin, params_.logOddsMax);
+  if (now == old) return;
+  writableTile(i).logOdds[li] = now;
+  ++revision_;
+  const bool was = old > params_.occupiedLogOdds, is = now > params_.occupiedLogOdds;
+  if (is && !was) markOccupied(cx, cy);
+  if (was && !is) markCleared(cx, cy);
+}
+
+void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit) {
+  const float miss = -params_.logOddsMiss;
+  bresenhamLine(from.x(), from.y(), to.x(), to.y(), [&](int c, int r) {
+    if (c != to.x() || r != to.y()) updateCell(c, r, miss);
+  });
+  if (hit) updateCell(to.x(), to.y(), params_.logOddsHit);
+}
+
+void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen::Vector2f>& hits,
+                          const std::vector<Eigen::Vector2f>& clearRays, const Pose2& bodyPose,
+                          double hitRange) {
+  const double c = std::cos(bodyPose.theta), s = std::sin(bodyPose.theta);
+  const auto toCell = [&](const Eigen::Vector2f& p) {
+    return cellOf(bodyPose.x + c * p.x() - s * p.y(), bodyPose.y + s * p.x() + c * p.y());
+  };
+  const Eigen::Vector2i from = toCell(origin);
+  const auto cut = [&](const Eigen::Vector2f& p, bool& hit) -> Eigen::Vector2f {
+    const Eigen::Vector2f ray = p - origin;
+    const float length = ray.norm();
+    if (length <= hitRange) return p;
+    hit = false;
+    return origin + ray * static_cast<float>(hitRange / length);
+  };
+  // Grow the table once for the whole scan (plus the distance updates' reach).
+  Eigen::Vector2i lo = from, hi = from;
+  std::vector<std::pair<Eigen::Vector2i, bool>> ends;
+  ends.reserve(hits.size() + clearRays.size());
+  for (const auto* points : {&clearRays, &hits}) {
+    for (const auto& p : *points) {
+      bool hit = points == &hits;
+      const Eigen::Vector2i e = toCell(cut(p, hit));
+      ends.emplace_back(e, hit);
+      lo = lo.cwiseMin(e);
+      hi = hi.cwiseMax(e);
+    }
+  }
+  const int r = 2 * static_cast<int>(std::ceil(maxDistanceCells())) + 1;
+  ensureCells(lo.x() - r, lo.y() - r, hi.x() + r, hi.y() + r);
+  for (const auto& [end, hit] : ends) traceRay(from, end, hit);
+}
+
+std::size_t TiledGrid::tileCount() const {
+  return static_cast<std::size_t>(
+      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+}
+
+std::size_t TiledGrid::sharedTileCount() const {
+  return static_cast<std::size_t>(std::count_if(
+      tiles_.begin(), tiles_.end(), [](const auto& t) { return t && t.use_count() > 1; }));
+}
+
+std::size_t TiledGrid::tilesSharedWith(const TiledGrid& other) const {
+  std::size_t n = 0;
+  for (int ty = 0; ty < tilesY_; ++ty) {
+    for (int tx = 0; tx < tilesX_; ++tx) {
+      const Tile* mine = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx].get();
+      const int cx = (tx + tx0_) * kTileSide, cy = (ty + ty0_) * kTileSide;
+      if (mine && mine == other.tileOfCell(cx, cy)) ++n;
+    }
+  }
+  return n;
+}
+
+GridImage TiledGrid::toImage(double occupiedThreshold, double freeThreshold) const {
+  GridImage g;
+  g.resolution = params_.resolution;
+  g.occupiedThreshold = occupiedThreshold;
+  g.freeThreshold = freeThreshold;
+  int ax = tilesX_, ay = tilesY_, bx = -1, by = -1;
+  for (int ty = 0; ty < tilesY_; ++ty) {
+    for (int tx = 0; tx < tilesX_; ++tx) {
+      if (!tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx]) continue;
+      ax = std::min(ax, tx), ay = std::min(ay, ty), bx = std::max(bx, tx), by = std::max(by, ty);
+    }
+  }
+  if (bx < 0) return g;
+  g.width = (bx - ax + 1) * kTileSide;
+  g.height = (by - ay + 1) * kTileSide;
+  g.originX = (ax + tx0_) * kTileSide * params_.resolution;
+  g.originY = (ay + ty0_) * kTileSide * params_.resolution;
+  g.logOdds.assign(static_cast<std::size_t>(g.width) * g.height, 0.0F);
+  for (int ty = ay; ty <= by; ++ty) {
+    for (int tx = ax; tx <= bx; ++tx) {
+      const Tile* t = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx].get();
+      if (!t) continue;
+      for (int r = 0; r < kTileSide; ++r) {
+        const auto row = static_cast<std::size_t>((ty - ay) * kTileSide + r);
+        std::copy_n(&t->logOdds[static_cast<std::size_t>(r) * kTileSide], kTileSide,
+                    &g.logOdds[row * g.width + (tx - ax) * kTileSide]);
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace pfslam

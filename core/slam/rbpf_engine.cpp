@@ -1,0 +1,235 @@
+#include "slam/rbpf_engine.h"
+
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "filter/particle_set.h"
+#include "filter/random_stream.h"
+#include "filter/resampler.h"
+#include "motion/motion_model.h"
+#include "slam/rbpf_proposal.h"
+
+namespace pfslam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+template <class Body>
+void forEachParticle(std::size_t n, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                    });
+}
+
+}  // namespace
+
+RbpfEngine::RbpfEngine(const SlamOptions& options) : options_(options), rbpf_(options.rbpf) {}
+
+RbpfEngine::~RbpfEngine() = default;
+
+void RbpfEngine::reset(DatasetPtr dataset) {
+  dataset_ = std::move(dataset);
+  particles_.assign(rbpf_.particles,
+                    RbpfParticle{Pose2{}, 0.0, TiledGrid(rbpf_.gridParams()), nullptr});
+  scan_.clear();
+  scans_.clear();
+  updateOdometry_.clear();
+  odometry_ = Pose2{};
+  travelled_ = turned_ = 0.0;
+  steps_ = 0;
+  best_ = 0;
+  last_ = StepStats{};
+  image_.reset();
+}
+
+StepStats RbpfEngine::step(const Event& event) {
+  StepStats stats;
+  stats.step = steps_;
+  stats.t = event.t;
+  if (event.kind == EventKind::Motion) {
+    const auto start = Clock::now();
+    const Pose2 u = motionIncrement(event.motion);
+    odometry_ = odometry_ * u;
+    travelled_ += std::hypot(u.x, u.y);
+    turned_ += std::abs(u.theta);
+    stats.predictMs = msSince(start);
+  } else if (event.kind == EventKind::Scan) {
+    scanStep(event, stats);
+  }
+  ++steps_;
+  std::vector<double> logWeights(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) logWeights[i] = particles_[i].logWeight;
+  if (!stats.resampled) {
+    double maxLog = -1e300, sum = 0.0, sumSquares = 0.0;
+    for (double l : logWeights) maxLog = std::max(maxLog, l);
+    for (double l : logWeights) sum += std::exp(l - maxLog);
+    for (double l : logWeights) sumSquares += std::pow(std::exp(l - maxLog) / sum, 2);
+    stats.neff = 1.0 / sumSquares;
+  }
+  stats.bestPose = currentPose(best_);
+  last_ = stats;
+  return stats;
+}
+
+Pose2 RbpfEngine::currentPose(std::size_t i) const {
+  if (updateOdometry_.empty()) return particles_[i].pose;
+  return particles_[i].pose * Pose2::between(updateOdometry_.back(), odometry_);
+}
+
+void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
+  if (!dataset_) return;
+  prepareScan(dataset_->scans.at(event.index), dataset_->robot, options_.scan, scan_);
+  if (updateOdometry_.empty()) {
+    if (!scan_.hits.empty()) {
+      firstScan();
+      stats.updated = true;
+    }
+  } else if (!scan_.hits.empty() &&
+             (travelled_ >= rbpf_.linearUpdate || turned_ >= rbpf_.angularUpdate)) {
+    filterUpdate(stats.step, stats);
+    stats.updated = true;
+  }
+  // Scans before the first mapped one are placed by odometry from the origin.
+  const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
+  scans_.push_back({event.t, odometry_, update});
+}
+
+void RbpfEngine::firstScan() {
+  // One map for everybody: all particles share its tiles from the start.
+  RbpfParticle& first = particles_[0];
+  first.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, first.pose, rbpf_.maxUrange);
+  first.path = std::make_shared<const PathNode>(first.pose, 0, nullptr);
+  for (std::size_t i = 1; i < particles_.size(); ++i) particles_[i] = first;
+  updateOdometry_.push_back(odometry_);
+  travelled_ = turned_ = 0.0;
+}
+
+void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
+  const Pose2 increment = Pose2::between(updateOdometry_.back(), odometry_);
+  const std::size_t update = updateOdometry_.size();
+  std::vector<char> matched(particles_.size(), 0);
+  const auto start = Clock::now();
+  forEachParticle(particles_.size(), [&](std::size_t i) {
+    RbpfParticle& p = particles_[i];
+    RandomStream random(options_.seed, step, i);
+    const LikelihoodField field(p.map, rbpf_.sigma);
+    const ProposalResult r = improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random);
+    p.pose = r.pose;
+    p.logWeight += rbpf_.weightGain * r.logEta;
+    matched[i] = r.matched ? 1 : 0;
+  });
+  stats.updateMs = msSince(start);
+  const auto mapStart = Clock::now();
+  forEachParticle(particles_.size(), [&](std::size_t i) {
+    RbpfParticle& p = particles_[i];
+    p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
+    p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
+  });
+  stats.mapMs = msSince(mapStart);
+  // Normalise the log weights (log-sum-exp) and pick the best particle.
+  double maxLog = -1e300;
+  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
+  double sum = 0.0;
+  for (const auto& p : particles_) sum += std::exp(p.logWeight - maxLog);
+  const double logSum = maxLog + std::log(sum);
+  best_ = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    particles_[i].logWeight -= logSum;
+    if (particles_[i].logWeight > particles_[best_].logWeight) best_ = i;
+  }
+  updateOdometry_.push_back(odometry_);
+  travelled_ = turned_ = 0.0;
+  resample(step, stats);
+}
+
+void RbpfEngine::resample(std::size_t step, StepStats& stats) {
+  const auto start = Clock::now();
+  std::vector<double> weights(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    weights[i] = std::exp(particles_[i].logWeight);
+  stats.neff = effectiveSampleSize(weights);
+  if (stats.neff < rbpf_.resampleThreshold * static_cast<double>(particles_.size())) {
+    RandomStream random(options_.seed, step, particles_.size());
+    std::vector<std::size_t> drawn;
+    resampleIndices(weights, particles_.size(), ResampleMethod::Stratified, random, drawn);
+    std::vector<RbpfParticle> next;
+    next.reserve(drawn.size());
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      next.push_back(particles_[drawn[k]]);  // copies share the map's tiles and the path
+      next.back().logWeight = 0.0;
+    }
+    // The best particle's first copy stays "best" so the trajectory stays continuous.
+    std::size_t newBest = 0;
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      if (drawn[k] == best_) {
+        newBest = k;
+        break;
+      }
+    }
+    particles_ = std::move(next);
+    best_ = newBest;
+    stats.resampled = true;
+  }
+  stats.resampleMs = msSince(start);
+}
+
+std::size_t RbpfEngine::distinctTiles() const {
+  std::unordered_set<const void*> tiles;
+  for (const auto& p : particles_)
+    p.map.forEachTile([&](const TiledGrid::Tile* t) { tiles.insert(t); });
+  return tiles.size();
+}
+
+SnapshotPtr RbpfEngine::snapshot() const {
+  auto s = std::make_shared<Snapshot>();
+  s->engine = name();
+  s->step = steps_;
+  s->t = last_.t;
+  s->last = last_;
+  s->bestPose = currentPose(best_);
+  double maxLog = -1e300, sum = 0.0;
+  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    s->particles.push_back(currentPose(i));
+    s->weights.push_back(std::exp(particles_[i].logWeight - maxLog));
+    sum += s->weights.back();
+  }
+  for (double& w : s->weights) w /= sum;
+  // Every scan: the best path's pose at its update ⊕ the odometry since that update.
+  const RbpfParticle& best = particles_[best_];
+  const std::vector<Pose2> path = pathPoses(best.path);
+  s->trajectory.reserve(scans_.size());
+  for (const ScanRecord& r : scans_) {
+    if (path.empty()) {
+      s->trajectory.push_back({r.t, r.odometry});
+      continue;
+    }
+    const Pose2 since = Pose2::between(updateOdometry_[r.update], r.odometry);
+    s->trajectory.push_back({r.t, path[r.update] * since});
+  }
+  s->scansProcessed = scans_.size();
+  const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), best_};
+  if (!image_ || imageKey_ != key) {
+    image_ = std::make_shared<const GridImage>(
+        best.map.toImage(rbpf_.occupiedThreshold, rbpf_.freeThreshold));
+    imageKey_ = key;
+  }
+  s->grid = image_;
+  const double c = std::cos(s->bestPose.theta), sn = std::sin(s->bestPose.theta);
+  for (const auto& p : scan_.hits) {
+    s->scanWorld.emplace_back(static_cast<float>(s->bestPose.x + c * p.x() - sn * p.y()),
+                              static_cast<float>(s->bestPose.y + sn * p.x() + c * p.y()));
+  }
+  return s;
+}
+
+}  // namespace pfslam

@@ -1,0 +1,73 @@
+#pragma once
+// RbpfEngine ("rbpf"): a Rao-Blackwellized particle filter for grid mapping, GMapping
+// style (Grisetti, Stachniss, Burgard: "Improved techniques for grid mapping with
+// Rao-Blackwellized particle filters", IEEE T-RO 2007):
+//  - every particle carries its own map (mapping/tiled_grid.h, copy-on-write tiles) and
+//    path (rbpf_particle.h);
+//  - odometry is accumulated noise-free; the filter updates only after linearUpdate
+//    metres or angularUpdate radians of odometry; then, for every particle in parallel
+//    (TBB, random stream per (seed, step, particle)), the improved proposal
+//    (rbpf_proposal.h) draws its pose and its weight is multiplied by η^weightGain, and
+//    the scan is integrated into its map at that pose;
+//  - selective resampling when N_eff = 1/Σw² < resampleThreshold · N;
+//  - every scan gets a pose: the best particle's pose at the last update composed with
+//    the odometry since then.
+// Frames: odometry poses in the log's odometry frame, particle poses in the world frame
+// (the first scan's body pose is the world origin).
+#include <memory>
+#include <vector>
+
+#include "mapping/prepared_scan.h"
+#include "slam/rbpf_options.h"
+#include "slam/rbpf_particle.h"
+#include "slam/slam_engine.h"
+#include "slam/slam_options.h"
+
+namespace pfslam {
+
+class RbpfEngine : public SlamEngine {
+ public:
+  explicit RbpfEngine(const SlamOptions& options);
+  ~RbpfEngine() override;
+
+  std::string name() const override { return "rbpf"; }
+  void reset(DatasetPtr dataset) override;
+  StepStats step(const Event& event) override;
+  SnapshotPtr snapshot() const override;
+
+  const std::vector<RbpfParticle>& particles() const { return particles_; }
+  std::size_t bestIndex() const { return best_; }
+  std::size_t updates() const { return updateOdometry_.size(); }
+  // Tiles held by the particles' maps, counting each shared tile once.
+  std::size_t distinctTiles() const;
+
+ private:
+  struct ScanRecord {
+    double t = 0.0;
+    Pose2 odometry;          // accumulated odometry at the scan
+    std::size_t update = 0;  // the last filter update at or before the scan
+  };
+  void scanStep(const Event& event, StepStats& stats);
+  void firstScan();
+  void filterUpdate(std::size_t step, StepStats& stats);
+  void resample(std::size_t step, StepStats& stats);
+  // Pose of particle i now: its update pose ⊕ odometry since the update.
+  Pose2 currentPose(std::size_t i) const;
+
+  SlamOptions options_;
+  RbpfOptions rbpf_;
+  DatasetPtr dataset_;
+  std::vector<RbpfParticle> particles_;
+  PreparedScan scan_;
+  std::vector<ScanRecord> scans_;
+  std::vector<Pose2> updateOdometry_;      // accumulated odometry at each filter update
+  Pose2 odometry_;                         // accumulated odometry now
+  double travelled_ = 0.0, turned_ = 0.0;  // since the last update (metres, radians)
+  std::size_t steps_ = 0;
+  std::size_t best_ = 0;
+  StepStats last_;
+  mutable std::shared_ptr<const GridImage> image_;
+  mutable std::pair<std::size_t, std::size_t> imageKey_{0, 0};  // (updates, best) of image_
+};
+
+}  // namespace pfslam

@@ -1,0 +1,71 @@
+#pragma once
+// Options of the "rbpf" engine: a Rao-Blackwellized particle filter with per-particle
+// maps and the improved proposal (Grisetti, Stachniss, Burgard: "Improved techniques for
+// grid mapping with Rao-Blackwellized particle filters", IEEE T-RO 2007; GMapping's
+// parameter names are given in brackets). Read from the preset's "rbpf" object.
+#include <cstddef>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "mapping/tiled_grid.h"
+#include "observation/scan_refiner.h"
+
+namespace pfslam {
+
+struct RbpfOptions {
+  std::size_t particles = 30;
+  // The filter updates once the odometry has travelled linearUpdate metres or turned
+  // angularUpdate radians since the last update [linearUpdate, angularUpdate]; the scans
+  // between are placed by odometry from the last update.
+  double linearUpdate = 0.5;
+  double angularUpdate = 0.25;
+  double resampleThreshold = 0.5;  // resample when N_eff < resampleThreshold · N
+
+  // Per-particle maps (log-odds, tiled copy-on-write).
+  double resolution = 0.05;  // metres per cell [delta]
+  double maxUrange = 20.0;   // metres: beams are hits up to this range, longer ones only clear
+  double logOddsHit = 1.3862943611198906;
+  double logOddsMiss = 0.4;
+  double logOddsMin = -5.545177444479562;
+  double logOddsMax = 5.545177444479562;
+  double occupiedThreshold = 0.65;  // probability above which a cell counts as occupied
+  double freeThreshold = 0.35;      // for the snapshot's thresholded view
+
+  // Likelihood field: endpoint standard deviation (metres) [sigma] and the distance
+  // transform's truncation (metres).
+  double sigma = 0.05;
+  double maxDistance = 0.3;
+
+  ScanRefinerOptions match;  // correlative search + Gauss–Newton [kernelSize, lstep, astep]
+
+  // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
+  // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the
+  // fitted Gaussian's standard deviations are at least minSigmaXY / minSigmaTheta.
+  int sampleHalfSteps = 1;
+  double sampleStepXY = 0.01;
+  double sampleStepTheta = 0.005;
+  double minSigmaXY = 0.002;
+  double minSigmaTheta = 0.001;
+
+  // Odometry noise, standard deviations growing linearly with the motion since the last
+  // update [srr, srt, str, stt]: σ_xy = srr·|Δt| + srt·|Δθ| + sigmaXY0 (metres),
+  // σ_θ = str·|Δt| + stt·|Δθ| + sigmaTheta0 (radians).
+  double srr = 0.1;
+  double srt = 0.1;
+  double str = 0.1;
+  double stt = 0.2;
+  double sigmaXY0 = 0.01;
+  double sigmaTheta0 = 0.005;
+
+  // Log weights grow by weightGain · log η (η: the proposal's normaliser), a smoothing of
+  // the likelihood so that weights do not collapse on one particle [1/(ogain·N)].
+  double weightGain = 0.01;
+
+  TiledGridParams gridParams() const;
+};
+
+class JsonFields;
+void parseRbpfOptions(JsonFields& fields, RbpfOptions& options);
+nlohmann::json toJson(const RbpfOptions& options);
+
+}  // namespace pfslam

@@ -1,0 +1,38 @@
+#pragma once
+// The improved proposal of Grisetti, Stachniss, Burgard (IEEE T-RO 2007, §IV): for one
+// particle with pose x_{t−1} (world) and the odometry increment u (frame of x_{t−1}),
+//  1. x' = x_{t−1} ⊕ u; scan-match the scan against the particle's map from x'
+//     (scan_refiner.h) → x̂;
+//  2. evaluate τ(x_j) = p(z | m, x_j) · p(x_j | x_{t−1}, u) on a (2k+1)³ lattice of
+//     poses x_j around x̂ (likelihood field × odometry Gaussian);
+//  3. fit μ = Σ x_j τ_j / η, Σ = Σ (x_j − μ)(x_j − μ)ᵀ τ_j / η with η = Σ τ_j, draw
+//     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η;
+//  4. when the match fails (too few endpoints near occupied cells), draw x_t from the
+//     odometry model instead and return log p(z | m, x_t) (the standard proposal).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "filter/random_stream.h"
+#include "geometry/pose2.h"
+#include "observation/likelihood_field.h"
+#include "slam/rbpf_options.h"
+
+namespace pfslam {
+
+struct ProposalResult {
+  Pose2 pose;                                            // x_t, world
+  double logEta = 0.0;                                   // log of the weight factor
+  bool matched = false;                                  // the improved proposal was used
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of the fitted Gaussian (m, rad)
+};
+
+// Standard deviations (σ_xy metres, σ_θ radians) of the odometry model for increment u.
+Eigen::Vector2d odometrySigmas(const Pose2& increment, const RbpfOptions& options);
+
+ProposalResult improvedProposal(const LikelihoodField& field,
+                                const std::vector<Eigen::Vector2f>& endpoints,
+                                const Pose2& previous, const Pose2& increment,
+                                const RbpfOptions& options, RandomStream& random);
+
+}  // namespace pfslam

@@ -1,0 +1,91 @@
+#pragma once
+// Synthetic 2D worlds for the rbpf tests: walls as line segments, a ray caster giving the
+// endpoints of a planar LiDAR (body frame = sensor frame, metres) at a known pose.
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/pose2.h"
+#include "mapping/tiled_grid.h"
+
+namespace pfslam::test {
+
+struct Segment {
+  Eigen::Vector2d a, b;
+};
+
+// World coordinates below are moved by kCellCentre (half a 5 cm cell) so that the walls
+// run through cell centres: a wall on a cell boundary would be mapped half a cell to one
+// side (its endpoints all round into the cells above it), a bias of the map, not of the
+// matcher, that cancels in relative poses but would blur these tests.
+inline constexpr double kCellCentre = 0.025;
+
+inline std::vector<Segment> shifted(std::vector<Segment> world) {
+  for (Segment& s : world) {
+    s.a += Eigen::Vector2d::Constant(kCellCentre);
+    s.b += Eigen::Vector2d::Constant(kCellCentre);
+  }
+  return world;
+}
+
+// A corridor along x: walls at y = ±halfWidth from x = −length/2 to +length/2.
+inline std::vector<Segment> corridor(double length = 40.0, double halfWidth = 1.0) {
+  return shifted({{{-length / 2, -halfWidth}, {length / 2, -halfWidth}},
+                  {{-length / 2, halfWidth}, {length / 2, halfWidth}}});
+}
+
+// A room of w × h metres centred on the origin, with a pillar and an alcove so that no
+// direction is unconstrained.
+inline std::vector<Segment> room(double w = 8.0, double h = 6.0) {
+  const double x = w / 2, y = h / 2;
+  return shifted({{{-x, -y}, {x, -y}},
+                  {{x, -y}, {x, 1.0}},
+                  {{x, 1.0}, {x + 1.0, 1.0}},
+                  {{x + 1.0, 1.0}, {x + 1.0, y}},
+                  {{x + 1.0, y}, {-x, y}},
+                  {{-x, y}, {-x, -y}},
+                  {{1.0, -1.0}, {1.6, -1.0}},
+                  {{1.6, -1.0}, {1.6, -0.4}},
+                  {{1.6, -0.4}, {1.0, -0.4}},
+                  {{1.0, -0.4}, {1.0, -1.0}}});
+}
+
+// Endpoints (sensor frame) of `beams` beams over `fov` radians centred ahead, seen from
+// `pose`; beams without a hit within maxRange are dropped.
+inline std::vector<Eigen::Vector2f> castScan(const std::vector<Segment>& world, const Pose2& pose,
+                                             int beams = 361, double fov = 2 * std::numbers::pi,
+                                             double maxRange = 20.0) {
+  std::vector<Eigen::Vector2f> out;
+  const Eigen::Vector2d o(pose.x, pose.y);
+  for (int i = 0; i < beams; ++i) {
+    const double a = -fov / 2 + fov * i / beams;
+    const Eigen::Vector2d d(std::cos(pose.theta + a), std::sin(pose.theta + a));
+    double best = std::numeric_limits<double>::infinity();
+    for (const Segment& s : world) {
+      const Eigen::Vector2d e = s.b - s.a;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-12) continue;
+      const Eigen::Vector2d w = s.a - o;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double u = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    if (best < maxRange) out.emplace_back(best * std::cos(a), best * std::sin(a));
+  }
+  return out;
+}
+
+// A map of `world` built from scans at `poses` (true poses).
+inline TiledGrid mapOf(const std::vector<Segment>& world, const std::vector<Pose2>& poses,
+                       const TiledGridParams& params = {}) {
+  TiledGrid grid(params);
+  for (const Pose2& p : poses) {
+    grid.integrate(Eigen::Vector2f::Zero(), castScan(world, p), {}, p, 30.0);
+  }
+  return grid;
+}
+
+}  // namespace pfslam::test

@@ -1,0 +1,45 @@
+// End to end on the first 2000 scans of the Intel Research Lab log (CARMEN): the rbpf
+// engine with the carmen preset, scored by the relations of Kümmerle et al. 2009 that
+// fall inside that span, beside dead reckoning.
+#include <QtTest>
+
+#include "eval/relations.h"
+#include "io/loader_registry.h"
+#include "slam/engine_factory.h"
+#include "slam/run_session.h"
+#include "support/test_data.h"
+
+using namespace pfslam;
+
+class TestE2eRbpfIntel : public QObject {
+  Q_OBJECT
+ private slots:
+  void first2000ScansBeatTheBound() {
+    PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
+    PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
+    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
+    QVERIFY(d->scans.size() > 2000);
+    EventStreamOptions span;
+    span.endTime = d->scans[1999].t;
+    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("rbpf", o));
+    engines.push_back(makeEngine("dr", o));
+    RunSession session(d, std::move(engines), span);
+    QVERIFY(session.run());
+    const auto relations = readRelations(relationsFile);
+    const auto rbpf = evaluateRelations(session.engine(0).snapshot()->trajectory, relations);
+    const auto dr = evaluateRelations(session.engine(1).snapshot()->trajectory, relations);
+    qInfo("relations in span: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
+          rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
+    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(2000));
+    QVERIFY(rbpf.scored > 100);
+    QCOMPARE(rbpf.scored, dr.scored);
+    QVERIFY2(rbpf.translation.mean < 0.06, "relations translation");
+    QVERIFY2(rbpf.rotation.mean < 2.0, "relations rotation");
+    QVERIFY2(rbpf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestE2eRbpfIntel)
+#include "test_e2e_rbpf_intel.moc"

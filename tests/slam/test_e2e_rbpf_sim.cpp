@@ -1,0 +1,37 @@
+// End to end on the simulated demo world: the rbpf engine with the demo preset drives the
+// demo's corridor loops and closes them; its ATE against the true path is bounded and
+// below dead reckoning's.
+#include <QtTest>
+
+#include "eval/trajectory_metrics.h"
+#include "sim_fixture.h"
+#include "slam/engine_factory.h"
+#include "slam/run_session.h"
+
+using namespace pfslam;
+
+class TestE2eRbpfSim : public QObject {
+  Q_OBJECT
+ private slots:
+  void closesTheDemoLoops() {
+    const DatasetPtr d = test::shortSimRun(120.0, 3);
+    QVERIFY(d->groundTruth.has_value());
+    const SlamOptions o = loadSlamOptions(findPreset("demo"));
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("rbpf", o));
+    engines.push_back(makeEngine("dr", o));
+    RunSession session(d, std::move(engines));
+    QVERIFY(session.run());
+    const auto rbpf = session.engine(0).snapshot();
+    const auto dr = session.engine(1).snapshot();
+    const TrajectoryError e = compareTrajectories(rbpf->trajectory, d->groundTruth->poses);
+    const TrajectoryError drError = compareTrajectories(dr->trajectory, d->groundTruth->poses);
+    qInfo("ATE rmse: rbpf %.3f m, dr %.3f m over %zu poses", e.ateRmse, drError.ateRmse, e.pairs);
+    QCOMPARE(e.pairs, d->scans.size());
+    QVERIFY2(e.ateRmse < 0.25, "rbpf ATE");
+    QVERIFY2(e.ateRmse < drError.ateRmse, "better than dead reckoning");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestE2eRbpfSim)
+#include "test_e2e_rbpf_sim.moc"

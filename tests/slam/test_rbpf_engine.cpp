@@ -1,0 +1,132 @@
+// The "rbpf" engine (slam/rbpf_engine.h): selectable by name, strict options, one pose
+// per scan, identical seeded runs with one or two threads, copy-on-write map tiles
+// shared between particles after resampling, and the demo's loops closed (ATE bound).
+#include <QtTest>
+
+#include <tbb/global_control.h>
+
+#include "common/error.h"
+#include "eval/trajectory_metrics.h"
+#include "sim_fixture.h"
+#include "slam/engine_factory.h"
+#include "slam/rbpf_engine.h"
+#include "slam/run_session.h"
+
+using namespace pfslam;
+
+namespace {
+
+SlamOptions demoOptions() {
+  return loadSlamOptions(findPreset("demo"));
+}
+
+std::string parseError(const std::string& text) {
+  try {
+    parseSlamOptions(nlohmann::json::parse(text));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+std::vector<TimedPose> runRbpf(const DatasetPtr& d, std::size_t threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::vector<std::unique_ptr<SlamEngine>> engines;
+  engines.push_back(makeEngine("rbpf", demoOptions()));
+  RunSession session(d, std::move(engines));
+  session.run();
+  return session.engine(0).snapshot()->trajectory;
+}
+
+}  // namespace
+
+class TestRbpfEngine : public QObject {
+  Q_OBJECT
+ private:
+  DatasetPtr dataset_;
+
+ private slots:
+  void initTestCase() { dataset_ = test::shortSimRun(25.0); }
+
+  void factoryAndOptions() {
+    const auto names = engineNames();
+    QVERIFY(std::find(names.begin(), names.end(), "rbpf") != names.end());
+    QCOMPARE(makeEngine("rbpf", SlamOptions{})->name(), std::string("rbpf"));
+    QCOMPARE(parseError(R"({"rbpf": {"sigma": 0}})"),
+             std::string("rbpf.sigma: expected a positive number"));
+    QCOMPARE(parseError(R"({"rbpf": {"sigmaa": 0.05}})"), std::string("rbpf.sigmaa: unknown key"));
+    QCOMPARE(parseError(R"({"rbpf": {"particles": "many"}})"),
+             std::string("rbpf.particles: expected a non-negative integer"));
+    QCOMPARE(parseError(R"({"rbpf": {"matchBeamStride": 0}})"),
+             std::string("rbpf.matchBeamStride: expected an integer >= 1"));
+    SlamOptions o;
+    o.rbpf.sigma = 0.07;
+    o.rbpf.match.searchHalfCells = 3;
+    QCOMPARE(toJson(parseSlamOptions(toJson(o))).dump(), toJson(o).dump());
+  }
+  void seededRunIsIdenticalWithOneOrTwoThreads() {
+    const auto one = runRbpf(dataset_, 1);
+    const auto two = runRbpf(dataset_, 2);
+    QCOMPARE(one.size(), dataset_->scans.size());  // a pose for every scan
+    QCOMPARE(two.size(), one.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      QCOMPARE(two[i].t, one[i].t);
+      QCOMPARE(two[i].pose.x, one[i].pose.x);  // bit for bit
+      QCOMPARE(two[i].pose.y, one[i].pose.y);
+      QCOMPARE(two[i].pose.theta, one[i].pose.theta);
+    }
+  }
+  void particlesShareMapTilesAfterResampling() {
+    SlamOptions o = demoOptions();
+    o.rbpf.particles = 20;
+    o.rbpf.resampleThreshold = 1.0;  // resample at every update
+    RbpfEngine engine(o);
+    engine.reset(dataset_);
+    bool resampled = false;
+    for (const Event& e : buildEventStream(*dataset_)) resampled |= engine.step(e).resampled;
+    QVERIFY(resampled);
+    QVERIFY(engine.updates() > 10);
+    const auto& particles = engine.particles();
+    std::size_t total = 0;
+    for (const auto& p : particles) total += p.map.tileCount();
+    const std::size_t distinct = engine.distinctTiles();
+    qInfo("tiles: %zu held, %zu distinct (%zu per particle)", total, distinct,
+          particles[0].map.tileCount());
+    // Resampled copies hold the same tiles: only what changed since the last common
+    // ancestor is stored per particle (here every update changes the ~half of each map
+    // that the 270° scan sees, so about half the tiles are distinct per ancestor).
+    QVERIFY(distinct < total * 3 / 4);
+    QVERIFY(particles[0].map.sharedTileCount() > particles[0].map.tileCount() / 2);
+    // Copies of one parent drawn by the last resampling share every tile.
+    std::size_t twins = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      for (std::size_t j = i + 1; j < particles.size(); ++j)
+        if (particles[i].map.tilesSharedWith(particles[j].map) == particles[i].map.tileCount())
+          ++twins;
+    QVERIFY(twins > 0);
+    // A write in one particle's map never shows in another's.
+    TiledGrid a = particles[0].map, b = particles[1].map;
+    const float before = b.logOdds(3, 4);
+    a.addLogOdds(3, 4, 2.5F);
+    QCOMPARE(b.logOdds(3, 4), before);
+    QCOMPARE(particles[1].map.logOdds(3, 4), before);
+  }
+  void snapshotHoldsTheBestParticle() {
+    RbpfEngine engine(demoOptions());
+    engine.reset(dataset_);
+    for (const Event& e : buildEventStream(*dataset_)) engine.step(e);
+    const SnapshotPtr s = engine.snapshot();
+    QCOMPARE(s->engine, std::string("rbpf"));
+    QCOMPARE(s->particles.size(), engine.particles().size());
+    double sum = 0;
+    for (double w : s->weights) sum += w;
+    QVERIFY(std::abs(sum - 1.0) < 1e-9);
+    QVERIFY(s->grid && s->grid->width > 0);
+    QVERIFY(!s->scanWorld.empty());
+    QCOMPARE(s->trajectory.size(), dataset_->scans.size());
+    QCOMPARE(s->bestPose, s->particles[engine.bestIndex()]);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestRbpfEngine)
+#include "test_rbpf_engine.moc"

@@ -1,0 +1,126 @@
+// Scan refinement and the improved proposal (Grisetti et al., T-RO 2007) on synthetic
+// worlds with known poses: in a room the match recovers an offset guess to sub-cell
+// accuracy; in a corridor the cross-corridor offset is recovered while the fitted
+// Gaussian stays widest along the corridor, where the scan says nothing; with an empty
+// map the proposal falls back to odometry.
+#include <QtTest>
+
+#include <cmath>
+
+#include "filter/random_stream.h"
+#include "observation/likelihood_field.h"
+#include "observation/scan_refiner.h"
+#include "rbpf_synthetic_world.h"
+#include "slam/rbpf_proposal.h"
+
+using namespace pfslam;
+
+namespace {
+
+double angleError(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * M_PI));
+}
+
+}  // namespace
+
+class TestRbpfProposal : public QObject {
+  Q_OBJECT
+ private slots:
+  void fieldInterpolatesDistance() {
+    const auto world = test::room();
+    const TiledGrid map = test::mapOf(world, {{0.0, 0.0, 0.0}, {-1.0, 1.0, 1.0}});
+    const LikelihoodField field(map, 0.05);
+    // 0.1 m inside the bottom wall (y = −3), far from other walls: d ≈ 0.1 m (cell
+    // centres quantise the wall to ±½ cell), gradient pointing away from the wall.
+    Eigen::Vector2d g;
+    const double d = field.distance(-2.0, -2.9, g);
+    QVERIFY2(std::abs(d - 0.1) < 0.03, qPrintable(QString::number(d)));
+    QVERIFY(g.y() > 0.5);
+    QCOMPARE(field.distance(-2.0, 0.0), field.maxDistance());
+  }
+  void roomMatchRecoversTheOffset() {
+    const auto world = test::room();
+    const Pose2 truth{0.4, 0.3, 0.2};
+    const TiledGrid map = test::mapOf(world, {{0.0, 0.0, 0.0}, {-1.5, 1.0, 2.0}, {2.0, 1.5, -1.0}});
+    const LikelihoodField field(map, 0.05);
+    const auto scan = test::castScan(world, truth);
+    ScanRefinerOptions o;
+    const Pose2 guess{truth.x + 0.09, truth.y - 0.07, truth.theta + 0.015};
+    const RefinedMatch m = refineScan(field, scan, guess, o);
+    qInfo("match error %.4f %.4f m %.4f rad, matched %.2f", m.pose.x - truth.x, m.pose.y - truth.y,
+          m.pose.theta - truth.theta, m.matchedFraction);
+    QVERIFY(m.ok);
+    QVERIFY(m.matchedFraction > 0.9);
+    // Sub-cell: the map quantises walls to 5 cm cells, the refinement averages that out.
+    QVERIFY(std::abs(m.pose.x - truth.x) < 0.015);
+    QVERIFY(std::abs(m.pose.y - truth.y) < 0.015);
+    QVERIFY(angleError(m.pose.theta, truth.theta) < 0.005);
+  }
+  void proposalDrawsNearTheMatchAndWeighsByEta() {
+    const auto world = test::room();
+    const Pose2 previous{0.0, 0.0, 0.0}, truth{0.5, 0.1, 0.1};
+    const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}});
+    const LikelihoodField field(map, 0.05);
+    const auto scan = test::castScan(world, truth);
+    RbpfOptions o;
+    // Odometry says 0.56 m, 0.08 rad: off by 6 cm and 1.1°.
+    const Pose2 increment{0.56, 0.12, 0.08};
+    double meanX = 0, meanY = 0, meanT = 0;
+    const int n = 50;
+    double logEta = 0;
+    for (int i = 0; i < n; ++i) {
+      RandomStream random(1, 2, static_cast<std::uint64_t>(i));
+      const ProposalResult r = improvedProposal(field, scan, previous, increment, o, random);
+      QVERIFY(r.matched);
+      meanX += r.pose.x / n, meanY += r.pose.y / n, meanT += r.pose.theta / n;
+      logEta = r.logEta;
+    }
+    qInfo("proposal mean error %.4f %.4f m %.4f rad", meanX - truth.x, meanY - truth.y,
+          meanT - truth.theta);
+    QVERIFY(std::abs(meanX - truth.x) < 0.015);
+    QVERIFY(std::abs(meanY - truth.y) < 0.015);
+    QVERIFY(std::abs(meanT - truth.theta) < 0.005);
+    // A worse map fit gives a smaller η: the same scan against a map of another room.
+    const TiledGrid other = test::mapOf(test::room(7.0, 6.0), {previous});
+    RandomStream random(1, 2, 0);
+    const ProposalResult worse =
+        improvedProposal(LikelihoodField(other, 0.05), scan, previous, increment, o, random);
+    QVERIFY(worse.logEta < logEta);
+  }
+  void corridorIsUnconstrainedAlongItsAxis() {
+    const auto world = test::corridor();
+    const TiledGrid map = test::mapOf(world, {{-6.0, 0.0, 0.0}, {-3.0, 0.0, 0.0}});
+    const LikelihoodField field(map, 0.05);
+    const Pose2 previous{-3.0, 0.0, 0.0}, truth{-2.5, 0.2, 0.0};
+    // Only a 180° forward scan with 8 m range: the corridor's far end is not seen.
+    const auto scan = test::castScan(world, truth, 181, M_PI, 8.0);
+    RbpfOptions o;
+    o.sampleStepXY = 0.03;                   // a lattice wide enough to see the flat direction
+    const Pose2 increment{0.45, 0.25, 0.0};  // odometry: 5 cm short, 5 cm too far left
+    RandomStream random(3, 4, 5);
+    const ProposalResult r = improvedProposal(field, scan, previous, increment, o, random);
+    qInfo("corridor: pose %.3f %.3f, sd x %.4f y %.4f", r.pose.x, r.pose.y,
+          std::sqrt(r.covariance(0, 0)), std::sqrt(r.covariance(1, 1)));
+    QVERIFY(r.matched);
+    QVERIFY(std::abs(r.pose.y - truth.y) < 0.015);           // across: from the walls
+    QVERIFY(r.covariance(0, 0) > 4.0 * r.covariance(1, 1));  // along: from odometry only
+    QVERIFY(std::abs(r.pose.x - (previous.x + increment.x)) < 0.1);
+  }
+  void emptyMapFallsBackToOdometry() {
+    const TiledGrid map;
+    const LikelihoodField field(map, 0.05);
+    const auto scan = test::castScan(test::room(), Pose2{});
+    RbpfOptions o;
+    RandomStream random(1, 1, 1);
+    const Pose2 increment{0.5, 0.0, 0.1};
+    const ProposalResult r = improvedProposal(field, scan, Pose2{}, increment, o, random);
+    QVERIFY(!r.matched);
+    const Eigen::Vector2d s = odometrySigmas(increment, o);
+    QVERIFY(std::abs(r.pose.x - 0.5) < 4 * s.x());
+    QVERIFY(std::abs(r.pose.theta - 0.1) < 4 * s.y());
+    QVERIFY(r.pose.x != 0.5);  // noise was drawn
+  }
+};
+
+QTEST_GUILESS_MAIN(TestRbpfProposal)
+#include "test_rbpf_proposal.moc"

@@ -1,0 +1,131 @@
+// TiledGrid (mapping/tiled_grid.h): copy-on-write tiles shared between copies, a write in
+// one copy never shows in another, no-op writes clone nothing, and the incremental
+// distance field equals a brute-force distance transform after cells are set and cleared.
+#include <QtTest>
+
+#include <cmath>
+
+#include "mapping/tiled_grid.h"
+
+using namespace pfslam;
+
+namespace {
+
+TiledGridParams params() {
+  TiledGridParams p;
+  p.resolution = 0.05;
+  p.maxDistance = 0.3;  // 6 cells
+  return p;
+}
+
+// Brute force: distance (cells) from (cx, cy) to the nearest occupied cell within the
+// truncation window, truncated.
+float bruteDistance(const TiledGrid& g, int cx, int cy) {
+  const float far = g.maxDistanceCells();
+  float best = far;
+  const int r = static_cast<int>(std::ceil(far));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (g.occupied(cx + dx, cy + dy)) {
+        const float d =
+            std::round(std::hypot(dx, dy) * TiledGrid::kDistanceScale) / TiledGrid::kDistanceScale;
+        if (d < far) best = std::min(best, d);
+      }
+  return best;
+}
+
+}  // namespace
+
+class TestRbpfTiledGrid : public QObject {
+  Q_OBJECT
+ private slots:
+  void copiesShareTilesUntilWritten() {
+    TiledGrid a(params());
+    for (int i = -100; i < 100; ++i) a.addLogOdds(i, 3 * i / 4, 1.0F);  // spans several tiles
+    const std::size_t tiles = a.tileCount();
+    QVERIFY(tiles > 8);
+    TiledGrid b = a;
+    QCOMPARE(b.tilesSharedWith(a), tiles);
+    QCOMPARE(a.sharedTileCount(), tiles);
+    // A write in b clones one tile (plus neighbours the distance field reaches); a keeps
+    // its value.
+    const float before = a.logOdds(500, 500);
+    b.addLogOdds(5, 5, 2.0F);
+    QCOMPARE(a.logOdds(5, 5), 0.0F);
+    QCOMPARE(b.logOdds(5, 5), 2.0F);
+    QCOMPARE(a.logOdds(500, 500), before);
+    QVERIFY(b.tilesSharedWith(a) >= tiles - 4);
+    QVERIFY(b.tilesSharedWith(a) < tiles);
+    // a write in a never shows in b
+    a.addLogOdds(-50, -37, -3.0F);
+    QCOMPARE(b.logOdds(-50, -37), 1.0F);
+    QVERIFY(a.logOdds(-50, -37) < 0.0F);
+  }
+  void clampedWritesCloneNothing() {
+    TiledGridParams p = params();
+    TiledGrid a(p);
+    for (int k = 0; k < 20; ++k) a.addLogOdds(10, 10, -1.0F);  // saturates at logOddsMin
+    QCOMPARE(a.logOdds(10, 10), p.logOddsMin);
+    TiledGrid b = a;
+    const auto revision = b.revision();
+    b.addLogOdds(10, 10, -1.0F);
+    QCOMPARE(b.revision(), revision);
+    QCOMPARE(b.tilesSharedWith(a), a.tileCount());
+  }
+  void distanceFieldFollowsOccupancy() {
+    TiledGrid g(params());
+    const float far = g.maxDistanceCells();
+    QCOMPARE(g.distanceCells(0, 0), far);
+    g.addLogOdds(31, 31, 2.0F);  // a tile corner: the field spans four tiles
+    QCOMPARE(g.distanceCells(31, 31), 0.0F);
+    QCOMPARE(g.distanceCells(34, 35), 5.0F);
+    QCOMPARE(g.distanceCells(31 + 7, 31), far);
+    g.addLogOdds(36, 31, 2.0F);
+    QCOMPARE(g.distanceCells(34, 31), 2.0F);
+    // clearing the first cell: its neighbours now measure to the second
+    g.addLogOdds(31, 31, -4.0F);
+    QVERIFY(!g.occupied(31, 31));
+    QCOMPARE(g.distanceCells(31, 31), 5.0F);
+    for (int y = 20; y < 45; ++y)
+      for (int x = 20; x < 50; ++x) QCOMPARE(g.distanceCells(x, y), bruteDistance(g, x, y));
+  }
+  void integratedScanMatchesBruteForceField() {
+    TiledGrid g(params());
+    std::vector<Eigen::Vector2f> hits;
+    for (int i = 0; i < 180; ++i) {
+      const double a = i * M_PI / 90.0;
+      hits.emplace_back(3.0 * std::cos(a), 2.0 * std::sin(a));
+    }
+    g.integrate(Eigen::Vector2f::Zero(), hits, {}, Pose2{0.3, -0.2, 0.4}, 30.0);
+    // a second pass from elsewhere clears some endpoints of the first
+    g.integrate(Eigen::Vector2f::Zero(), hits, {}, Pose2{0.5, 0.1, 0.0}, 30.0);
+    int occupied = 0;
+    for (int y = -80; y < 80; ++y)
+      for (int x = -80; x < 80; ++x) {
+        occupied += g.occupied(x, y) ? 1 : 0;
+        QCOMPARE(g.distanceCells(x, y), bruteDistance(g, x, y));
+      }
+    QVERIFY(occupied > 100);
+    // free space along the rays
+    QVERIFY(g.logOdds(g.cellOf(0.4, 0.0).x(), g.cellOf(0.4, 0.0).y()) < 0.0F);
+  }
+  void hitsBeyondTheRangeOnlyClear() {
+    TiledGrid g(params());
+    g.integrate(Eigen::Vector2f::Zero(), {Eigen::Vector2f(5.0F, 0.0F)}, {}, Pose2{}, 2.0);
+    const Eigen::Vector2i far = g.cellOf(5.0, 0.0), near = g.cellOf(1.5, 0.0);
+    QCOMPARE(g.logOdds(far.x(), far.y()), 0.0F);
+    QVERIFY(g.logOdds(near.x(), near.y()) < 0.0F);
+  }
+  void imageCoversTheTiles() {
+    TiledGrid g(params());
+    g.addLogOdds(-40, 70, 1.5F);
+    const GridImage img = g.toImage(0.65, 0.35);
+    QCOMPARE(img.width % TiledGrid::kTileSide, 0);
+    const int col = static_cast<int>(std::floor((-40 * 0.05 + 0.025 - img.originX) / 0.05));
+    const int row = static_cast<int>(std::floor((70 * 0.05 + 0.025 - img.originY) / 0.05));
+    QCOMPARE(img.at(col, row), 1.5F);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestRbpfTiledGrid)
+#include "test_rbpf_tiled_grid.moc"

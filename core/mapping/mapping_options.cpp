@@ -14,6 +14,10 @@ void parseMappingOptions(JsonFields& f, MappingOptions& o) {
   f.read("logOddsMax", o.logOddsMax);
   f.read("occupiedThreshold", o.occupiedThreshold);
   f.read("freeThreshold", o.freeThreshold);
+  f.read("updateDistance", o.updateDistance);
+  f.read("updateAngle", o.updateAngle);
+  if (!(o.updateDistance >= 0.0)) f.fail("updateDistance", "expected a non-negative number");
+  if (!(o.updateAngle >= 0.0)) f.fail("updateAngle", "expected a non-negative number");
   if (!(o.resolution > 0.0)) f.fail("resolution", "expected a positive number");
   if (!(o.initialSize > 0.0)) f.fail("initialSize", "expected a positive number");
   if (!(o.growMargin >= 0.0)) f.fail("growMargin", "expected a non-negative number");
@@ -39,11 +43,12 @@ void parseScanOptions(JsonFields& f, ScanOptions& o) {
 }
 
 nlohmann::json toJson(const MappingOptions& o) {
-  return {{"resolution", o.resolution},      {"initialSize", o.initialSize},
-          {"growMargin", o.growMargin},      {"logOddsHit", o.logOddsHit},
-          {"logOddsMiss", o.logOddsMiss},    {"logOddsMin", o.logOddsMin},
-          {"logOddsMax", o.logOddsMax},      {"occupiedThreshold", o.occupiedThreshold},
-          {"freeThreshold", o.freeThreshold}};
+  return {{"resolution", o.resolution},       {"initialSize", o.initialSize},
+          {"growMargin", o.growMargin},       {"logOddsHit", o.logOddsHit},
+          {"logOddsMiss", o.logOddsMiss},     {"logOddsMin", o.logOddsMin},
+          {"logOddsMax", o.logOddsMax},       {"occupiedThreshold", o.occupiedThreshold},
+          {"freeThreshold", o.freeThreshold}, {"updateDistance", o.updateDistance},
+          {"updateAngle", o.updateAngle}};
 }
 
 nlohmann::json toJson(const ScanOptions& o) {

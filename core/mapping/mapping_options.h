@@ -19,6 +19,13 @@ struct MappingOptions {
   double logOddsMax = 4.0 * std::log(4.0);
   double occupiedThreshold = 0.65;  // p above: occupied (binarised map, export)
   double freeThreshold = 0.35;      // p below: free; between: unknown
+  // Map update only after motion (GMapping's linearUpdate/angularUpdate, Grisetti et al.
+  // 2007; report 002 skips stationary steps): a scan is integrated only once the pose
+  // has moved ≥ updateDistance (m) or turned ≥ updateAngle (rad) since the last
+  // integrated scan; the first scan is always integrated. A 0 disables that criterion;
+  // both 0 = every scan (the reports' behaviour).
+  double updateDistance = 0.0;
+  double updateAngle = 0.0;
 };
 
 // Which beams of a scan are used and how they are placed in the body frame.

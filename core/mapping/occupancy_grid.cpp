@@ -26,6 +26,7 @@ OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2
   width_ = height_ = side;
   logOdds_.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
   raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
+  rebuildSmoothed();
 }
 
 Eigen::Vector2i OccupancyGrid::cellOf(double x, double y) const {
@@ -48,7 +49,33 @@ void OccupancyGrid::addLogOdds(int col, int row, float delta) {
   float& l = logOdds_[index(col, row)];
   l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin),
                  static_cast<float>(options_.logOddsMax));
-  raster_[rasterCell(col, row)] = l > occupiedLogOdds_ ? 1 : 0;
+  const std::size_t at = rasterCell(col, row);
+  const std::uint8_t occupied = l > occupiedLogOdds_ ? 1 : 0;
+  if (occupied == raster_[at]) return;
+  raster_[at] = occupied;
+  updateNeighbourhood(at, occupied ? 1 : -1);
+}
+
+void OccupancyGrid::updateNeighbourhood(std::size_t at, int delta) {
+  const std::ptrdiff_t stride = rasterStride();
+  for (std::ptrdiff_t dr = -stride; dr <= stride; dr += stride) {
+    for (std::ptrdiff_t dc = -1; dc <= 1; ++dc) {
+      const std::size_t n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(at) + dr + dc);
+      occupiedAround_[n] = static_cast<std::uint8_t>(occupiedAround_[n] + delta);
+      smoothed_[n] = raster_[n] ? 2 : (occupiedAround_[n] > 0 ? 1 : 0);
+    }
+  }
+}
+
+void OccupancyGrid::rebuildSmoothed() {
+  occupiedAround_.assign(raster_.size(), 0);
+  smoothed_.assign(raster_.size(), 0);
+  for (int r = 0; r < height_; ++r) {
+    for (int c = 0; c < width_; ++c) {
+      const std::size_t at = rasterCell(c, r);
+      if (raster_[at]) updateNeighbourhood(at, 1);
+    }
+  }
 }
 
 void OccupancyGrid::ensureContains(double minX, double minY, double maxX, double maxY) {
@@ -79,6 +106,7 @@ void OccupancyGrid::resize(int col0, int row0, int newWidth, int newHeight) {
     for (int c = 0; c < width_; ++c)
       raster_[rasterCell(c, r)] = logOdds_[index(c, r)] > occupiedLogOdds_ ? 1 : 0;
   }
+  rebuildSmoothed();
   ++revision_;
 }
 

@@ -64,6 +64,13 @@ class OccupancyGrid {
     return static_cast<std::size_t>(row + kRasterPad) * rasterStride() + (col + kRasterPad);
   }
 
+  // Smoothed binarised raster (same layout as raster()): 2 for an occupied cell, 1 for a
+  // cell next to one (8-neighbourhood), 0 elsewhere — the binary map convolved with a
+  // small tent, so that correlation scores fall off over a cell instead of stepping
+  // (a cheap likelihood field, Thrun et al., Probabilistic Robotics §6.4). Kept up to
+  // date incrementally when a cell's binary value flips.
+  const std::uint8_t* smoothedRaster() const { return smoothed_.data(); }
+
   // A copy for views and export.
   GridImage toImage() const;
 
@@ -71,6 +78,10 @@ class OccupancyGrid {
   std::size_t index(int col, int row) const { return static_cast<std::size_t>(row) * width_ + col; }
   void resize(int newCol0, int newRow0, int newWidth, int newHeight);
   void integrateRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit);
+  // Adds `delta` (±1) to the occupied-neighbour counts around raster index `at` and
+  // refreshes their smoothed values.
+  void updateNeighbourhood(std::size_t at, int delta);
+  void rebuildSmoothed();
 
   MappingOptions options_;
   double resolution_;
@@ -80,6 +91,8 @@ class OccupancyGrid {
   float freeLogOdds_;      // logit(freeThreshold)
   std::vector<float> logOdds_;
   std::vector<std::uint8_t> raster_;
+  std::vector<std::uint8_t> occupiedAround_;  // occupied cells in each cell's 3×3 block
+  std::vector<std::uint8_t> smoothed_;
   std::uint64_t revision_ = 0;
 };
 

@@ -43,16 +43,17 @@ std::size_t windowStarts(const OccupancyGrid& grid, const std::vector<Eigen::Vec
 
 #if defined(__SSE2__)
 // Sums the Side×Side windows with byte adds; bytes are flushed to 16-bit lanes every
-// 255 endpoints (binary cells are 0 or 1, so a byte lane cannot overflow).
+// `block` endpoints (255 for binary cells of 0 or 1, 127 for smoothed cells of at most 2,
+// so a byte lane cannot overflow).
 template <int Side>
 void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_t* starts,
-                       std::size_t n, std::int32_t* scores) {
+                       std::size_t n, std::size_t block, std::int32_t* scores) {
   static_assert(Side <= 16, "one 16-byte load per window row");
   const __m128i zero = _mm_setzero_si128();
   __m128i lo[Side], hi[Side];
   for (int r = 0; r < Side; ++r) lo[r] = hi[r] = zero;
-  for (std::size_t begin = 0; begin < n; begin += 255) {
-    const std::size_t end = std::min(n, begin + 255);
+  for (std::size_t begin = 0; begin < n; begin += block) {
+    const std::size_t end = std::min(n, begin + block);
     __m128i acc[Side];
     for (int r = 0; r < Side; ++r) acc[r] = zero;
     for (std::size_t i = begin; i < end; ++i) {
@@ -88,7 +89,8 @@ void accumulateWindowsScalar(const std::uint8_t* raster, int stride, int side,
   }
 }
 
-using Kernel = void (*)(const std::uint8_t*, int, const std::int32_t*, std::size_t, std::int32_t*);
+using Kernel = void (*)(const std::uint8_t*, int, const std::int32_t*, std::size_t, std::size_t,
+                        std::int32_t*);
 
 Kernel vectorKernel(int side) {
 #if defined(__SSE2__)
@@ -135,10 +137,13 @@ void CorrelationMatcher::binaryScores(const OccupancyGrid& grid,
   work.scores.resize(static_cast<std::size_t>(side) * side);
   const std::size_t n =
       windowStarts(grid, body, pose, k, kernel ? 16 : side, work.windowStart.data());
+  const bool smoothed = options_.score == CorrelationScore::SmoothedBinary;
+  const std::uint8_t* raster = smoothed ? grid.smoothedRaster() : grid.raster();
   if (kernel) {
-    kernel(grid.raster(), grid.rasterStride(), work.windowStart.data(), n, work.scores.data());
+    kernel(raster, grid.rasterStride(), work.windowStart.data(), n, smoothed ? 127 : 255,
+           work.scores.data());
   } else {
-    accumulateWindowsScalar(grid.raster(), grid.rasterStride(), side, work.windowStart.data(), n,
+    accumulateWindowsScalar(raster, grid.rasterStride(), side, work.windowStart.data(), n,
                             work.scores.data());
   }
 }
@@ -166,7 +171,7 @@ void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid,
                                      CorrelationWorkspace& work, std::vector<double>& out) const {
   const std::size_t cells = static_cast<std::size_t>(windowSide()) * windowSide();
   out.resize(cells);
-  if (options_.score == CorrelationScore::Binary) {
+  if (options_.score != CorrelationScore::LogOdds) {
     binaryScores(grid, body, pose, work);
     for (std::size_t i = 0; i < cells; ++i) out[i] = work.scores[i];
   } else {
@@ -175,11 +180,27 @@ void CorrelationMatcher::scoreWindow(const OccupancyGrid& grid,
   }
 }
 
+namespace {
+
+// Vertex of the parabola through (−1, a), (0, b), (1, c), in [−0.5, 0.5]; 0 when the
+// three values are not strictly concave (flat or rising: no interior peak to fit).
+double parabolaVertex(double a, double b, double c) {
+  const double curvature = a - 2.0 * b + c;
+  if (!(curvature < 0.0)) return 0.0;
+  return std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
+}
+
+}  // namespace
+
 MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
                                       const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
                                       CorrelationWorkspace& work) const {
   const int k = options_.windowHalfCells, side = windowSide();
-  const bool binary = options_.score == CorrelationScore::Binary;
+  const std::size_t cells = static_cast<std::size_t>(side) * side;
+  const bool binary = options_.score != CorrelationScore::LogOdds;  // a byte raster
+  const bool refine = options_.subCellRefine;
+  // Penalised scores of every shift and yaw offset, kept for the sub-cell fit.
+  if (refine) work.penalised.resize(cells * static_cast<std::size_t>(options_.yawOffsets));
   MatchResult best;
   best.pose = pose;
   double bestScore = -1e300;
@@ -195,10 +216,11 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
     for (int r = 0; r < side; ++r) {
       for (int col = 0; col < side; ++col) {
         const double distance = (r - k) * (r - k) + (col - k) * (col - k) + yawSteps * yawSteps;
-        const double cells = (r - k) * (r - k) + (col - k) * (col - k);
+        const double shift = (r - k) * (r - k) + (col - k) * (col - k);
         const double score =
             (binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col]) -
-            options_.shiftPenalty * cells - options_.yawPenalty * yawSteps * yawSteps;
+            options_.shiftPenalty * shift - options_.yawPenalty * yawSteps * yawSteps;
+        if (refine) work.penalised[j * cells + r * side + col] = score;
         if (score > bestScore || (score == bestScore && distance < bestDistance)) {
           bestScore = score;
           bestDistance = distance;
@@ -210,8 +232,25 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
     }
   }
   best.score = bestScore;
-  best.pose = Pose2{pose.x + best.dx * grid.resolution(), pose.y + best.dy * grid.resolution(),
-                    wrapAngle(pose.theta + yawOffset(best.yawIndex))};
+  double fx = 0.0, fy = 0.0, fyaw = 0.0;  // sub-cell / sub-step parts of the best offset
+  if (refine) {
+    // Sub-cell refinement: a parabola through the best penalised score and its two
+    // neighbours along each axis (x, y, yaw separately) puts the peak between lattice
+    // points, as in the sub-pixel peak interpolation of image correlation and the
+    // correlative scan matcher's refinement (Olson, "Real-time correlative scan
+    // matching", ICRA 2009). A neighbour outside the window leaves that axis unrefined.
+    const auto at = [&](int j, int dy, int dx) {
+      return work.penalised[j * cells + (dy + k) * side + (dx + k)];
+    };
+    const int j = best.yawIndex, dx = best.dx, dy = best.dy;
+    if (dx > -k && dx < k) fx = parabolaVertex(at(j, dy, dx - 1), bestScore, at(j, dy, dx + 1));
+    if (dy > -k && dy < k) fy = parabolaVertex(at(j, dy - 1, dx), bestScore, at(j, dy + 1, dx));
+    if (j > 0 && j + 1 < options_.yawOffsets)
+      fyaw = parabolaVertex(at(j - 1, dy, dx), bestScore, at(j + 1, dy, dx));
+  }
+  best.pose = Pose2{pose.x + (best.dx + fx) * grid.resolution(),
+                    pose.y + (best.dy + fy) * grid.resolution(),
+                    wrapAngle(pose.theta + yawOffset(best.yawIndex) + fyaw * options_.yawStep)};
   return best;
 }
 

@@ -22,7 +22,7 @@ struct MatchResult {
   double score = 0.0;  // correlation at the best shift (less the shift penalty)
   int dx = 0, dy = 0;  // best shift, cells (world axes)
   int yawIndex = 0;    // best yaw hypothesis, 0 … yawOffsets−1
-  Pose2 pose;          // the hypothesis moved to the best shift
+  Pose2 pose;          // the hypothesis moved to the best shift (+ sub-cell part, if on)
 };
 
 // Scratch memory of one thread (reused, so steps do not allocate).
@@ -30,6 +30,7 @@ struct CorrelationWorkspace {
   std::vector<std::int32_t> windowStart;  // raster offset of each endpoint's window
   std::vector<std::int32_t> scores;       // (2k+1)² sums of one yaw offset
   std::vector<float> logOddsScores;
+  std::vector<double> penalised;  // yawOffsets × (2k+1)² penalised scores (sub-cell fit)
 };
 
 class CorrelationMatcher {
@@ -52,7 +53,8 @@ class CorrelationMatcher {
                     const Pose2& pose, CorrelationWorkspace& work) const;
 
  private:
-  // Sums of the binarised raster (work.scores) and of the log-odds (work.logOddsScores).
+  // Sums of the binarised or smoothed raster (work.scores) and of the log-odds
+  // (work.logOddsScores).
   void binaryScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
                     const Pose2& pose, CorrelationWorkspace& work) const;
   void logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,

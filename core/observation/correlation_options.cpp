@@ -9,10 +9,14 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   f.read("yawOffsets", o.yawOffsets);
   f.read("yawStep", o.yawStep);
   f.readEnum("score", o.score,
-             {{"binary", CorrelationScore::Binary}, {"logOdds", CorrelationScore::LogOdds}});
+             {{"binary", CorrelationScore::Binary},
+              {"logOdds", CorrelationScore::LogOdds},
+              {"smoothedBinary", CorrelationScore::SmoothedBinary}});
   f.read("temperature", o.temperature);
   f.read("shiftPenalty", o.shiftPenalty);
   f.read("yawPenalty", o.yawPenalty);
+  f.read("subCellRefine", o.subCellRefine);
+  f.read("temperatureBeams", o.temperatureBeams);
   if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
     f.fail("windowHalfCells", "expected an integer in [0, 24]");
   if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
@@ -20,16 +24,22 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   if (!(o.temperature > 0.0)) f.fail("temperature", "expected a positive number");
   if (!(o.shiftPenalty >= 0.0)) f.fail("shiftPenalty", "expected a non-negative number");
   if (!(o.yawPenalty >= 0.0)) f.fail("yawPenalty", "expected a non-negative number");
+  if (!(o.temperatureBeams >= 0.0))
+    f.fail("temperatureBeams", "expected a non-negative number (0 = off)");
 }
 
 nlohmann::json toJson(const CorrelationOptions& o) {
   return {{"windowHalfCells", o.windowHalfCells},
           {"yawOffsets", o.yawOffsets},
           {"yawStep", o.yawStep},
-          {"score", o.score == CorrelationScore::Binary ? "binary" : "logOdds"},
+          {"score", o.score == CorrelationScore::Binary    ? "binary"
+                    : o.score == CorrelationScore::LogOdds ? "logOdds"
+                                                           : "smoothedBinary"},
           {"temperature", o.temperature},
           {"shiftPenalty", o.shiftPenalty},
-          {"yawPenalty", o.yawPenalty}};
+          {"yawPenalty", o.yawPenalty},
+          {"subCellRefine", o.subCellRefine},
+          {"temperatureBeams", o.temperatureBeams}};
 }
 
 }  // namespace pfslam

@@ -9,6 +9,10 @@ namespace pfslam {
 enum class CorrelationScore {
   Binary,   // Σ over endpoints of the binarised map (1 = occupied)
   LogOdds,  // Σ over endpoints of the cells' log-odds
+  // Σ over endpoints of the smoothed binary map (2 occupied, 1 next to an occupied cell,
+  // OccupancyGrid::smoothedRaster): about twice the binary score's scale, so temperature
+  // and penalties scale with it.
+  SmoothedBinary,
 };
 
 struct CorrelationOptions {
@@ -25,6 +29,16 @@ struct CorrelationOptions {
   // maximum.
   double shiftPenalty = 0.0;
   double yawPenalty = 0.0;
+  // Sub-cell refinement of the best offset: a parabola fit of the (penalised) score
+  // through the best cell and its neighbours in x, y and yaw moves the particle to the
+  // fitted peak (up to ±½ cell, ±½ yaw step) instead of the lattice point. false = the
+  // reports' whole-cell shift.
+  bool subCellRefine = false;
+  // Softmax temperature scaled by the beam count: the weight exponent is
+  // score / (temperature · n / temperatureBeams) for a scan of n endpoints, so the
+  // weights' sharpness does not depend on how many beams a scan returned. 0 = off
+  // (score / temperature, the reports' softmax).
+  double temperatureBeams = 0.0;
 };
 
 class JsonFields;

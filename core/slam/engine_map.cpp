@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/angle.h"
+
 namespace pfslam {
 
 EngineMap::EngineMap(const SlamOptions& options) : options_(options), grid_(options.mapping) {}
@@ -10,6 +12,7 @@ void EngineMap::reset() {
   grid_ = OccupancyGrid(options_.mapping);
   scan_.clear();
   trajectory_.clear();
+  lastIntegrated_.reset();
   image_.reset();
   imageRevision_ = ~std::uint64_t{0};
 }
@@ -19,9 +22,20 @@ const PreparedScan& EngineMap::prepare(const Dataset& dataset, std::size_t index
   return scan_;
 }
 
-void EngineMap::integrate(double t, const Pose2& bodyPose) {
-  grid_.integrate(scan_, bodyPose);
+bool EngineMap::integrate(double t, const Pose2& bodyPose) {
   trajectory_.push_back({t, bodyPose});
+  const MappingOptions& m = options_.mapping;
+  if (lastIntegrated_ && (m.updateDistance > 0.0 || m.updateAngle > 0.0)) {
+    const Pose2& last = *lastIntegrated_;
+    const bool moved = m.updateDistance > 0.0 &&
+                       std::hypot(bodyPose.x - last.x, bodyPose.y - last.y) >= m.updateDistance;
+    const bool turned =
+        m.updateAngle > 0.0 && std::abs(wrapAngle(bodyPose.theta - last.theta)) >= m.updateAngle;
+    if (!moved && !turned) return false;
+  }
+  grid_.integrate(scan_, bodyPose);
+  lastIntegrated_ = bodyPose;
+  return true;
 }
 
 void EngineMap::fillSnapshot(Snapshot& s, const Pose2& bodyPose) const {

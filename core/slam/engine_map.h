@@ -4,6 +4,7 @@
 // GridImage of its snapshots (copied only when the grid changed since the last one).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "data/dataset.h"
@@ -22,8 +23,10 @@ class EngineMap {
   // Prepares scan `index` of `dataset` into preparedScan().
   const PreparedScan& prepare(const Dataset& dataset, std::size_t index);
   const PreparedScan& preparedScan() const { return scan_; }
-  // Integrates the prepared scan at `bodyPose` and appends (t, bodyPose) to the trajectory.
-  void integrate(double t, const Pose2& bodyPose);
+  // Appends (t, bodyPose) to the trajectory and integrates the prepared scan at
+  // `bodyPose` — every scan, or with MappingOptions::updateDistance/updateAngle only
+  // after that much motion since the last integrated scan. Returns whether it integrated.
+  bool integrate(double t, const Pose2& bodyPose);
 
   const OccupancyGrid& grid() const { return grid_; }
   const std::vector<TimedPose>& trajectory() const { return trajectory_; }
@@ -35,6 +38,7 @@ class EngineMap {
   OccupancyGrid grid_;
   PreparedScan scan_;
   std::vector<TimedPose> trajectory_;
+  std::optional<Pose2> lastIntegrated_;  // pose of the last scan put into the grid
   mutable std::shared_ptr<const GridImage> image_;
   mutable std::uint64_t imageRevision_ = ~std::uint64_t{0};
 };

@@ -50,7 +50,10 @@ struct ParticleSlamEngine::Workspaces {
 };
 
 ParticleSlamEngine::ParticleSlamEngine(const SlamOptions& options)
-    : options_(options), matcher_(options.correlation), map_(options), workspaces_(std::make_unique<Workspaces>()) {}
+    : options_(options),
+      matcher_(options.correlation),
+      map_(options),
+      workspaces_(std::make_unique<Workspaces>()) {}
 
 ParticleSlamEngine::~ParticleSlamEngine() = default;
 
@@ -122,14 +125,20 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   const auto& hits = map_.preparedScan().hits;
   const OccupancyGrid& grid = map_.grid();
   auto& poses = particles_.poses();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    CorrelationWorkspace& work = workspaces_->perThread.local();
-    for (std::size_t i = r.begin(); i != r.end(); ++i) matches_[i] = matcher_.match(grid, hits, poses[i], work);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size()),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      CorrelationWorkspace& work = workspaces_->perThread.local();
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        matches_[i] = matcher_.match(grid, hits, poses[i], work);
+                    });
   // w_i ← w_i · softmax(score_i / T): in log weights the softmax denominator is a
   // constant that normalise() removes.
   auto& logWeights = particles_.logWeights();
-  const double inverseTemperature = 1.0 / options_.correlation.temperature;
+  const CorrelationOptions& c = options_.correlation;
+  const double beams = static_cast<double>(hits.size());
+  const double temperature =
+      c.temperatureBeams > 0.0 ? c.temperature * beams / c.temperatureBeams : c.temperature;
+  const double inverseTemperature = 1.0 / temperature;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     poses[i] = matches_[i].pose;
     logWeights[i] += matches_[i].score * inverseTemperature;

@@ -93,6 +93,44 @@ class TestOccupancyGrid : public QObject {
     QVERIFY(g.contains(hit.x(), hit.y()));
     QCOMPARE(g.state(hit.x(), hit.y()), CellState::Occupied);
   }
+  void smoothedRasterIsATentAroundOccupiedCells() {
+    OccupancyGrid g(smallGrid());
+    const auto smoothed = [&](int c, int r) { return int(g.smoothedRaster()[g.rasterCell(c, r)]); };
+    g.addLogOdds(5, 5, 2.0F);  // occupied
+    QCOMPARE(smoothed(5, 5), 2);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dr != 0 || dc != 0) QCOMPARE(smoothed(5 + dc, 5 + dr), 1);
+      }
+    }
+    QCOMPARE(smoothed(7, 5), 0);
+    QCOMPARE(smoothed(5, 3), 0);
+    // A second occupied cell two columns right: the cell between has two occupied
+    // neighbours; clearing one of them keeps it at 1, clearing both drops it to 0.
+    g.addLogOdds(7, 5, 2.0F);
+    QCOMPARE(smoothed(6, 5), 1);
+    QCOMPARE(smoothed(8, 5), 1);
+    g.addLogOdds(5, 5, -4.0F);    // now free
+    QCOMPARE(smoothed(5, 5), 0);  // (7, 5) is two cells away
+    QCOMPARE(smoothed(4, 5), 0);
+    QCOMPARE(smoothed(6, 5), 1);
+    g.addLogOdds(7, 5, -4.0F);
+    QCOMPARE(smoothed(6, 5), 0);
+    // Cells on the grid's edge spill into the zero border without wrapping.
+    g.addLogOdds(0, 0, 2.0F);
+    QCOMPARE(smoothed(0, 0), 2);
+    QCOMPARE(smoothed(1, 1), 1);
+    QCOMPARE(int(g.smoothedRaster()[g.rasterCell(0, 0) - g.rasterStride() - 1]), 1);
+    QCOMPARE(smoothed(19, 0), 0);
+    // Growth rebuilds it from the binary map.
+    g.addLogOdds(10, 10, 2.0F);
+    const double x = g.originX() + 10.5 * g.resolution(), y = g.originY() + 10.5 * g.resolution();
+    g.ensureContains(-4.0, -4.0, 0.0, 0.0);
+    const Eigen::Vector2i c = g.cellOf(x, y);
+    QCOMPARE(smoothed(c.x(), c.y()), 2);
+    QCOMPARE(smoothed(c.x() + 1, c.y() - 1), 1);
+    QCOMPARE(smoothed(c.x() + 2, c.y()), 0);
+  }
   void imageCopiesGeometryAndValues() {
     OccupancyGrid g(smallGrid());
     g.addLogOdds(2, 3, -0.7F);

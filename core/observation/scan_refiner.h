@@ -20,9 +20,9 @@
 namespace pfslam {
 
 struct ScanRefinerOptions {
-  int searchHalfCells = 2;        // k: translations −k … k steps per axis
+  int searchHalfCells = 1;        // k: translations −k … k steps per axis
   double searchStep = 0.05;       // metres between translations
-  int searchYawHalfSteps = 2;     // j: yaw offsets −j … j
+  int searchYawHalfSteps = 1;     // j: yaw offsets −j … j
   double searchYawStep = 0.0087;  // radians between yaw offsets (0.5°)
   int iterations = 10;            // Gauss–Newton iterations at most
   int beamStride = 1;             // use every n-th endpoint for matching

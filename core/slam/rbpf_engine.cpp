@@ -100,7 +100,24 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
   }
   // Scans before the first mapped one are placed by odometry from the origin.
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
-  scans_.push_back({event.t, odometry_, update});
+  const Pose2 since = stats.updated ? Pose2{} : motionSinceUpdate();
+  scans_.push_back({event.t, odometry_, update, since});
+}
+
+Pose2 RbpfEngine::motionSinceUpdate() const {
+  if (updateOdometry_.empty()) return Pose2{};
+  const Pose2 odometry = Pose2::between(updateOdometry_.back(), odometry_);
+  if (!rbpf_.refineIntermediate || scan_.hits.empty()) return odometry;
+  const RbpfParticle& best = particles_[best_];
+  const LikelihoodField field(best.map, rbpf_.sigma);
+  const Pose2 guess = best.pose * odometry;
+  const Pose2 refined =
+      gaussNewtonRefine(field, scan_.hits, guess, rbpf_.match.beamStride, rbpf_.match.iterations);
+  int matched = 0;
+  field.logLikelihood(scan_.hits, refined, rbpf_.match.beamStride, &matched);
+  const double used = std::ceil(scan_.hits.size() / double(rbpf_.match.beamStride));
+  if (matched < rbpf_.match.minMatchedFraction * used) return odometry;
+  return Pose2::between(best.pose, refined);
 }
 
 void RbpfEngine::firstScan() {
@@ -213,8 +230,7 @@ SnapshotPtr RbpfEngine::snapshot() const {
       s->trajectory.push_back({r.t, r.odometry});
       continue;
     }
-    const Pose2 since = Pose2::between(updateOdometry_[r.update], r.odometry);
-    s->trajectory.push_back({r.t, path[r.update] * since});
+    s->trajectory.push_back({r.t, path[r.update] * r.sinceUpdate});
   }
   s->scansProcessed = scans_.size();
   const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), best_};

@@ -11,7 +11,9 @@
 //    the scan is integrated into its map at that pose;
 //  - selective resampling when N_eff = 1/Σw² < resampleThreshold · N;
 //  - every scan gets a pose: the best particle's pose at the last update composed with
-//    the odometry since then.
+//    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
+//    against the best particle's map (one match per scan, not per particle; the map is
+//    not changed), so that the scans between updates do not carry the odometry's drift.
 // Frames: odometry poses in the log's odometry frame, particle poses in the world frame
 // (the first scan's body pose is the world origin).
 #include <memory>
@@ -46,9 +48,12 @@ class RbpfEngine : public SlamEngine {
     double t = 0.0;
     Pose2 odometry;          // accumulated odometry at the scan
     std::size_t update = 0;  // the last filter update at or before the scan
+    Pose2 sinceUpdate;       // motion from the pose at that update (its frame)
   };
   void scanStep(const Event& event, StepStats& stats);
   void firstScan();
+  // The motion since the last update for the current scan (odometry, or refined).
+  Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
   // Pose of particle i now: its update pose ⊕ odometry since the update.

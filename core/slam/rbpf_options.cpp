@@ -57,6 +57,7 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   f.read("linearUpdate", o.linearUpdate);
   f.read("angularUpdate", o.angularUpdate);
   f.read("resampleThreshold", o.resampleThreshold);
+  f.read("refineIntermediate", o.refineIntermediate);
   f.read("resolution", o.resolution);
   f.read("maxUrange", o.maxUrange);
   f.read("logOddsHit", o.logOddsHit);
@@ -117,6 +118,7 @@ nlohmann::json toJson(const RbpfOptions& o) {
           {"linearUpdate", o.linearUpdate},
           {"angularUpdate", o.angularUpdate},
           {"resampleThreshold", o.resampleThreshold},
+          {"refineIntermediate", o.refineIntermediate},
           {"resolution", o.resolution},
           {"maxUrange", o.maxUrange},
           {"logOddsHit", o.logOddsHit},

@@ -20,6 +20,8 @@ struct RbpfOptions {
   double linearUpdate = 0.5;
   double angularUpdate = 0.25;
   double resampleThreshold = 0.5;  // resample when N_eff < resampleThreshold · N
+  // Scans between updates: refine their odometry pose against the best particle's map.
+  bool refineIntermediate = true;
 
   // Per-particle maps (log-odds, tiled copy-on-write).
   double resolution = 0.05;  // metres per cell [delta]
@@ -34,7 +36,7 @@ struct RbpfOptions {
   // Likelihood field: endpoint standard deviation (metres) [sigma] and the distance
   // transform's truncation (metres).
   double sigma = 0.05;
-  double maxDistance = 0.3;
+  double maxDistance = 0.15;
 
   ScanRefinerOptions match;  // correlative search + Gauss–Newton [kernelSize, lstep, astep]
 

@@ -35,8 +35,11 @@ class TestE2eRbpfIntel : public QObject {
     QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(2000));
     QVERIFY(rbpf.scored > 100);
     QCOMPARE(rbpf.scored, dr.scored);
-    QVERIFY2(rbpf.translation.mean < 0.06, "relations translation");
-    QVERIFY2(rbpf.rotation.mean < 2.0, "relations rotation");
+    // Measured with the carmen preset (seed 1, 30 particles): 246 relations in the span;
+    // rbpf 0.0240 m, 0.288°; dead reckoning 0.1890 m, 3.942°. Bounds: ~1.7–2× the
+    // measurement, and better than dead reckoning in rotation.
+    QVERIFY2(rbpf.translation.mean < 0.04, "relations translation");
+    QVERIFY2(rbpf.rotation.mean < 0.6, "relations rotation");
     QVERIFY2(rbpf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
   }
 };

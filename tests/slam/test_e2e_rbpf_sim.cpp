@@ -28,7 +28,11 @@ class TestE2eRbpfSim : public QObject {
     const TrajectoryError drError = compareTrajectories(dr->trajectory, d->groundTruth->poses);
     qInfo("ATE rmse: rbpf %.3f m, dr %.3f m over %zu poses", e.ateRmse, drError.ateRmse, e.pairs);
     QCOMPARE(e.pairs, d->scans.size());
-    QVERIFY2(e.ateRmse < 0.25, "rbpf ATE");
+    // Measured (seed 3, 120 s, demo preset: 30 particles, 180 beams): ATE RMSE 0.027 m,
+    // dead reckoning 0.389 m, the pf engine 0.047 m. Without closing the loops the error
+    // would grow like dead reckoning's; 0.08 m (3× the measurement, ~1.5 cells) leaves room
+    // for other noise seeds and compilers while still failing a filter that loses the loop.
+    QVERIFY2(e.ateRmse < 0.08, "rbpf ATE");
     QVERIFY2(e.ateRmse < drError.ateRmse, "better than dead reckoning");
   }
 };

@@ -89,7 +89,11 @@ class TestRbpfProposal : public QObject {
   }
   void corridorIsUnconstrainedAlongItsAxis() {
     const auto world = test::corridor();
-    const TiledGrid map = test::mapOf(world, {{-6.0, 0.0, 0.0}, {-3.0, 0.0, 0.0}});
+    // Mapped from every metre of the corridor, so that walls erased by grazing rays are
+    // filled again by the hits of nearer scans.
+    std::vector<Pose2> poses;
+    for (double x = -12.0; x <= 8.0; x += 1.0) poses.push_back({x, 0.0, 0.0});
+    const TiledGrid map = test::mapOf(world, poses);
     const LikelihoodField field(map, 0.05);
     const Pose2 previous{-3.0, 0.0, 0.0}, truth{-2.5, 0.2, 0.0};
     // Only a 180° forward scan with 8 m range: the corridor's far end is not seen.

@@ -26,3 +26,10 @@ target_link_libraries(pfslam_io PRIVATE opencv_imgcodecs)
 # Writers of exported results (map PGM+YAML, TUM trajectory, run report).
 target_sources(pfslam_io PRIVATE map_writer.cpp trajectory_io.cpp report_writer.cpp)
 target_link_libraries(pfslam_io PUBLIC nlohmann_json::nlohmann_json)
+# libdeflate (Debian libdeflate-dev, scripts/setup-deps): the npz reader inflates
+# deflated members with it, about twice as fast as zlib; without it libzip (zlib) does.
+pkg_check_modules(LIBDEFLATE IMPORTED_TARGET libdeflate)
+if(LIBDEFLATE_FOUND)
+  target_link_libraries(pfslam_io PRIVATE PkgConfig::LIBDEFLATE)
+  target_compile_definitions(pfslam_io PRIVATE PFSLAM_HAVE_LIBDEFLATE)
+endif()

@@ -1,7 +1,9 @@
 #include "io/ece276a_loader.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <regex>
 #include <set>
 
@@ -164,7 +166,17 @@ void loadHokuyo(const fs::path& file, Dataset& d) {
   r.requireType({NpyType::Float32, NpyType::Float64});
   const std::size_t n = r.requireShape({static_cast<long>(g.beams), -1})[1];
   const std::vector<double> t = readTimes(npz, "time_stamps", static_cast<long>(n));
-  const std::vector<float> v = r.toFloat();
+  // Element (beam, k) in C order: read in place when stored as NumPy writes it
+  // (little-endian float32, C order), else from one converted copy.
+  const bool inPlace = r.type() == NpyType::Float32 && !r.header().fortranOrder &&
+                       !r.header().bigEndian && std::endian::native == std::endian::little;
+  const std::vector<float> converted = inPlace ? std::vector<float>() : r.toFloat();
+  const auto range = [&](std::size_t i) {
+    if (!inPlace) return converted[i];
+    float x;
+    std::memcpy(&x, r.data() + i * sizeof(float), sizeof(float));
+    return x;
+  };
   d.scans.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     Scan& s = d.scans[k];
@@ -174,13 +186,21 @@ void loadHokuyo(const fs::path& file, Dataset& d) {
     s.rangeMin = static_cast<float>(g.rangeMin);
     s.rangeMax = static_cast<float>(g.rangeMax);
     s.ranges.resize(g.beams);
+  }
+  // Scan k is column k of the (beams, n) matrix: gathered 16 scans at a time, so that
+  // each cache line of a matrix row is used whole.
+  constexpr std::size_t kBlock = 16;
+  for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
+    const std::size_t k1 = std::min(n, k0 + kBlock);
     for (std::size_t b = 0; b < g.beams; ++b) {
-      const float x = v[b * n + k];
-      if (x < 0.0F) {
-        throw DataError(r.where() + ": element (" + std::to_string(b) + ", " + std::to_string(k) +
-                        ") is a negative range (" + std::to_string(x) + " m)");
+      for (std::size_t k = k0; k < k1; ++k) {
+        const float x = range(b * n + k);
+        if (x < 0.0F) {
+          throw DataError(r.where() + ": element (" + std::to_string(b) + ", " + std::to_string(k) +
+                          ") is a negative range (" + std::to_string(x) + " m)");
+        }
+        d.scans[k].ranges[b] = x;
       }
-      s.ranges[b] = x;
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "common/error.h"
 #include "io/compressed_file.h"
@@ -23,49 +24,85 @@ T loadElement(const char* p, bool swap) {
   return v;
 }
 
-// Index in storage of the element at C-order position k (Fortran arrays are transposed).
-class StorageIndex {
- public:
-  StorageIndex(const std::vector<std::size_t>& shape, bool fortran)
-      : shape_(shape), fortran_(fortran) {}
-  std::size_t operator()(std::size_t k) const {
-    if (!fortran_ || shape_.size() < 2) return k;
-    std::size_t offset = 0, stride = 1;
-    // Decompose k (C order: last dimension fastest) and recombine Fortran strides.
-    std::vector<std::size_t> idx(shape_.size());
-    for (std::size_t d = shape_.size(); d-- > 0;) {
-      idx[d] = k % shape_[d];
-      k /= shape_[d];
-    }
-    for (std::size_t d = 0; d < shape_.size(); ++d) {
-      offset += idx[d] * stride;
-      stride *= shape_[d];
-    }
-    return offset;
-  }
-
- private:
-  const std::vector<std::size_t>& shape_;
-  bool fortran_;
-};
-
+// Contiguous elements data[0..n) → out[0..n): a copy when the types agree, else one
+// tight (vectorisable) conversion loop.
 template <typename T, typename Out>
-void convertTyped(const char* data, const NpyHeader& h, std::vector<Out>& out) {
-  const std::size_t n = out.size();
-  const bool swap = h.bigEndian != (std::endian::native == std::endian::big);
-  if (h.fortranOrder && h.shape.size() == 2) {
-    const std::size_t rows = h.shape[0], cols = h.shape[1];
-    for (std::size_t j = 0; j < cols; ++j) {
-      for (std::size_t i = 0; i < rows; ++i) {
-        out[i * cols + j] =
-            static_cast<Out>(loadElement<T>(data + (j * rows + i) * sizeof(T), swap));
-      }
+void convertRun(const char* data, Out* out, std::size_t n, bool swap) {
+  if constexpr (std::is_same_v<T, Out>) {
+    if (!swap) {
+      if (n > 0) std::memcpy(out, data, n * sizeof(T));
+      return;
+    }
+  }
+  if (!swap) {
+    for (std::size_t k = 0; k < n; ++k) {
+      T v;
+      std::memcpy(&v, data + k * sizeof(T), sizeof(T));
+      out[k] = static_cast<Out>(v);
     }
     return;
   }
-  const StorageIndex index(h.shape, h.fortranOrder);
+  for (std::size_t k = 0; k < n; ++k)
+    out[k] = static_cast<Out>(loadElement<T>(data + k * sizeof(T), true));
+}
+
+// A Fortran-order (rows, cols) matrix (element (i, j) at j·rows + i) into C order,
+// transposed in tiles so that reads and writes both stay within a few cache lines.
+template <typename T, typename Out>
+void transpose2d(const char* data, Out* out, std::size_t rows, std::size_t cols, bool swap) {
+  constexpr std::size_t kTile = 32;
+  for (std::size_t j0 = 0; j0 < cols; j0 += kTile) {
+    const std::size_t j1 = std::min(cols, j0 + kTile);
+    for (std::size_t i0 = 0; i0 < rows; i0 += kTile) {
+      const std::size_t i1 = std::min(rows, i0 + kTile);
+      for (std::size_t j = j0; j < j1; ++j) {
+        const char* column = data + j * rows * sizeof(T);
+        for (std::size_t i = i0; i < i1; ++i) {
+          out[i * cols + j] = static_cast<Out>(loadElement<T>(column + i * sizeof(T), swap));
+        }
+      }
+    }
+  }
+}
+
+// Any Fortran-order array of 3 or more dimensions: walks the C-order positions with an
+// odometer over the index, keeping the storage offset up to date.
+template <typename T, typename Out>
+void fortranToC(const char* data, Out* out, const std::vector<std::size_t>& shape, bool swap) {
+  const std::size_t dims = shape.size();
+  std::vector<std::size_t> stride(dims), idx(dims, 0);
+  std::size_t s = 1;
+  for (std::size_t d = 0; d < dims; ++d) {
+    stride[d] = s;
+    s *= shape[d];
+  }
+  const std::size_t n = s;
+  std::size_t offset = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    out[k] = static_cast<Out>(loadElement<T>(data + index(k) * sizeof(T), swap));
+    out[k] = static_cast<Out>(loadElement<T>(data + offset * sizeof(T), swap));
+    for (std::size_t d = dims; d-- > 0;) {
+      if (++idx[d] < shape[d]) {
+        offset += stride[d];
+        break;
+      }
+      offset -= (shape[d] - 1) * stride[d];
+      idx[d] = 0;
+    }
+  }
+}
+
+template <typename T, typename Out>
+void convertTyped(const char* data, const NpyHeader& h, std::vector<Out>& out) {
+  const bool swap = sizeof(T) > 1 && h.bigEndian != (std::endian::native == std::endian::big);
+  std::size_t nonUnit = 0;
+  for (std::size_t d : h.shape) nonUnit += d > 1 ? 1 : 0;
+  if (!h.fortranOrder || nonUnit < 2) {
+    // C order, or at most one dimension longer than 1: storage order is C order.
+    convertRun<T>(data, out.data(), out.size(), swap);
+  } else if (h.shape.size() == 2) {
+    transpose2d<T>(data, out.data(), h.shape[0], h.shape[1], swap);
+  } else {
+    fortranToC<T>(data, out.data(), h.shape, swap);
   }
 }
 
@@ -78,25 +115,34 @@ std::string shapeOf(std::initializer_list<long> dims) {
 
 }  // namespace
 
-NpyArray::NpyArray(std::string bytes, std::string where)
-    : bytes_(std::move(bytes)), where_(std::move(where)) {
+void requireNpyData(const NpyHeader& header, std::size_t available, const std::string& where) {
+  const std::size_t need = header.elementCount() * header.itemSize;
+  if (available < need) {
+    throw DataError(where + ": truncated data: expected " + std::to_string(need) + " bytes for " +
+                    npyTypeName(header.type) + " " + header.shapeString() + ", found " +
+                    std::to_string(available));
+  }
+}
+
+NpyArray::NpyArray(std::string bytes, std::string where) : where_(std::move(where)) {
   try {
-    header_ = parseNpyHeader(bytes_);
+    header_ = parseNpyHeader(bytes);
   } catch (const DataError& e) {
     throw DataError(where_ + ": " + e.what());
   }
-  const std::size_t need = header_.elementCount() * header_.itemSize;
-  if (bytes_.size() - header_.dataOffset < need) {
-    throw DataError(where_ + ": truncated data: expected " + std::to_string(need) + " bytes for " +
-                    npyTypeName(header_.type) + " " + header_.shapeString() + ", found " +
-                    std::to_string(bytes_.size() - header_.dataOffset));
-  }
+  requireNpyData(header_, bytes.size() - header_.dataOffset, where_);
+  // The data stays in the string: an aliasing pointer keeps it alive.
+  const auto owner = std::make_shared<const std::string>(std::move(bytes));
+  data_ = std::shared_ptr<const char[]>(owner, owner->data() + header_.dataOffset);
 }
+
+NpyArray::NpyArray(NpyHeader header, std::shared_ptr<const char[]> data, std::string where)
+    : header_(std::move(header)), data_(std::move(data)), where_(std::move(where)) {}
 
 template <typename Out>
 std::vector<Out> NpyArray::convert() const {
   std::vector<Out> out(size());
-  const char* data = bytes_.data() + header_.dataOffset;
+  const char* data = data_.get();
   switch (header_.type) {
     case NpyType::Float64:
       convertTyped<double>(data, header_, out);

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <cstdint>
+#include <cstring>
 #include <numbers>
 
 #include <opencv2/imgcodecs.hpp>
@@ -131,6 +132,38 @@ class TestEce276aLoader : public QObject {
     QCOMPARE(d.robot.depthIntrinsics->fx, 585.05);
     // A single file of the folder selects the same dataset.
     QCOMPARE(openDataset((tmp / "Imu7.npz").string()).wheelTicks.size(), std::size_t(3));
+  }
+  // Ranges stored as NumPy writes them (float32, C order, read in place) or as float64,
+  // Fortran order or big-endian float32 give the same scans.
+  void rangesInAnyLayout() {
+    std::vector<float> r;
+    auto m = hokuyoMembers(3, &r);
+    const std::size_t n = 3;
+    std::vector<double> r8(r.begin(), r.end());
+    std::vector<float> fortran(r.size());
+    std::string bigEndian(r.size() * 4, '\0');
+    for (std::size_t b = 0; b < kBeams; ++b) {
+      for (std::size_t k = 0; k < n; ++k) {
+        fortran[k * kBeams + b] = r[b * n + k];
+        char bytes[4];
+        std::memcpy(bytes, &r[b * n + k], 4);
+        for (int i = 0; i < 4; ++i) bigEndian[(b * n + k) * 4 + i] = bytes[3 - i];
+      }
+    }
+    TempDir tmp;
+    writeNpz(tmp / "Hokuyo1.npz", m);
+    const Dataset base = load(tmp.path());
+    QCOMPARE(base.scans.size(), n);
+    QCOMPARE(base.scans[2].ranges[1000], r[1000 * n + 2]);
+    for (const std::string& variant :
+         {npy<double>("<f8", {kBeams, n}, r8), npy<float>("<f4", {kBeams, n}, fortran, true),
+          npyBytes(">f4", {kBeams, n}, bigEndian)}) {
+      m["ranges"] = variant;
+      writeNpz(tmp / "Hokuyo1.npz", m);
+      const Dataset d = load(tmp.path());
+      QCOMPARE(d.scans.size(), n);
+      for (std::size_t k = 0; k < n; ++k) QVERIFY(d.scans[k].ranges == base.scans[k].ranges);
+    }
   }
   void rangesPolicy() {
     TempDir tmp;

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <cstdint>
+#include <cstring>
 
 #include "io/npy_array.h"
 #include "io/npz_reader.h"
@@ -49,6 +50,61 @@ class TestNpzReader : public QObject {
     const std::vector<double> expect{1, 2, 3, 4, 5, 6};
     QCOMPARE(npz.read("c").toDouble(), expect);
     QCOMPARE(npz.read("f").toDouble(), expect);
+  }
+  // Fortran-order arrays come back in C order whatever their shape: a matrix larger than
+  // the transpose tile, a 3-D array, and shapes with unit dimensions.
+  void fortranArraysOfAnyShape() {
+    TempDir tmp;
+    const std::size_t rows = 45, cols = 70;
+    std::vector<double> cOrder(rows * cols), fOrder(rows * cols);
+    for (std::size_t i = 0; i < rows; ++i) {
+      for (std::size_t j = 0; j < cols; ++j) {
+        cOrder[i * cols + j] = 1000.0 * i + j;
+        fOrder[j * rows + i] = 1000.0 * i + j;
+      }
+    }
+    // 3-D (2, 3, 4): element (i, j, k) = 100i + 10j + k; Fortran index i + 2j + 6k.
+    std::vector<std::int16_t> f3(24), c3(24);
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < 4; ++k) {
+          const auto v = static_cast<std::int16_t>(100 * i + 10 * j + k);
+          f3[i + 2 * j + 6 * k] = v;
+          c3[(i * 3 + j) * 4 + k] = v;
+        }
+      }
+    }
+    writeNpz(tmp / "f.npz", {{"m", npy<double>("<f8", {rows, cols}, fOrder, true)},
+                             {"mf", npy<float>("<f4", {3, 2}, {1, 3, 5, 2, 4, 6}, true)},
+                             {"t", npy<std::int16_t>("<i2", {2, 3, 4}, f3, true)},
+                             {"row", npy<double>("<f8", {1, 3}, {7, 8, 9}, true)},
+                             {"col", npy<double>("<f8", {3, 1, 1}, {7, 8, 9}, true)},
+                             {"empty", npy<double>("<f8", {0, 3}, {}, true)}});
+    const NpzReader npz(tmp / "f.npz");
+    QCOMPARE(npz.read("m").toDouble(), cOrder);
+    QCOMPARE(npz.read("mf").toFloat(), (std::vector<float>{1, 2, 3, 4, 5, 6}));
+    const std::vector<double> t = npz.read("t").toDouble();
+    QCOMPARE(t, std::vector<double>(c3.begin(), c3.end()));
+    QCOMPARE(npz.read("row").toDouble(), (std::vector<double>{7, 8, 9}));
+    QCOMPARE(npz.read("col").toDouble(), (std::vector<double>{7, 8, 9}));
+    QVERIFY(npz.read("empty").toDouble().empty());
+  }
+  // A large member (huge-page buffer) read back exactly, stored and deflated, through
+  // read() and the raw data() view.
+  void largeMembersExact() {
+    TempDir tmp;
+    std::vector<float> v(1081 * 1200);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.5F + static_cast<float>(i % 7919) * 1e-3F;
+    const std::string member = npy<float>("<f4", {1081, 1200}, v);
+    writeNpz(tmp / "s.npz", {{"r", member}}, true);
+    writeNpz(tmp / "d.npz", {{"r", member}});
+    for (const char* file : {"s.npz", "d.npz"}) {
+      const NpyArray a = NpzReader(tmp / file).read("r");
+      QCOMPARE(a.shape(), (std::vector<std::size_t>{1081, 1200}));
+      QCOMPARE(a.byteSize(), v.size() * sizeof(float));
+      QVERIFY(std::memcmp(a.data(), v.data(), a.byteSize()) == 0);
+      QVERIFY(a.toFloat() == v);
+    }
   }
   void everyDtypeAndByteOrder() {
     TempDir tmp;
@@ -110,6 +166,12 @@ class TestNpzReader : public QObject {
     flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x5a);
     writeText(tmp / "flip.npz", flipped);
     PFSLAM_EXPECT_DATA_ERROR(NpzReader(tmp / "flip.npz").read("x"), "flip.npz", "'x'");
+    // A flipped data byte of a stored member: the CRC check catches it.
+    writeNpz(tmp / "stored.npz", {{"x", npy<double>("<f8", {big.size()}, big)}}, true);
+    std::string stored = readBytes(tmp / "stored.npz");
+    stored[stored.size() / 2] = static_cast<char>(stored[stored.size() / 2] ^ 0x5a);
+    writeText(tmp / "sflip.npz", stored);
+    PFSLAM_EXPECT_DATA_ERROR(NpzReader(tmp / "sflip.npz").read("x"), "sflip.npz", "'x'", "CRC");
     PFSLAM_EXPECT_DATA_ERROR(NpzReader(tmp / "none.npz"), "none.npz", "no such file");
   }
 };

@@ -256,7 +256,10 @@ void fillRobot(RobotModel& r) {
   cam.linear() = cameraToBody * opticalToCamera;
   cam.translation() = Eigen::Vector3d(0.18, 0.005, 0.36);
   r.depthCameraToBody = cam;
-  r.depthIntrinsics = PinholeIntrinsics{585.05, 585.05, 242.94, 315.84, 640, 480};
+  // The data README's K = [585.05 0 242.94; 0 585.05 315.84; 0 0 1] lists the principal
+  // point as (row, column); PinholeIntrinsics::cx is the column coordinate (pixel i =
+  // column, as the course's sample code and core/texture/kinect_model.h read it).
+  r.depthIntrinsics = PinholeIntrinsics{585.05, 585.05, 315.84, 242.94, 640, 480};
 }
 
 }  // namespace

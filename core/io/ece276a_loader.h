@@ -7,7 +7,9 @@
 // Body frame: x forward, y left, z up, origin on the floor below the robot centre
 // (midway between the axles, 0.149 m ahead of the rear axle). In it the Hokuyo sits
 // at (0.1509, 0, 0.514) m (0.30 m ahead of the rear axle) and the Kinect depth camera
-// at (0.18, 0.005, 0.36) m, roll 0, pitch 0.36 rad, yaw 0.021 rad.
+// at (0.18, 0.005, 0.36) m, roll 0, pitch 0.36 rad, yaw 0.021 rad; intrinsics
+// fx = fy = 585.05, cx = 315.84 (column), cy = 242.94 (row), 640×480, the convention of
+// core/texture and core/sim (texture/kinect_model.h).
 //
 // Values: encoder counts must be integers, time stamps finite and non-decreasing,
 // IMU values finite. LiDAR ranges: NaN → invalid beam (kept), +inf or ≥ range_max →

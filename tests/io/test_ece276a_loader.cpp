@@ -130,6 +130,10 @@ class TestEce276aLoader : public QObject {
     const Eigen::Vector3d z = d.robot.depthCameraToBody->linear().col(2);
     QVERIFY(std::abs(z.z() + std::sin(0.36)) < 1e-9 && z.x() > 0.9);
     QCOMPARE(d.robot.depthIntrinsics->fx, 585.05);
+    // The README's K lists (row, column); cx is the column coordinate (texture, sim).
+    QCOMPARE(d.robot.depthIntrinsics->cx, 315.84);
+    QCOMPARE(d.robot.depthIntrinsics->cy, 242.94);
+    QCOMPARE(d.robot.depthIntrinsics->width, 640);
     // A single file of the folder selects the same dataset.
     QCOMPARE(openDataset((tmp / "Imu7.npz").string()).wheelTicks.size(), std::size_t(3));
   }

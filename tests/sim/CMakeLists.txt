@@ -10,5 +10,5 @@ pfslam_add_test(test_sim_rgbd SOURCES test_sim_rgbd.cpp
 pfslam_add_test(test_npz_writer SOURCES test_npz_writer.cpp
   LIBS pfslam_io LABELS core TIMEOUT 60)
 pfslam_add_test(test_sim_export SOURCES test_sim_export.cpp
-  LIBS pfslam_sim_export pfslam_io opencv_imgcodecs LABELS core TIMEOUT 180)
+  LIBS pfslam_sim_export pfslam_io pfslam_texture opencv_imgcodecs LABELS core TIMEOUT 180)
 add_dependencies(test_sim_export pfslam)

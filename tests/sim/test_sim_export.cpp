@@ -1,5 +1,6 @@
 // `pfslam sim --out DIR` and the ECE276A folder it writes: loading it back with the
-// ECE276A loader (openDataset) gives the records and ground truth of the simulation.
+// ECE276A loader (openDataset) gives the records, calibration, texture map and ground
+// truth of the simulation.
 #include <QProcess>
 #include <QtTest>
 
@@ -14,6 +15,7 @@
 #include "sim/demo_dataset.h"
 #include "sim/ece276a_writer.h"
 #include "support/temp_dir.h"
+#include "texture/texture_mapper.h"
 
 using namespace pfslam;
 using namespace pfslam::sim;
@@ -42,6 +44,31 @@ SimOptions cliOptions(std::uint64_t seed, double duration, double rgbdRate) {
 bool sameImages(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() &&
          std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+// The true pose nearest in time to `t`.
+Pose2 nearestPose(const std::vector<TimedPose>& poses, double t) {
+  const auto it = std::lower_bound(poses.begin(), poses.end(), t,
+                                   [](const TimedPose& p, double x) { return p.t < x; });
+  if (it == poses.end()) return poses.back().pose;
+  if (it != poses.begin() && t - (it - 1)->t < it->t - t) return (it - 1)->pose;
+  return it->pose;
+}
+
+// The texture map of `frames` seen from the true poses, with `robot`'s Kinect model.
+std::shared_ptr<const TextureImage> textureOf(const RobotModel& robot,
+                                              const std::vector<RgbdFrame>& frames,
+                                              const GroundTruth& gt) {
+  TextureOptions o;
+  o.resolution = gt.resolution;
+  TextureMapper mapper(o, robot);
+  for (const RgbdFrame& f : frames) mapper.integrateRgbd(f, nearestPose(gt.poses, f.t));
+  return mapper.image();
+}
+
+bool sameTexture(const TextureImage& a, const TextureImage& b) {
+  return a.originX == b.originX && a.originY == b.originY && a.resolution == b.resolution &&
+         sameImages(a.colour, b.colour) && sameImages(a.observed, b.observed);
 }
 
 }  // namespace
@@ -123,6 +150,61 @@ class TestSimExport : public QObject {
     QCOMPARE(g.resolution, e.resolution);
     QVERIFY(sameImages(g.occupancy, e.occupancy));
     QVERIFY(sameImages(g.floorColour, e.floorColour));
+  }
+
+  // The Kinect calibration survives the round trip through the files: the ECE276A loader
+  // gives the simulator's intrinsics (cx = 315.84 is the column coordinate, cy = 242.94
+  // the row, as core/texture reads them) and extrinsics, so the texture map of the
+  // loaded folder equals the in-memory dataset's.
+  void kinectCalibrationAndTextureRoundTrip() {
+    test::TempDir dir;
+    SimOptions options = cliOptions(5, 8.0, 1.0);
+    options.renderImages = false;  // images rendered on demand, as `pfslam sim` does
+    const Simulation sim(options);
+    const Dataset expected = sim.dataset();
+    writeEce276aFolder(expected, dir / "sim5", {20},
+                       [&](std::size_t k, double t) { return sim.renderFrame(k, t); });
+    const Dataset loaded = openDataset((dir / "sim5").string());
+    QCOMPARE(loaded.format, std::string("ece276a"));
+
+    const RobotModel& a = loaded.robot;
+    const RobotModel& e = expected.robot;
+    QVERIFY(a.depthIntrinsics && e.depthIntrinsics);
+    QCOMPARE(a.depthIntrinsics->fx, e.depthIntrinsics->fx);
+    QCOMPARE(a.depthIntrinsics->fy, e.depthIntrinsics->fy);
+    QCOMPARE(a.depthIntrinsics->cx, e.depthIntrinsics->cx);
+    QCOMPARE(a.depthIntrinsics->cy, e.depthIntrinsics->cy);
+    QCOMPARE(a.depthIntrinsics->cx, 315.84);  // column (width 640)
+    QCOMPARE(a.depthIntrinsics->cy, 242.94);  // row (height 480)
+    QCOMPARE(a.depthIntrinsics->width, e.depthIntrinsics->width);
+    QCOMPARE(a.depthIntrinsics->height, e.depthIntrinsics->height);
+    QVERIFY(a.depthCameraToBody && e.depthCameraToBody);
+    QVERIFY(a.depthCameraToBody->matrix().isApprox(e.depthCameraToBody->matrix(), 1e-12));
+    QVERIFY(a.lidarToBody.matrix().isApprox(e.lidarToBody.matrix(), 1e-12));
+
+    // Texture map of the first frames from the true poses: files + loaded calibration
+    // against in-memory images + the simulator's calibration.
+    QVERIFY(expected.groundTruth.has_value());
+    const GroundTruth& gt = *expected.groundTruth;
+    const std::size_t frames = std::min<std::size_t>(4, expected.rgbd.size());
+    QVERIFY(frames >= 3 && loaded.rgbd.size() == expected.rgbd.size());
+    std::vector<RgbdFrame> inMemory(expected.rgbd.begin(), expected.rgbd.begin() + frames);
+    for (std::size_t k = 0; k < frames; ++k) {
+      const RgbdImages im = sim.renderFrame(k, inMemory[k].t);
+      inMemory[k].disparity = im.disparity;
+      inMemory[k].rgb = im.rgb;
+    }
+    const std::vector<RgbdFrame> fromFiles(loaded.rgbd.begin(), loaded.rgbd.begin() + frames);
+    const auto texMemory = textureOf(e, inMemory, gt);
+    const auto texFiles = textureOf(a, fromFiles, gt);
+    QVERIFY(texMemory && texFiles);
+    QVERIFY(cv::countNonZero(texMemory->observed) > 1000);
+    QVERIFY(sameTexture(*texFiles, *texMemory));
+    // The comparison sees the convention: cx and cy swapped (the K matrix as printed)
+    // give another texture map.
+    RobotModel swapped = a;
+    std::swap(swapped.depthIntrinsics->cx, swapped.depthIntrinsics->cy);
+    QVERIFY(!sameTexture(*textureOf(swapped, fromFiles, gt), *texMemory));
   }
 
   // The counts array is int16 (4, n) in Fortran order, rows [FR, FL, RR, RL].

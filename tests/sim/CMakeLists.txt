@@ -7,6 +7,8 @@ pfslam_add_test(test_sim_sensors SOURCES test_sim_sensors.cpp
   LIBS pfslam_sim LABELS core TIMEOUT 120)
 pfslam_add_test(test_sim_rgbd SOURCES test_sim_rgbd.cpp
   LIBS pfslam_sim LABELS core TIMEOUT 120)
+pfslam_add_test(test_sim_random SOURCES test_sim_random.cpp
+  LIBS pfslam_sim pfslam_filter LABELS core TIMEOUT 60)
 pfslam_add_test(test_npz_writer SOURCES test_npz_writer.cpp
   LIBS pfslam_io LABELS core TIMEOUT 60)
 pfslam_add_test(test_sim_export SOURCES test_sim_export.cpp

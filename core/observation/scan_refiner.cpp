@@ -7,11 +7,17 @@
 namespace pfslam {
 namespace {
 
-// Σ r_i² at `pose` (metres²) over every stride-th endpoint.
+double priorCost(const Pose2& pose, const Pose2& guess, const Eigen::Vector3d& prior) {
+  const double dx = pose.x - guess.x, dy = pose.y - guess.y, dt = pose.theta - guess.theta;
+  return prior.x() * dx * dx + prior.y() * dy * dy + prior.z() * dt * dt;
+}
+
+// Σ r_i² at `pose` (metres²) over every stride-th endpoint, plus the prior's cost.
 double squaredResiduals(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& pose, int stride) {
+                        const Pose2& pose, int stride, const Pose2& guess,
+                        const Eigen::Vector3d& prior) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  double sum = 0.0;
+  double sum = priorCost(pose, guess, prior);
   for (std::size_t i = 0; i < body.size(); i += static_cast<std::size_t>(stride)) {
     const auto& p = body[i];
     const double d = field.distance(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
@@ -22,9 +28,10 @@ double squaredResiduals(const LikelihoodField& field, const std::vector<Eigen::V
 
 // The best pose of the correlative lattice around `guess`.
 Pose2 correlativeSearch(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& guess, const ScanRefinerOptions& o) {
+                        const Pose2& guess, const ScanRefinerOptions& o,
+                        const Eigen::Vector3d& prior) {
   Pose2 best = guess;
-  double bestCost = squaredResiduals(field, body, guess, o.beamStride);
+  double bestCost = squaredResiduals(field, body, guess, o.beamStride, guess, prior);
   std::vector<Eigen::Vector2d> rotated;
   for (int j = -o.searchYawHalfSteps; j <= o.searchYawHalfSteps; ++j) {
     const double theta = guess.theta + j * o.searchYawStep;
@@ -38,7 +45,7 @@ Pose2 correlativeSearch(const LikelihoodField& field, const std::vector<Eigen::V
       for (int dx = -o.searchHalfCells; dx <= o.searchHalfCells; ++dx) {
         if (j == 0 && dx == 0 && dy == 0) continue;
         const double x = guess.x + dx * o.searchStep, y = guess.y + dy * o.searchStep;
-        double cost = 0.0;
+        double cost = priorCost({x, y, theta}, guess, prior);
         for (const auto& q : rotated) {
           const double d = field.distance(x + q.x(), y + q.y());
           cost += d * d;
@@ -56,10 +63,16 @@ Pose2 correlativeSearch(const LikelihoodField& field, const std::vector<Eigen::V
 
 }  // namespace
 
+Eigen::Vector3d odometryPrior(double sigmaXY, double sigmaTheta, double sigma) {
+  const double s2 = sigma * sigma;
+  return {s2 / (sigmaXY * sigmaXY), s2 / (sigmaXY * sigmaXY), s2 / (sigmaTheta * sigmaTheta)};
+}
+
 Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& start, int stride, int iterations) {
+                        const Pose2& start, int stride, int iterations, const Pose2& guess,
+                        const Eigen::Vector3d& prior) {
   Pose2 pose = start;
-  double cost = squaredResiduals(field, body, pose, stride);
+  double cost = squaredResiduals(field, body, pose, stride, guess, prior);
   double lambda = 1e-3;
   for (int it = 0; it < iterations; ++it) {
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
@@ -75,6 +88,9 @@ Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::V
       h.noalias() += j * j.transpose();
       g.noalias() += j * r;
     }
+    h.diagonal() += prior;
+    g += prior.cwiseProduct(
+        Eigen::Vector3d(pose.x - guess.x, pose.y - guess.y, pose.theta - guess.theta));
     if (h.trace() <= 0.0) break;  // no endpoint near an occupied cell: nothing to pull
     bool improved = false;
     for (int tries = 0; tries < 4 && !improved; ++tries) {
@@ -83,7 +99,7 @@ Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::V
       damped.diagonal().array() += 1e-9;
       const Eigen::Vector3d step = -damped.ldlt().solve(g);
       const Pose2 next{pose.x + step.x(), pose.y + step.y(), pose.theta + step.z()};
-      const double nextCost = squaredResiduals(field, body, next, stride);
+      const double nextCost = squaredResiduals(field, body, next, stride, guess, prior);
       if (nextCost < cost) {
         improved = true;
         const bool converged = step.head<2>().norm() < 1e-4 && std::abs(step.z()) < 1e-4;
@@ -101,12 +117,13 @@ Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::V
 }
 
 RefinedMatch refineScan(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& guess, const ScanRefinerOptions& o) {
+                        const Pose2& guess, const ScanRefinerOptions& o,
+                        const Eigen::Vector3d& prior) {
   RefinedMatch m;
   m.pose = guess;
   if (body.empty()) return m;
-  const Pose2 coarse = correlativeSearch(field, body, guess, o);
-  m.pose = gaussNewtonRefine(field, body, coarse, o.beamStride, o.iterations);
+  const Pose2 coarse = correlativeSearch(field, body, guess, o, prior);
+  m.pose = gaussNewtonRefine(field, body, coarse, o.beamStride, o.iterations, guess, prior);
   int matched = 0;
   m.logLikelihood = field.logLikelihood(body, m.pose, o.beamStride, &matched);
   const std::size_t used =

@@ -8,6 +8,10 @@
 //  2. sub-cell refinement: Gauss–Newton (Levenberg–Marquardt damped) on the residuals
 //     r_i = d(T(ξ)·p_i), the bilinearly interpolated distance of each endpoint, over
 //     ξ = (x, y, θ) (metres, radians; body → world).
+// Both stages add an optional Gaussian prior around the guess, the odometry's: the cost is
+// Σ r_i² + Σ_k prior_k · (ξ_k − guess_k)² (prior in metres² per unit², i.e. σ_endpoint² /
+// σ_k²), so that along directions the scan does not constrain (a corridor's axis) the
+// match stays at the guess instead of drifting with the noise of a flat cost.
 // The match fails (ok = false) when fewer than minMatchedFraction of the endpoints lie
 // within the field's truncation distance of an occupied cell.
 #include <vector>
@@ -37,10 +41,17 @@ struct RefinedMatch {
 };
 
 RefinedMatch refineScan(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& guess, const ScanRefinerOptions& options);
+                        const Pose2& guess, const ScanRefinerOptions& options,
+                        const Eigen::Vector3d& prior = Eigen::Vector3d::Zero());
 
-// Stage 2 alone: Gauss–Newton from `start`; returns the refined pose.
+// Stage 2 alone: Gauss–Newton from `start` with the prior around `guess`; returns the
+// refined pose.
 Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
-                        const Pose2& start, int stride, int iterations);
+                        const Pose2& start, int stride, int iterations, const Pose2& guess = {},
+                        const Eigen::Vector3d& prior = Eigen::Vector3d::Zero());
+
+// The prior weights for odometry standard deviations σ_xy (m), σ_θ (rad) and an endpoint
+// standard deviation σ (m): (σ²/σ_xy², σ²/σ_xy², σ²/σ_θ²).
+Eigen::Vector3d odometryPrior(double sigmaXY, double sigmaTheta, double sigma);
 
 }  // namespace pfslam

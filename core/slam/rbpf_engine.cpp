@@ -111,8 +111,11 @@ Pose2 RbpfEngine::motionSinceUpdate() const {
   const RbpfParticle& best = particles_[best_];
   const LikelihoodField field(best.map, rbpf_.sigma);
   const Pose2 guess = best.pose * odometry;
-  const Pose2 refined =
-      gaussNewtonRefine(field, scan_.hits, guess, rbpf_.match.beamStride, rbpf_.match.iterations);
+  const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
+  const Eigen::Vector3d prior =
+      rbpf_.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
+  const Pose2 refined = gaussNewtonRefine(field, scan_.hits, guess, rbpf_.match.beamStride,
+                                          rbpf_.match.iterations, guess, prior);
   int matched = 0;
   field.logLikelihood(scan_.hits, refined, rbpf_.match.beamStride, &matched);
   const double used = std::ceil(scan_.hits.size() / double(rbpf_.match.beamStride));

@@ -69,6 +69,8 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   f.read("sigma", o.sigma);
   f.read("maxDistance", o.maxDistance);
   parseMatch(f, o.match);
+  f.read("matchPriorGain", o.matchPriorGain);
+  nonNegative(f, "matchPriorGain", o.matchPriorGain);
   f.read("sampleHalfSteps", o.sampleHalfSteps);
   f.read("sampleStepXY", o.sampleStepXY);
   f.read("sampleStepTheta", o.sampleStepTheta);
@@ -136,6 +138,7 @@ nlohmann::json toJson(const RbpfOptions& o) {
           {"iterations", m.iterations},
           {"matchBeamStride", m.beamStride},
           {"minMatchedFraction", m.minMatchedFraction},
+          {"matchPriorGain", o.matchPriorGain},
           {"sampleHalfSteps", o.sampleHalfSteps},
           {"sampleStepXY", o.sampleStepXY},
           {"sampleStepTheta", o.sampleStepTheta},

@@ -39,6 +39,9 @@ struct RbpfOptions {
   double maxDistance = 0.15;
 
   ScanRefinerOptions match;  // correlative search + Gauss–Newton [kernelSize, lstep, astep]
+  // Weight of the odometry prior in scan matching (scan_refiner.h), 1 = the odometry
+  // model below against independent endpoints of standard deviation sigma; 0 = none.
+  double matchPriorGain = 1.0;
 
   // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
   // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the

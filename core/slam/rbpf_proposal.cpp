@@ -46,7 +46,8 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const Eigen::Vector2d sigmas = odometrySigmas(increment, o);
   const int stride = o.match.beamStride;
   ProposalResult result;
-  const RefinedMatch match = refineScan(field, endpoints, predicted, o.match);
+  const Eigen::Vector3d prior = o.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
+  const RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
   if (!match.ok) {
     result.pose = sampleOdometry(predicted, sigmas, random);
     result.logEta = field.logLikelihood(endpoints, result.pose, stride);

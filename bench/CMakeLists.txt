@@ -25,3 +25,7 @@ if(PFSLAM_BUILD_GUI)
   add_executable(bench_scene bench_scene.cpp)
   target_link_libraries(bench_scene PRIVATE pfslam_scene benchmark::benchmark pfslam_warnings)
 endif()
+
+# rbpf kernels: tiled copy-on-write map integration, scan refinement, improved proposal.
+add_executable(bench_rbpf bench_rbpf.cpp)
+target_link_libraries(bench_rbpf PRIVATE pfslam_slam benchmark::benchmark pfslam_warnings)

@@ -6,6 +6,7 @@
 #include "eval/relations.h"
 #include "io/loader_registry.h"
 #include "slam/engine_factory.h"
+#include "slam/rbpf_engine.h"
 #include "slam/run_session.h"
 #include "support/test_data.h"
 
@@ -36,11 +37,22 @@ class TestE2eRbpfIntel : public QObject {
     QVERIFY(rbpf.scored > 100);
     QCOMPARE(rbpf.scored, dr.scored);
     // Measured with the carmen preset (seed 1, 30 particles): 246 relations in the span;
-    // rbpf 0.0240 m, 0.288°; dead reckoning 0.1890 m, 3.942°. Bounds: ~1.7–2× the
+    // rbpf 0.0221 m, 0.255°; dead reckoning 0.1890 m, 3.942°. Bounds: ~1.7–2× the
     // measurement, and better than dead reckoning in rotation.
     QVERIFY2(rbpf.translation.mean < 0.04, "relations translation");
     QVERIFY2(rbpf.rotation.mean < 0.6, "relations rotation");
     QVERIFY2(rbpf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
+    // Map memory: tiles held by all particles, each shared tile counted once.
+    const auto* engine = dynamic_cast<const RbpfEngine*>(&session.engine(0));
+    QVERIFY(engine);
+    const double perParticle = static_cast<double>(engine->distinctTiles()) *
+                               sizeof(TiledGrid::Tile) / engine->particles().size();
+    std::size_t held = 0;
+    for (const auto& p : engine->particles()) held += p.map.tileCount();
+    qInfo("map tiles: %zu distinct, %zu held; %.2f MB per particle (unshared: %.2f MB)",
+          engine->distinctTiles(), held, perParticle / 1e6,
+          static_cast<double>(held) * sizeof(TiledGrid::Tile) / engine->particles().size() / 1e6);
+    QVERIFY2(perParticle < 2e6, "at most 2 MB of map per particle");
   }
 };
 

@@ -1,6 +1,6 @@
-// End to end on the first 1500 scans of the Intel Research Lab log (CARMEN): dead
-// reckoning and the particle filter with the carmen preset, scored by the relations
-// of Kümmerle et al. 2009 that fall inside that span.
+// End to end on the Intel Research Lab log (CARMEN) with the carmen preset, scored by the
+// relations of Kümmerle et al. 2009: the first 1500 scans (dead reckoning and the
+// particle filter, the relations inside that span) and the whole log (particle filter).
 #include <QtTest>
 
 #include "eval/relations.h"
@@ -35,14 +35,36 @@ class TestE2eIntel : public QObject {
     QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(1500));
     QVERIFY(pf.scored > 100);
     QCOMPARE(pf.scored, dr.scored);
-    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0183 m,
-    // 0.267°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
+    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0180 m,
+    // 0.243°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
     // seconds, so the odometry is already good in translation; the filter must keep that
     // and remove most of the odometry's rotational error. Bounds: about 2× the measured
     // PF error, and better than dead reckoning in rotation.
     QVERIFY2(pf.translation.mean < 0.04, "relations translation");
     QVERIFY2(pf.rotation.mean < 0.6, "relations rotation");
     QVERIFY2(pf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
+  }
+  void wholeLogBeatsScanMatching() {
+    // Issue #4: on the whole log (every scan and beam, 100 particles) the filter must beat
+    // the scan matcher of Kümmerle et al. 2009 (Intel: 0.220 m mean relations error),
+    // which needs its loop closures: half the relations (1214 of 2984) span > 10 s.
+    PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
+    PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
+    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
+    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("pf", o));
+    RunSession session(d, std::move(engines), EventStreamOptions{});
+    QVERIFY(session.run());
+    const auto pf =
+        evaluateRelations(session.engine(0).snapshot()->trajectory, readRelations(relationsFile));
+    qInfo("relations: %zu; pf %.4f m %.3f deg", pf.scored, pf.translation.mean, pf.rotation.mean);
+    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), d->scans.size());
+    QVERIFY(pf.scored > 2900);
+    // Measured with the carmen preset: 0.0413 m, 0.419° (seed 1; seeds 2, 3: 0.052 m,
+    // 0.047 m). Bound: about 2× the worst seed, well inside the issue's 0.22 m.
+    QVERIFY2(pf.translation.mean < 0.11, "relations translation (issue #4: < 0.22 m)");
+    QVERIFY2(pf.rotation.mean < 1.0, "relations rotation");
   }
 };
 

@@ -66,18 +66,21 @@ StepStats RbpfEngine::step(const Event& event) {
     scanStep(event, stats);
   }
   ++steps_;
-  std::vector<double> logWeights(particles_.size());
-  for (std::size_t i = 0; i < particles_.size(); ++i) logWeights[i] = particles_[i].logWeight;
-  if (!stats.resampled) {
-    double maxLog = -1e300, sum = 0.0, sumSquares = 0.0;
-    for (double l : logWeights) maxLog = std::max(maxLog, l);
-    for (double l : logWeights) sum += std::exp(l - maxLog);
-    for (double l : logWeights) sumSquares += std::pow(std::exp(l - maxLog) / sum, 2);
-    stats.neff = 1.0 / sumSquares;
-  }
+  // N_eff as the update left it (resample() recorded it before resetting the weights).
+  if (!stats.resampled) stats.neff = effectiveSampleSize(normalisedWeights());
   stats.bestPose = currentPose(best_);
   last_ = stats;
   return stats;
+}
+
+std::vector<double> RbpfEngine::normalisedWeights() const {
+  double maxLog = -1e300, sum = 0.0;
+  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
+  std::vector<double> w;
+  w.reserve(particles_.size());
+  for (const auto& p : particles_) sum += w.emplace_back(std::exp(p.logWeight - maxLog));
+  for (double& x : w) x /= sum;
+  return w;
 }
 
 Pose2 RbpfEngine::currentPose(std::size_t i) const {
@@ -100,7 +103,9 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
   }
   // Scans before the first mapped one are placed by odometry from the origin.
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
+  const auto start = Clock::now();
   const Pose2 since = stats.updated ? Pose2{} : motionSinceUpdate();
+  if (!stats.updated) stats.updateMs = msSince(start);  // the intermediate refinement
   scans_.push_back({event.t, odometry_, update, since});
 }
 
@@ -173,9 +178,7 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
 
 void RbpfEngine::resample(std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
-  std::vector<double> weights(particles_.size());
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    weights[i] = std::exp(particles_[i].logWeight);
+  const std::vector<double> weights = normalisedWeights();
   stats.neff = effectiveSampleSize(weights);
   if (stats.neff < rbpf_.resampleThreshold * static_cast<double>(particles_.size())) {
     RandomStream random(options_.seed, step, particles_.size());
@@ -216,14 +219,8 @@ SnapshotPtr RbpfEngine::snapshot() const {
   s->t = last_.t;
   s->last = last_;
   s->bestPose = currentPose(best_);
-  double maxLog = -1e300, sum = 0.0;
-  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    s->particles.push_back(currentPose(i));
-    s->weights.push_back(std::exp(particles_[i].logWeight - maxLog));
-    sum += s->weights.back();
-  }
-  for (double& w : s->weights) w /= sum;
+  for (std::size_t i = 0; i < particles_.size(); ++i) s->particles.push_back(currentPose(i));
+  s->weights = normalisedWeights();
   // Every scan: the best path's pose at its update ⊕ the odometry since that update.
   const RbpfParticle& best = particles_[best_];
   const std::vector<Pose2> path = pathPoses(best.path);

@@ -56,6 +56,7 @@ class RbpfEngine : public SlamEngine {
   Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
+  std::vector<double> normalisedWeights() const;  // Σ = 1
   // Pose of particle i now: its update pose ⊕ odometry since the update.
   Pose2 currentPose(std::size_t i) const;
 

@@ -5,6 +5,7 @@
 add_library(pfslam_scene STATIC
   scene/camera_2d.cpp
   scene/charts.cpp
+  scene/engine_labels.cpp
   scene/figure_export.cpp
   scene/history_recorder.cpp
   scene/map_scene.cpp
@@ -46,9 +47,11 @@ add_library(pfslam_widgets STATIC
   plots/plots_panel.cpp
   workbench/export_dialog.cpp
   workbench/figure_exporter.cpp
+  workbench/fps_probe.cpp
   workbench/frame_mailbox.cpp
   workbench/main_window.cpp
   workbench/main_window_exports.cpp
+  workbench/opened_dataset.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
   workbench/session_controller.cpp
@@ -58,5 +61,5 @@ add_library(pfslam_widgets STATIC
 set_target_properties(pfslam_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(pfslam_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_widgets
-  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets Qt6::OpenGLWidgets TBB::tbb
   PRIVATE pfslam_warnings)

@@ -5,3 +5,8 @@ pfslam_add_test(test_frame_mailbox SOURCES test_frame_mailbox.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 60)
 pfslam_add_test(test_panels SOURCES test_panels.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 120 GL)
+# The main window on a CARMEN log written by the test: drag and drop, saved geometry and
+# recent list, preset on open, relations, engine choice, closing mid-run (also the
+# suite run under ASan: see tests/widgets/lsan.supp).
+pfslam_add_test(test_main_window SOURCES test_main_window.cpp
+  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)

@@ -9,11 +9,14 @@
 #include <QVBoxLayout>
 
 #include "panels/form_fields.h"
+#include "scene/engine_labels.h"
+#include "slam/engine_factory.h"
 
 namespace pfslam {
 
 DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(buildComparisonGroup());
   auto* gridBox = new QGroupBox(tr("Grid"), this);
   auto* form = new QFormLayout(gridBox);
   gridStyle_ = new QComboBox(gridBox);
@@ -42,9 +45,12 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   addLayer(tr("Particles"), tr("Particle poses, coloured by weight"), &SceneOptions::showParticles);
   addLayer(tr("Weight colour bar"), tr("Scale of the particle weight colours"),
            &SceneOptions::showWeightBar);
-  addLayer(tr("PF trajectory"), tr("Best particle's trajectory (red)"),
+  addLayer(tr("Main trajectory"),
+           tr("The main engine's trajectory (particle filter: the best particle's, red)"),
            &SceneOptions::showPfTrajectory);
-  addLayer(tr("DR trajectory"), tr("Dead reckoning: odometry only, no correction (blue)"),
+  addLayer(tr("Comparison trajectory"),
+           tr("The comparison engine's trajectory (dead reckoning: odometry only, no "
+              "correction, blue)"),
            &SceneOptions::showDrTrajectory);
   addLayer(tr("Ground truth"), tr("Reference trajectory of simulated runs (green)"),
            &SceneOptions::showGroundTruth);
@@ -54,6 +60,68 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   addLayer(tr("Legend"), tr("Colour legend of the layers"), &SceneOptions::showLegend);
   addLayer(tr("Scale bar"), tr("A bar of known length in metres"), &SceneOptions::showScaleBar);
   layout->addStretch();
+}
+
+QWidget* DisplayPanel::buildComparisonGroup() {
+  auto* box = new QGroupBox(tr("Comparison"), this);
+  auto* form = new QFormLayout(box);
+  primary_ = new QComboBox(box);
+  comparison_ = new QComboBox(box);
+  layout_ = new QComboBox(box);
+  primary_->setObjectName("primaryEngine");
+  comparison_->setObjectName("comparisonEngine");
+  layout_->setObjectName("comparisonLayout");
+  comparison_->addItem(tr("None"), QString());
+  for (const std::string& name : engineNames()) {
+    const QString id = QString::fromStdString(name);
+    const QString text = QString("%1 (%2)").arg(QString::fromStdString(engineLabel(name)), id);
+    primary_->addItem(text, id);
+    comparison_->addItem(text, id);
+  }
+  primary_->setToolTip(
+      tr("The engine whose map, particles and scan are shown (the right map side by side). "
+         "Changing it restarts the run"));
+  comparison_->setToolTip(
+      tr("A second engine run over the same events: its trajectory over the main map, or "
+         "its own map on the left side by side. Changing it restarts the run"));
+  layout_->addItem(tr("Overlay (one map)"));
+  layout_->addItem(tr("Side by side (linked views)"));
+  layout_->setToolTip(
+      tr("Overlay: the comparison trajectory on the main map. Side by side: "
+         "each engine on its own map, pan and zoom linked (C)"));
+  showEngines("pf", "dr");
+  const auto emitEngines = [this](int) {
+    // The same engine twice is no comparison: the other box gives way.
+    if (comparisonEngine() == primaryEngine()) setSilently(comparison_, 0);
+    emit enginesChanged(primaryEngine(), comparisonEngine());
+  };
+  connect(primary_, &QComboBox::currentIndexChanged, this, emitEngines);
+  connect(comparison_, &QComboBox::currentIndexChanged, this, emitEngines);
+  connect(layout_, &QComboBox::currentIndexChanged, this,
+          [this](int index) { emit sideBySideChanged(index == 1); });
+  form->addRow(tr("Main engine"), primary_);
+  form->addRow(tr("Compare with"), comparison_);
+  form->addRow(tr("Layout"), layout_);
+  return box;
+}
+
+void DisplayPanel::showEngines(const QString& primary, const QString& comparison) {
+  const int p = primary_->findData(primary);
+  const int c = comparison_->findData(comparison);
+  setSilently(primary_, p >= 0 ? p : 0);
+  setSilently(comparison_, c >= 0 ? c : 0);
+}
+
+QString DisplayPanel::primaryEngine() const {
+  return primary_->currentData().toString();
+}
+
+QString DisplayPanel::comparisonEngine() const {
+  return comparison_->currentData().toString();
+}
+
+void DisplayPanel::showSideBySide(bool sideBySide) {
+  setSilently(layout_, sideBySide ? 1 : 0);
 }
 
 void DisplayPanel::addLayer(const QString& name, const QString& tooltip,

@@ -1,7 +1,8 @@
 #pragma once
-// DisplayPanel: what the map views show — grid style (probability or thresholded),
-// layer visibility, texture opacity, and the side-by-side / overlay comparison layout.
-// Every change applies at once to the views and never restarts the run.
+// DisplayPanel: what the map views show — the comparison (which two engines, overlaid
+// or side by side), grid style (probability or thresholded), layer visibility and
+// texture opacity. Display changes apply at once and never restart the run; choosing
+// other engines does (enginesChanged).
 #include <utility>
 #include <vector>
 
@@ -26,14 +27,31 @@ class DisplayPanel : public QWidget {
   QCheckBox* layerBox(const QString& name) const;
   QComboBox* gridStyleBox() const { return gridStyle_; }
 
+  // The engines offered are slam's engineNames() (an engine registered there appears
+  // here). Shows `primary` and `comparison` (empty = none) without a signal.
+  void showEngines(const QString& primary, const QString& comparison);
+  QString primaryEngine() const;
+  QString comparisonEngine() const;  // empty: none
+  void showSideBySide(bool sideBySide);
+  QComboBox* primaryEngineBox() const { return primary_; }
+  QComboBox* comparisonEngineBox() const { return comparison_; }
+  QComboBox* layoutBox() const { return layout_; }
+
  signals:
   void sceneOptionsChanged(const pfslam::SceneOptions& options);
+  // The user chose other engines (the run restarts with them).
+  void enginesChanged(const QString& primary, const QString& comparison);
+  void sideBySideChanged(bool sideBySide);
 
  private:
+  QWidget* buildComparisonGroup();
   void addLayer(const QString& name, const QString& tooltip, bool SceneOptions::*member);
   void syncFromForm();
 
   SceneOptions options_;
+  QComboBox* primary_ = nullptr;
+  QComboBox* comparison_ = nullptr;
+  QComboBox* layout_ = nullptr;
   QComboBox* gridStyle_;
   QDoubleSpinBox* textureOpacity_;
   QVBoxLayout* layersLayout_;

@@ -1,21 +1,26 @@
 #include "plots/plots_panel.h"
 
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QLabel>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
 #include "bridge/vtk_view_widget.h"
 #include "scene/charts.h"
+#include "scene/engine_labels.h"
 
 namespace pfslam {
 
-PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent), tabs_(new QTabWidget(this)) {
+PlotsPanel::PlotsPanel(QWidget* parent)
+    : QWidget(parent), tabs_(new QTabWidget(this)), relationsLabel_(new QLabel(this)) {
   const QString names[] = {tr("N_eff"), tr("Weights"), tr("Time per step"), tr("Error")};
   const QString tips[] = {
       tr("Effective sample size 1/Σw² after each scan update; resampling steps marked"),
       tr("Histogram of the particle weights of the step shown"),
       tr("Wall-clock time per scan update, by phase (predict, update, map, resample)"),
-      tr("Position and heading error of PF and DR against the ground truth (simulated "
-         "runs)")};
+      tr("Position error of both engines against the ground truth (simulated runs), or the "
+         "relations error (Kümmerle 2009) when the dataset has a .relations file")};
   for (int i = 0; i < 4; ++i) {
     figures_.push_back(std::make_unique<ChartFigure>());
     auto* view = new VtkViewWidget(tabs_);
@@ -29,6 +34,14 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent), tabs_(new QTabWidget(
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
+  relationsLabel_->setObjectName("relationsLabel");
+  relationsLabel_->setWordWrap(true);
+  relationsLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  relationsLabel_->setToolTip(
+      tr("Relations metric (Kümmerle et al. 2009): mean ± std of the translational and "
+         "rotational error over the relations scored so far"));
+  relationsLabel_->hide();
+  layout->addWidget(relationsLabel_);
   refresh_.setSingleShot(true);
   refresh_.setInterval(kRefreshMs);
   connect(&refresh_, &QTimer::timeout, this, &PlotsPanel::refreshVisible);
@@ -55,6 +68,21 @@ void PlotsPanel::setSnapshot(SnapshotPtr snapshot) {
   if (currentKind() == PlotKind::Weights) scheduleRefresh();
 }
 
+void PlotsPanel::setFrame(const RunFramePtr& frame) {
+  frame_ = frame;
+  setSnapshot(frame ? frame->pf : nullptr);
+  if (relations_ || currentKind() == PlotKind::Error) scheduleRefresh();
+}
+
+void PlotsPanel::setRelations(std::shared_ptr<const std::vector<Relation>> relations,
+                              const QString& file) {
+  relations_ = std::move(relations);
+  relationsFile_ = file;
+  relationsLabel_->setVisible(relations_ != nullptr);
+  refreshRelations();
+  scheduleRefresh();
+}
+
 PlotKind PlotsPanel::currentKind() const {
   return static_cast<PlotKind>(tabs_->currentIndex());
 }
@@ -65,10 +93,36 @@ void PlotsPanel::scheduleRefresh() {
 
 void PlotsPanel::refreshVisible() {
   if (!isVisible()) return;
+  refreshRelations();
   rebuild(currentKind());
 }
 
+void PlotsPanel::refreshRelations() {
+  if (!relations_) return;
+  QStringList parts;
+  std::size_t scored = 0;
+  for (const SnapshotPtr& s : {frame_ ? frame_->pf : nullptr, frame_ ? frame_->dr : nullptr}) {
+    if (!s) continue;
+    const RelationsError e = evaluateRelations(s->trajectory, *relations_);
+    scored = std::max(scored, e.scored);
+    if (e.scored == 0) continue;
+    parts << tr("%1 %2 ± %3 m, %4 ± %5°")
+                 .arg(QString::fromStdString(engineLabel(s->engine)))
+                 .arg(e.translation.mean, 0, 'f', 3)
+                 .arg(e.translation.std, 0, 'f', 3)
+                 .arg(e.rotation.mean, 0, 'f', 2)
+                 .arg(e.rotation.std, 0, 'f', 2);
+  }
+  relationsLabel_->setText(tr("Relations error (%1, %2 of %3 scored): %4")
+                               .arg(QFileInfo(relationsFile_).fileName())
+                               .arg(scored)
+                               .arg(relations_->size())
+                               .arg(parts.isEmpty() ? tr("none reached yet") : parts.join("; ")));
+}
+
 void PlotsPanel::rebuild(PlotKind kind) {
+  QElapsedTimer clock;
+  clock.start();
   ChartFigure& figure = *figures_[static_cast<int>(kind)];
   const RunHistory empty;
   switch (kind) {
@@ -82,6 +136,13 @@ void PlotsPanel::rebuild(PlotKind kind) {
       buildTimingChart(figure, pf_ ? *pf_ : empty);
       break;
     case PlotKind::Error: {
+      if (relations_) {
+        std::vector<RelationSeries> series;
+        for (const SnapshotPtr& s : {frame_ ? frame_->pf : nullptr, frame_ ? frame_->dr : nullptr})
+          if (s) series.push_back(relationSeries(s->engine, s->trajectory, *relations_));
+        buildRelationsChart(figure, series);
+        break;
+      }
       std::vector<const RunHistory*> histories;
       if (pf_) histories.push_back(pf_);
       if (dr_) histories.push_back(dr_);
@@ -90,6 +151,7 @@ void PlotsPanel::rebuild(PlotKind kind) {
     }
   }
   views_[static_cast<int>(kind)]->update();
+  rebuildMs_ += clock.nsecsElapsed() / 1e6;
 }
 
 }  // namespace pfslam

@@ -1,8 +1,10 @@
 #pragma once
 // PlotsPanel: the run's figures as scene's vtkChartXY charts through the VTK bridge, one
 // tab each — N_eff over time with resampling marked, the weight histogram of the shown
-// step, wall time per step and phase, and the error against the ground truth (PF and
-// DR, simulated runs). Only the visible chart is rebuilt, at most every kRefreshMs.
+// step, wall time per step and phase, and the error: against the ground truth (both
+// engines, simulated runs) or, when the dataset has a relations file (CARMEN logs), the
+// relations error per relation with its mean ± std shown under the tabs. Only the
+// visible chart is rebuilt, at most every kRefreshMs; the time spent is counted.
 #include <memory>
 #include <vector>
 
@@ -10,9 +12,12 @@
 #include <QTimer>
 #include <QWidget>
 
+#include "eval/relations.h"
 #include "slam/run_history.h"
 #include "slam/snapshot.h"
+#include "workbench/run_frame.h"
 
+class QLabel;
 class QTabWidget;
 
 namespace pfslam {
@@ -35,6 +40,15 @@ class PlotsPanel : public QWidget {
   void historiesChanged();
   // The snapshot whose weights the histogram shows.
   void setSnapshot(SnapshotPtr snapshot);
+  // The frame shown: its primary snapshot's weights, both engines' trajectories for
+  // the relations error.
+  void setFrame(const RunFramePtr& frame);
+  // The relations of the dataset (null: none; the Error tab then plots the ground-truth
+  // error) and the file they came from.
+  void setRelations(std::shared_ptr<const std::vector<Relation>> relations, const QString& file);
+  QLabel* relationsLabel() const { return relationsLabel_; }
+  // Milliseconds spent rebuilding charts since the panel was created.
+  double rebuildMs() const { return rebuildMs_; }
 
   ChartFigure& figure(PlotKind kind) { return *figures_[static_cast<int>(kind)]; }
   VtkViewWidget* viewWidget(PlotKind kind) const { return views_[static_cast<int>(kind)]; }
@@ -46,6 +60,7 @@ class PlotsPanel : public QWidget {
  private:
   void scheduleRefresh();
   void refreshVisible();
+  void refreshRelations();
 
   QTabWidget* tabs_;
   std::vector<std::unique_ptr<ChartFigure>> figures_;
@@ -53,7 +68,12 @@ class PlotsPanel : public QWidget {
   const RunHistory* pf_ = nullptr;
   const RunHistory* dr_ = nullptr;
   SnapshotPtr snapshot_;
+  RunFramePtr frame_;
+  std::shared_ptr<const std::vector<Relation>> relations_;
+  QString relationsFile_;
+  QLabel* relationsLabel_;
   QTimer refresh_;
+  double rebuildMs_ = 0.0;
 };
 
 }  // namespace pfslam

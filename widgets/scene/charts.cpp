@@ -17,6 +17,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include "scene/engine_labels.h"
 #include "scene/scene_options.h"
 
 namespace pfslam {
@@ -98,12 +99,6 @@ Rgb engineColour(const std::string& engine, std::size_t index) {
   if (engine == "pf" || engine == "rbpf") return palette.pfTrajectory;
   static constexpr Rgb kOthers[] = {{0.17, 0.63, 0.17}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}};
   return kOthers[index % 3];
-}
-
-std::string engineLabel(const std::string& engine) {
-  if (engine == "dr") return "Dead reckoning";
-  if (engine == "pf") return "Particle filter";
-  return engine;
 }
 
 }  // namespace
@@ -234,6 +229,41 @@ void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& 
     const std::string label = engineLabel(h->engine);
     vtkSmartPointer<vtkTable> table = makeTable({{"t", t}, {label.c_str(), err}});
     addLine(figure.chart(), table, 1, engineColour(h->engine, index++));
+  }
+  figure.chart()->SetShowLegend(index > 0);
+}
+
+RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
+                              const std::vector<Relation>& relations) {
+  RelationSeries series;
+  series.engine = engine;
+  series.summary = evaluateRelations(trajectory, relations);
+  if (trajectory.empty()) return series;
+  const double last = trajectory.back().t;
+  for (const Relation& r : relations) {
+    if (std::max(r.t1, r.t2) > last + 1e-3) continue;  // not reached yet
+    // One relation at a time through eval's metric (same matching and error).
+    const RelationsError e = evaluateRelations(trajectory, std::vector<Relation>{r});
+    if (e.scored == 0) continue;
+    series.t.push_back(std::max(r.t1, r.t2));
+    series.translation.push_back(e.translation.mean);
+  }
+  return series;
+}
+
+void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series) {
+  prepare(figure, "Relations error (K\xC3\xBCmmerle 2009)", "time (s)", "translational error (m)");
+  std::size_t index = 0;
+  for (const RelationSeries& s : series) {
+    if (s.t.empty()) continue;
+    const std::string label = engineLabel(s.engine);
+    vtkSmartPointer<vtkTable> table = makeTable({{"t", s.t}, {label.c_str(), s.translation}});
+    vtkPlot* points = figure.chart()->AddPlot(vtkChart::POINTS);
+    points->SetInputData(table, 0, 1);
+    const Rgb colour = engineColour(s.engine, index++);
+    points->SetColor(colour[0], colour[1], colour[2]);
+    vtkPlotPoints::SafeDownCast(points)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    vtkPlotPoints::SafeDownCast(points)->SetMarkerSize(4.0f);
   }
   figure.chart()->SetShowLegend(index > 0);
 }

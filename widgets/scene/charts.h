@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/relations.h"
 #include "slam/run_history.h"
 #include "slam/snapshot.h"
 
@@ -43,5 +44,18 @@ void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bin
 void buildTimingChart(ChartFigure& figure, const RunHistory& history);
 // Plots every history that has errors (e.g. PF and DR), one colour each.
 void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories);
+
+// One engine's relations error (Kümmerle 2009, eval/relations.h) per relation scored so
+// far: t = the relation's second time stamp, translational error in metres.
+struct RelationSeries {
+  std::string engine;
+  std::vector<double> t;
+  std::vector<double> translation;  // m
+  RelationsError summary;           // over the relations scored
+};
+RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
+                              const std::vector<Relation>& relations);
+// Translational relations error per relation, one colour per engine.
+void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series);
 
 }  // namespace pfslam

@@ -18,6 +18,7 @@
 #include "scene/detail/scale_bar.h"
 #include "scene/detail/scan_layer.h"
 #include "scene/detail/texture_layer.h"
+#include "scene/engine_labels.h"
 
 namespace pfslam {
 
@@ -45,8 +46,14 @@ namespace {
 constexpr double kTextureZ = 0.01, kGroundTruthZ = 0.02, kDrZ = 0.03, kPfZ = 0.04,
                  kParticleZ = 0.05, kScanZ = 0.06, kSecondaryRobotZ = 0.07, kRobotZ = 0.08;
 
-bool isDeadReckoning(const SnapshotPtr& s) {
-  return s && s->engine == "dr";
+// Trajectory colour of an engine: dead reckoning blue, the primary engine red, a
+// comparison engine other than dead reckoning red when the primary is dead reckoning,
+// else the comparison colour.
+Rgb trajectoryColour(const ScenePalette& c, const std::string& engine, bool primary,
+                     bool otherIsDr) {
+  if (engine == "dr") return c.drTrajectory;
+  if (primary || otherIsDr) return c.pfTrajectory;
+  return c.comparisonTrajectory;
 }
 
 }  // namespace
@@ -68,6 +75,8 @@ struct MapScene::Impl {
   vtkNew<vtkTextActor> title;
   vtkNew<vtkCallbackCommand> beforeRender;
   std::shared_ptr<const GroundTruth> groundTruthShown;
+  std::string primaryEngine = "pf";
+  std::string secondaryEngine = "dr";
   bool primaryIsDr = false;
   bool hasSecondary = false;
   bool fitted = false;
@@ -116,9 +125,12 @@ void MapScene::Impl::applyOptions() {
   grid.apply(o);
   texture.setStyle(o.textureOpacity, o.showTexture);
   groundTruth.setStyle(c.groundTruth, o.trajectoryWidth, o.showGroundTruth);
-  dr.setStyle(c.drTrajectory, o.trajectoryWidth, o.showDrTrajectory);
+  const bool secondaryIsDr = secondaryEngine == "dr";
+  dr.setStyle(trajectoryColour(c, secondaryEngine, false, primaryIsDr), o.trajectoryWidth,
+              o.showDrTrajectory);
   const bool primaryVisible = primaryIsDr ? o.showDrTrajectory : o.showPfTrajectory;
-  pf.setStyle(primaryIsDr ? c.drTrajectory : c.pfTrajectory, o.trajectoryWidth, primaryVisible);
+  pf.setStyle(trajectoryColour(c, primaryEngine, true, secondaryIsDr), o.trajectoryWidth,
+              primaryVisible);
   particles.apply(o);
   scan.setStyle(c.scan, o.scanPointSize, o.showScan);
   robot.setStyle(primaryIsDr ? c.secondaryRobot : c.robot, o.robotSize, o.showRobot);
@@ -139,10 +151,11 @@ void MapScene::Impl::updateLegend() {
   std::vector<detail::LegendEntry> entries;
   using detail::LegendSymbol;
   if (pf.hasData() && (primaryIsDr ? o.showDrTrajectory : o.showPfTrajectory))
-    entries.push_back({primaryIsDr ? "Dead reckoning" : "Particle filter", LegendSymbol::Line,
-                       primaryIsDr ? c.drTrajectory : c.pfTrajectory});
+    entries.push_back({engineLabel(primaryEngine), LegendSymbol::Line,
+                       trajectoryColour(c, primaryEngine, true, secondaryEngine == "dr")});
   if (dr.hasData() && o.showDrTrajectory)
-    entries.push_back({"Dead reckoning", LegendSymbol::Line, c.drTrajectory});
+    entries.push_back({engineLabel(secondaryEngine), LegendSymbol::Line,
+                       trajectoryColour(c, secondaryEngine, false, primaryIsDr)});
   if (groundTruth.hasData() && o.showGroundTruth)
     entries.push_back({"Ground truth", LegendSymbol::Line, c.groundTruth});
   if (!scan.bounds().empty() && o.showScan)
@@ -192,12 +205,14 @@ void MapScene::Impl::prepareRender() {
 MapScene::MapScene() : impl_(std::make_unique<Impl>()) {}
 MapScene::~MapScene() = default;
 
-void MapScene::update(const SceneInput& input) {
+void MapScene::update(const SceneInput& input, bool refreshGrid) {
   Impl& d = *impl_;
   const Snapshot* p = input.primary.get();
   const Snapshot* s = input.secondary.get();
-  d.grid.set(p ? p->grid : nullptr);
-  d.texture.set(p ? p->texture : nullptr);
+  if (refreshGrid || !d.grid.grid()) {
+    d.grid.set(p ? p->grid : nullptr);
+    d.texture.set(p ? p->texture : nullptr);
+  }
   static const std::vector<Pose2> kNoParticles;
   static const std::vector<double> kNoWeights;
   d.particles.set(p ? p->particles : kNoParticles, p ? p->weights : kNoWeights);
@@ -212,9 +227,13 @@ void MapScene::update(const SceneInput& input) {
   d.scan.set(p ? p->scanWorld : kNoScan);
   d.robot.set(p && (p->scansProcessed > 0 || !p->trajectory.empty()) ? &p->bestPose : nullptr);
   d.secondaryRobot.set(s && !s->trajectory.empty() ? &s->bestPose : nullptr);
-  const bool primaryIsDr = isDeadReckoning(input.primary);
-  if (primaryIsDr != d.primaryIsDr) {
-    d.primaryIsDr = primaryIsDr;
+  // Colours and labels follow the engines shown (defaults: pf over dr).
+  const std::string primaryEngine = p ? p->engine : std::string("pf");
+  const std::string secondaryEngine = s ? s->engine : std::string("dr");
+  if (primaryEngine != d.primaryEngine || secondaryEngine != d.secondaryEngine) {
+    d.primaryEngine = primaryEngine;
+    d.secondaryEngine = secondaryEngine;
+    d.primaryIsDr = primaryEngine == "dr";
     d.applyOptions();
   }
   d.updateLegend();
@@ -222,6 +241,10 @@ void MapScene::update(const SceneInput& input) {
     d.fitted = true;
     d.fitPending = true;
   }
+}
+
+const GridImage* MapScene::shownGrid() const {
+  return impl_->grid.grid();
 }
 
 void MapScene::setOptions(const SceneOptions& options) {

@@ -36,8 +36,12 @@ class MapScene {
   MapScene& operator=(const MapScene&) = delete;
 
   // Replaces what is shown. Cheap; keeps the camera unless fitOnFirstData and this is
-  // the first input with data (then the camera is fitted once).
-  void update(const SceneInput& input);
+  // the first input with data (then the camera is fitted once). With refreshGrid false
+  // the grid and texture shown stay (when there are any): a live view uploads a new
+  // grid image only a few times a second while particles and scan follow every frame.
+  void update(const SceneInput& input, bool refreshGrid = true);
+  // The grid shown (null when none).
+  const GridImage* shownGrid() const;
   void setOptions(const SceneOptions& options);
   const SceneOptions& options() const;
 

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "scene/charts.h"
+#include "scene/engine_labels.h"
 #include "scene/figure_export.h"
 #include "scene/map_scene.h"
 #include "scene/offscreen_render.h"
@@ -49,8 +50,9 @@ void exportMapFigure(const MapView& view, const FigureRequest& request) {
   if (view.layout() == MapLayout::SideBySide) {
     dr.update(view.drInput());
     pf.update(view.pfInput());
-    dr.setTitle("Dead reckoning");
-    pf.setTitle("Particle filter");
+    const RunFramePtr frame = view.frame();
+    dr.setTitle(frame && frame->dr ? engineLabel(frame->dr->engine) : "Dead reckoning");
+    pf.setTitle(frame && frame->pf ? engineLabel(frame->pf->engine) : "Particle filter");
     dr.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
     pf.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
     dr.renderer()->SetActiveCamera(pf.renderer()->GetActiveCamera());

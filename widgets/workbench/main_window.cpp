@@ -22,6 +22,7 @@
 #include "plots/plots_panel.h"
 #include "slam/slam_options.h"
 #include "workbench/map_view.h"
+#include "workbench/opened_dataset.h"
 #include "workbench/recent_datasets.h"
 #include "workbench/session_controller.h"
 #include "workbench/snapshot_history.h"
@@ -131,6 +132,7 @@ void MainWindow::buildMenus() {
   connect(actions_.fit, &QAction::triggered, mapView_, &MapView::fitView);
   connect(actions_.sideBySide, &QAction::toggled, this, [this](bool on) {
     mapView_->setLayout(on ? MapLayout::SideBySide : MapLayout::Overlay);
+    displayPanel_->showSideBySide(on);
   });
   connect(actions_.exportFigure, &QAction::triggered, this, &MainWindow::exportFigure);
   connect(actions_.exportMap, &QAction::triggered, this, &MainWindow::exportMap);
@@ -162,6 +164,12 @@ void MainWindow::connectPanels() {
   connect(parametersPanel_, &ParametersPanel::presetError, this,
           [this](const QString& message) { statusBar()->showMessage(message, 8000); });
   connect(displayPanel_, &DisplayPanel::sceneOptionsChanged, mapView_, &MapView::setSceneOptions);
+  connect(displayPanel_, &DisplayPanel::sideBySideChanged, actions_.sideBySide,
+          &QAction::setChecked);
+  connect(displayPanel_, &DisplayPanel::enginesChanged, this,
+          [this](const QString& primary, const QString& comparison) {
+            setEngines(primary, comparison);
+          });
   connect(playbackPanel_, &PlaybackPanel::speedChanged, session_, &SessionController::setSpeed);
   connect(playbackPanel_, &PlaybackPanel::scrubbed, this, &MainWindow::onScrub);
 }
@@ -216,8 +224,16 @@ void MainWindow::chooseFile() {
   if (!file.isEmpty()) openPath(file);
 }
 
+void MainWindow::setEngines(const QString& primary, const QString& comparison) {
+  settings_.primaryEngine = primary.toStdString();
+  settings_.comparisonEngine = comparison.toStdString();
+  displayPanel_->showEngines(primary, QString::fromStdString(settings_.comparison()));
+  applySettings();  // restarts the run with the engines chosen
+}
+
 void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   datasetPath_ = path;
+  const OpenedDataset& opened = session_->opened();
   const DatasetPtr dataset = session_->dataset();
   datasetPanel_->setSummary(path == "demo" ? tr("Built-in demo world") : path, summary);
   datasetPanel_->setRecent(RecentDatasets::add(path));
@@ -231,9 +247,19 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
                                .arg(dataset->scans.size())
                                .arg(dataset->endTime() - dataset->startTime(), 0, 'f', 1),
                            8000);
-  // The dataset family's preset (demo.json, carmen.json, …) becomes the form's start.
+  // The worker built the run once with the dataset family's preset (demo.json,
+  // carmen.json, …) and the full time range: the forms show those settings without
+  // asking for another restart.
   parametersPanel_->setDefaultPreset(QString::fromStdString(presetForFormat(dataset->format)));
-  parametersPanel_->resetToDefault();
+  parametersPanel_->setOptions(opened.settings.slam, opened.preset);
+  settings_ = opened.settings;
+  datasetPanel_->showSettings(settings_);
+  displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
+                             QString::fromStdString(settings_.comparison()));
+  mapView_->setThresholds(settings_.slam.mapping.occupiedThreshold,
+                          settings_.slam.mapping.freeThreshold);
+  plotsPanel_->setRelations(opened.relations, opened.relationsFile);
+  if (!opened.warning.isEmpty()) statusBar()->showMessage(opened.warning, 10000);
 }
 
 void MainWindow::onOpenFailed(const QString& path, const QString& message) {
@@ -254,9 +280,9 @@ void MainWindow::onFrame() {
   if (!frame) return;
   playbackPanel_->setRecordedCount(static_cast<int>(session_->history().size()));
   if (!playbackPanel_->followsLive()) return;  // the user is looking at a recorded step
-  mapView_->setFrame(frame);
+  mapView_->setFrame(frame, session_->running());
   playbackPanel_->showProgress(*frame, session_->etaSeconds());
-  plotsPanel_->setSnapshot(frame->pf);
+  plotsPanel_->setFrame(frame);
 }
 
 void MainWindow::onScrub(int index, bool live) {
@@ -265,7 +291,7 @@ void MainWindow::onScrub(int index, bool live) {
   if (!frame) return;
   mapView_->setFrame(frame);
   playbackPanel_->showProgress(*frame, session_->etaSeconds());
-  plotsPanel_->setSnapshot(frame->pf);
+  plotsPanel_->setFrame(frame);
 }
 
 void MainWindow::onParametersChanged(bool restartNeeded) {

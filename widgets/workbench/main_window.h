@@ -40,6 +40,8 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   void openPath(const QString& path, bool autoRun = false);
+  // The engines compared (slam's engineNames(); comparison empty = none); restarts the run.
+  void setEngines(const QString& primary, const QString& comparison);
 
   // Exports (throw pfslam::Error naming the file on failure); the File menu's slots
   // ask for the target and call these.
@@ -48,7 +50,8 @@ class MainWindow : public QMainWindow {
   void writeMapFiles(const QString& pgm);
   // The texture map of the shown frame as PNG (map.pgm orientation); throws when none.
   void writeTextureFile(const QString& png);
-  // Writes pf.tum, dr.tum and (with ground truth) truth.tum into `folder`.
+  // Writes <engine>.tum for both engines shown (pf.tum, dr.tum by default) and, with
+  // ground truth, truth.tum into `folder`.
   void writeTrajectories(const QString& folder);
   // Asks the worker for slam's run report (asynchronous: SessionController::reportWritten).
   void writeReport(const QString& file);

@@ -50,8 +50,11 @@ void MainWindow::writeTrajectories(const QString& folder) {
   if (!frame || !frame->pf)
     throw Error(folder.toStdString() + ": there is no trajectory yet (run at least one step)");
   const QDir dir(folder);
-  writeTumTrajectory(dir.filePath("pf.tum").toStdString(), frame->pf->trajectory);
-  if (frame->dr) writeTumTrajectory(dir.filePath("dr.tum").toStdString(), frame->dr->trajectory);
+  // <engine>.tum: pf.tum and dr.tum with the default engines.
+  for (const SnapshotPtr& s : {frame->pf, frame->dr})
+    if (s)
+      writeTumTrajectory(dir.filePath(QString::fromStdString(s->engine) + ".tum").toStdString(),
+                         s->trajectory);
   const DatasetPtr dataset = session_->dataset();
   if (dataset && dataset->groundTruth)
     writeTumTrajectory(dir.filePath("truth.tum").toStdString(), dataset->groundTruth->poses);

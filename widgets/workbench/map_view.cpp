@@ -1,11 +1,13 @@
 #include "workbench/map_view.h"
 
+#include <QElapsedTimer>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "bridge/vtk_view_widget.h"
+#include "scene/engine_labels.h"
 
 namespace pfslam {
 
@@ -14,15 +16,20 @@ class MapView::CountingView : public VtkViewWidget {
  public:
   using VtkViewWidget::VtkViewWidget;
   long long frames() const { return frames_; }
+  double milliseconds() const { return ms_; }
 
  protected:
   void paintGL() override {
+    QElapsedTimer clock;
+    clock.start();
     ++frames_;
     VtkViewWidget::paintGL();
+    ms_ += clock.nsecsElapsed() / 1e6;
   }
 
  private:
   long long frames_ = 0;
+  double ms_ = 0.0;
 };
 
 MapView::MapView(QWidget* parent)
@@ -42,6 +49,8 @@ MapView::MapView(QWidget* parent)
     if (layout_ == MapLayout::SideBySide) bounds.include(drScene_->dataBounds());
     pfScene_->fitCamera(bounds);
   });
+  gridTimer_.setSingleShot(true);
+  connect(&gridTimer_, &QTimer::timeout, this, [this] { applyInputs(true); });
   setLayout(MapLayout::Overlay);
 }
 
@@ -58,21 +67,41 @@ void MapView::setLayout(MapLayout layout) {
   if (layout == MapLayout::SideBySide) {
     drScene_->renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
     pfScene_->renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
-    drScene_->setTitle("Dead reckoning");
-    pfScene_->setTitle("Particle filter");
     view_->addRenderer(drScene_->renderer());
   } else {
     pfScene_->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
-    pfScene_->setTitle("");
   }
+  titles_[0].clear();
+  titles_[1].clear();
   view_->addRenderer(pfScene_->renderer());
   applyInputs();
   fitView();
 }
 
-void MapView::setFrame(const RunFramePtr& frame) {
+void MapView::applyTitles() {
+  // Side by side: each map is titled by its engine (the comparison engine on the left).
+  std::string left, right;
+  if (layout_ == MapLayout::SideBySide) {
+    left = frame_ && frame_->dr ? engineLabel(frame_->dr->engine) : std::string("—");
+    right = frame_ && frame_->pf ? engineLabel(frame_->pf->engine) : std::string("—");
+    if (!frame_) left = "Comparison", right = "Main engine";
+  }
+  if (left != titles_[0]) drScene_->setTitle(titles_[0] = left);
+  if (right != titles_[1]) pfScene_->setTitle(titles_[1] = right);
+}
+
+void MapView::setFrame(const RunFramePtr& frame, bool streaming) {
+  QElapsedTimer clock;
+  clock.start();
   frame_ = frame;
-  applyInputs();
+  // The grid image changes with every scan; uploading it is the costly part of a
+  // frame, so while frames stream in a new grid goes to the scenes at most every
+  // kGridRefreshMs (particles, scan and trajectories follow every frame).
+  const bool due = !streaming || !sinceGrid_.isValid() || sinceGrid_.elapsed() >= kGridRefreshMs;
+  applyInputs(due);
+  if (!due && !gridTimer_.isActive())
+    gridTimer_.start(static_cast<int>(kGridRefreshMs - sinceGrid_.elapsed()));
+  updateMs_ += clock.nsecsElapsed() / 1e6;
 }
 
 void MapView::setGroundTruth(std::shared_ptr<const GroundTruth> truth) {
@@ -81,17 +110,23 @@ void MapView::setGroundTruth(std::shared_ptr<const GroundTruth> truth) {
 }
 
 void MapView::setSceneOptions(const SceneOptions& options) {
+  const double occupied = options_.occupiedThreshold, free = options_.freeThreshold;
   options_ = options;
-  pfScene_->setOptions(options);
-  drScene_->setOptions(options);
+  options_.occupiedThreshold = occupied;  // set by setThresholds() (Parameters panel)
+  options_.freeThreshold = free;
+  pfScene_->setOptions(options_);
+  drScene_->setOptions(options_);
   view_->update();
 }
 
 void MapView::setThresholds(double occupied, double free) {
-  occupied_ = occupied;
-  free_ = free;
-  cachedSource_[0] = cachedSource_[1] = nullptr;
-  applyInputs();
+  // A lookup-table change only: the grids are not copied.
+  if (options_.occupiedThreshold == occupied && options_.freeThreshold == free) return;
+  options_.occupiedThreshold = occupied;
+  options_.freeThreshold = free;
+  pfScene_->setOptions(options_);
+  drScene_->setOptions(options_);
+  view_->update();
 }
 
 void MapView::clear() {
@@ -107,27 +142,10 @@ void MapView::clear() {
   setLayout(layout_);
 }
 
-SnapshotPtr MapView::withThresholds(const SnapshotPtr& snapshot) const {
-  if (!snapshot || !snapshot->grid || occupied_ < 0.0) return snapshot;
-  const GridImage& grid = *snapshot->grid;
-  if (grid.occupiedThreshold == occupied_ && grid.freeThreshold == free_) return snapshot;
-  const int slot = snapshot->engine == "dr" ? 1 : 0;
-  if (cachedSource_[slot] != snapshot->grid) {
-    auto copy = std::make_shared<GridImage>(grid);
-    copy->occupiedThreshold = occupied_;
-    copy->freeThreshold = free_;
-    cachedSource_[slot] = snapshot->grid;
-    cachedCopy_[slot] = std::move(copy);
-  }
-  auto shown = std::make_shared<Snapshot>(*snapshot);
-  shown->grid = cachedCopy_[slot];
-  return shown;
-}
-
 SceneInput MapView::overlayInput() const {
   SceneInput input;
   if (frame_) {
-    input.primary = withThresholds(frame_->pf);
+    input.primary = frame_->pf;
     input.secondary = frame_->dr;
   }
   input.groundTruth = truth_;
@@ -136,24 +154,29 @@ SceneInput MapView::overlayInput() const {
 
 SceneInput MapView::pfInput() const {
   SceneInput input;
-  if (frame_) input.primary = withThresholds(frame_->pf);
+  if (frame_) input.primary = frame_->pf;
   input.groundTruth = truth_;
   return input;
 }
 
 SceneInput MapView::drInput() const {
   SceneInput input;
-  if (frame_) input.primary = withThresholds(frame_->dr);
+  if (frame_) input.primary = frame_->dr;
   input.groundTruth = truth_;
   return input;
 }
 
-void MapView::applyInputs() {
+void MapView::applyInputs(bool refreshGrid) {
+  applyTitles();
+  if (refreshGrid) {
+    gridTimer_.stop();
+    sinceGrid_.start();
+  }
   if (layout_ == MapLayout::SideBySide) {
-    pfScene_->update(pfInput());
-    drScene_->update(drInput());
+    pfScene_->update(pfInput(), refreshGrid);
+    drScene_->update(drInput(), refreshGrid);
   } else {
-    pfScene_->update(overlayInput());
+    pfScene_->update(overlayInput(), refreshGrid);
   }
   view_->update();
 }
@@ -168,6 +191,10 @@ vtkCamera* MapView::camera() const {
 
 long long MapView::paintCount() const {
   return view_->frames();
+}
+
+double MapView::paintMs() const {
+  return view_->milliseconds();
 }
 
 VtkViewWidget* MapView::viewWidget() const {

@@ -1,13 +1,18 @@
 #pragma once
 // MapView: the map views of the workbench over scene's MapScene and the VTK bridge.
-//  - Overlay: one map (the particle filter's grid, particles, scan, robot) with the PF,
-//    dead-reckoning and ground-truth trajectories drawn over it;
-//  - SideBySide: dead reckoning (left) and the particle filter (right), each on its own
-//    map, in two viewports of one render window sharing one vtkCamera (linked pan/zoom).
+//  - Overlay: one map (the primary engine's grid, particles, scan, robot — the particle
+//    filter by default) with the primary, comparison (dead reckoning by default) and
+//    ground-truth trajectories drawn over it;
+//  - SideBySide: the comparison engine (left) and the primary engine (right), each on
+//    its own map, in two viewports of one render window sharing one vtkCamera (linked
+//    pan/zoom), titled by engine.
 // Frames arrive from the SessionController's repaint timer; setFrame() only updates the
-// scenes' arrays and schedules a repaint. Rendered frames are counted (the fps figure).
+// scenes' arrays (a grid is re-uploaded only when its pointer changes) and schedules a
+// repaint. Rendered frames and the time spent are counted (the fps figure).
 #include <memory>
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QWidget>
 
 #include "scene/map_scene.h"
@@ -26,10 +31,16 @@ enum class MapLayout { Overlay, SideBySide };
 class MapView : public QWidget {
   Q_OBJECT
  public:
+  // A new grid image (a texture upload) at most this often while frames stream in;
+  // the newest grid is always shown once the frames pause.
+  static constexpr int kGridRefreshMs = 200;
+
   explicit MapView(QWidget* parent = nullptr);
   ~MapView() override;
 
-  void setFrame(const RunFramePtr& frame);
+  // `streaming`: frames keep coming (a run in progress): the grid may lag by up to
+  // kGridRefreshMs. Otherwise (a step, a pause, the timeline) everything is current.
+  void setFrame(const RunFramePtr& frame, bool streaming = false);
   void setGroundTruth(std::shared_ptr<const GroundTruth> truth);
   void setSceneOptions(const SceneOptions& options);
   // Occupied/free probability thresholds of the thresholded view (display only).
@@ -51,15 +62,19 @@ class MapView : public QWidget {
   vtkCamera* camera() const;
   MapScene& pfScene() { return *pfScene_; }
   MapScene& drScene() { return *drScene_; }
-  // Frames the view has rendered (paintGL calls) since it was created.
+  // Frames the view has rendered (paintGL calls) since it was created, and the
+  // milliseconds spent rendering them and updating the scenes (setFrame).
   long long paintCount() const;
+  double paintMs() const;
+  double updateMs() const { return updateMs_; }
 
  public slots:
   void fitView();
 
  private:
-  void applyInputs();
-  SnapshotPtr withThresholds(const SnapshotPtr& snapshot) const;
+  // refreshGrid false: keep the grids shown (see kGridRefreshMs).
+  void applyInputs(bool refreshGrid = true);
+  void applyTitles();
 
   class CountingView;
   CountingView* view_;
@@ -69,11 +84,10 @@ class MapView : public QWidget {
   SceneOptions options_;
   RunFramePtr frame_;
   std::shared_ptr<const GroundTruth> truth_;
-  double occupied_ = -1.0;  // < 0: use the grid's own thresholds
-  double free_ = -1.0;
-  // Grids re-thresholded for display, cached by the source grid.
-  mutable std::shared_ptr<const GridImage> cachedSource_[2];
-  mutable std::shared_ptr<const GridImage> cachedCopy_[2];
+  std::string titles_[2];  // shown side by side: comparison (left), primary (right)
+  double updateMs_ = 0.0;
+  QElapsedTimer sinceGrid_;  // since a grid was last handed to the scenes
+  QTimer gridTimer_;         // shows the newest grid when frames stop coming
 };
 
 }  // namespace pfslam

@@ -4,6 +4,7 @@
 #include <QMetaType>
 
 #include "data/dataset.h"
+#include "workbench/opened_dataset.h"
 #include "workbench/run_frame.h"
 #include "workbench/run_settings.h"
 
@@ -12,6 +13,7 @@ Q_DECLARE_METATYPE(pfslam::RunFramePtr)
 Q_DECLARE_METATYPE(pfslam::StepBatchPtr)
 Q_DECLARE_METATYPE(pfslam::DatasetPtr)
 Q_DECLARE_METATYPE(pfslam::RunSettings)
+Q_DECLARE_METATYPE(pfslam::OpenedDataset)
 
 namespace pfslam {
 inline void registerWorkbenchMetaTypes() {
@@ -20,5 +22,6 @@ inline void registerWorkbenchMetaTypes() {
   qRegisterMetaType<pfslam::StepBatchPtr>();
   qRegisterMetaType<pfslam::DatasetPtr>();
   qRegisterMetaType<pfslam::RunSettings>();
+  qRegisterMetaType<pfslam::OpenedDataset>();
 }
 }  // namespace pfslam

@@ -37,6 +37,9 @@ SessionController::SessionController(QObject* parent)
   thread_.setObjectName("pfslam-worker");
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  // Runs in the worker thread as it starts: the views keep priority over the run.
+  connect(&thread_, &QThread::started, &thread_, &SlamWorker::lowerThreadPriority,
+          Qt::DirectConnection);
   repaint_.setSingleShot(true);
   repaint_.setInterval(kRepaintMs);
   connect(&repaint_, &QTimer::timeout, this, &SessionController::onRepaintTimer);
@@ -91,6 +94,8 @@ void SessionController::openDataset(const QString& path, bool autoRun) {
   emit openRequested(path, autoRun);
 }
 void SessionController::setSettings(const RunSettings& settings) {
+  primaryEngine_ = settings.primaryEngine;
+  comparisonEngine_ = settings.comparison();
   emit settingsRequested(settings);
 }
 void SessionController::run() {
@@ -116,12 +121,24 @@ void SessionController::writeReport(const QString& file, const QString& preset) 
 }
 
 void SessionController::onFrameAvailable() {
-  // Coalesce: the frame is taken when the timer fires, so at most one repaint per
-  // kRepaintMs however fast the worker runs.
-  if (!repaint_.isActive()) repaint_.start();
+  // Coalesce: at most one repaint per kRepaintMs however fast the worker runs. A frame
+  // that arrives after a quiet interval is shown at once (no added latency); one that
+  // arrives sooner waits for the rest of the interval, and the mailbox keeps only the
+  // newest.
+  if (repaint_.isActive()) return;
+  const qint64 since = sinceEmit_.isValid() ? sinceEmit_.elapsed() : kRepaintMs;
+  if (since >= kRepaintMs) {
+    onRepaintTimer();
+    return;
+  }
+  repaint_.start(static_cast<int>(kRepaintMs - since));
 }
 
 void SessionController::onRepaintTimer() {
+  emitFrame();
+}
+
+void SessionController::emitFrame() {
   RunFramePtr frame = mailbox_->take();
   if (!frame) return;
   if (!latest_ || frame->done < latest_->done) {
@@ -137,6 +154,7 @@ void SessionController::onRepaintTimer() {
     rateClock_.start();
     rateDone_ = latest_->done;
   }
+  sinceEmit_.start();
   emit frameReady(latest_);
 }
 
@@ -149,9 +167,13 @@ double SessionController::etaSeconds() const {
 void SessionController::onStats(const StepBatchPtr& batch) {
   if (!batch) return;
   if (batch->restart) {
-    pfHistory_.entries.clear();
-    drHistory_.entries.clear();
-    latest_.reset();
+    ++runsStarted_;
+    pfHistory_ = RunHistory{primaryEngine_, 0, {}};
+    drHistory_ = RunHistory{comparisonEngine_, 0, {}};
+    // The worker cleared the mailbox before it sent this batch, so the mailbox holds
+    // nothing or the new run's first frame (which may already have been taken and
+    // shown when two restarts came in quick succession).
+    latest_ = mailbox_->peek();
     eventsPerSecond_ = 0.0;
   }
   for (std::size_t i = 0; i < batch->pf.size(); ++i) {
@@ -175,13 +197,15 @@ void SessionController::appendHistory(RunHistory& history, const StepStats& stat
   history.add(stats, position, heading);
 }
 
-void SessionController::onDatasetOpened(DatasetPtr dataset, const QString& path,
-                                        const QString& summary) {
-  dataset_ = std::move(dataset);
-  pfHistory_ = RunHistory{"pf", 0, {}};
-  drHistory_ = RunHistory{"dr", 0, {}};
+void SessionController::onDatasetOpened(const OpenedDataset& opened) {
+  opened_ = opened;
+  dataset_ = opened.dataset;
+  primaryEngine_ = opened.settings.primaryEngine;
+  comparisonEngine_ = opened.settings.comparison();
+  pfHistory_ = RunHistory{primaryEngine_, 0, {}};
+  drHistory_ = RunHistory{comparisonEngine_, 0, {}};
   latest_.reset();
-  emit datasetOpened(dataset_, path, summary);
+  emit datasetOpened(dataset_, opened.path, opened.summary);
 }
 
 }  // namespace pfslam

@@ -1,9 +1,14 @@
 #pragma once
 // SessionController: the GUI side of the worker thread. It starts the QThread with
 // its SlamWorker, forwards commands as queued signals, takes frames from the mailbox
-// and emits them to the views on a coalescing single-shot timer (kRepaintMs), keeps
-// the run's statistics for the plots, and stops the thread cleanly (stop token,
-// QThread::quit + wait) when destroyed.
+// and emits them to the views at most once per kRepaintMs (latest wins: a frame that
+// arrives sooner waits on a single-shot timer for the rest of the interval, newer
+// frames replace it), keeps the run's statistics for the plots, and stops the thread
+// cleanly (stop token, QThread::quit + wait) when destroyed.
+//
+// pfHistory()/latestFrame()->pf are the primary engine's (the particle filter by
+// default), drHistory()/->dr the comparison engine's (dead reckoning by default); each
+// RunHistory's `engine` names the engine.
 #include <memory>
 
 #include <QElapsedTimer>
@@ -14,6 +19,7 @@
 #include "data/dataset.h"
 #include "slam/run_history.h"
 #include "workbench/metatypes.h"
+#include "workbench/opened_dataset.h"
 #include "workbench/run_frame.h"
 
 namespace pfslam {
@@ -37,10 +43,16 @@ class SessionController : public QObject {
 
   RunFramePtr latestFrame() const { return latest_; }
   DatasetPtr dataset() const { return dataset_; }
+  // The dataset open now, the settings its run was built with, its relations.
+  const OpenedDataset& opened() const { return opened_; }
+  RelationsPtr relations() const { return opened_.relations; }
   const SnapshotHistory& history() const { return *history_; }
   const RunHistory& pfHistory() const { return pfHistory_; }
   const RunHistory& drHistory() const { return drHistory_; }
   bool running() const { return running_; }
+  // Runs the worker has started (each new dataset, settings change or restart counts
+  // one): opening a dataset builds exactly one.
+  std::size_t runsStarted() const { return runsStarted_; }
   // Estimated wall-clock seconds to the end of the run, < 0 when unknown.
   double etaSeconds() const;
 
@@ -83,7 +95,8 @@ class SessionController : public QObject {
   void onFrameAvailable();
   void onRepaintTimer();
   void onStats(const pfslam::StepBatchPtr& batch);
-  void onDatasetOpened(pfslam::DatasetPtr dataset, const QString& path, const QString& summary);
+  void onDatasetOpened(const pfslam::OpenedDataset& opened);
+  void emitFrame();
   void appendHistory(RunHistory& history, const StepStats& stats) const;
 
   QThread thread_;
@@ -93,11 +106,16 @@ class SessionController : public QObject {
   QTimer repaint_;
   RunFramePtr latest_;
   DatasetPtr dataset_;
+  OpenedDataset opened_;
+  std::string primaryEngine_ = "pf";
+  std::string comparisonEngine_ = "dr";
+  QElapsedTimer sinceEmit_;
   RunHistory pfHistory_;
   RunHistory drHistory_;
   QElapsedTimer rateClock_;
   std::size_t rateDone_ = 0;
   double eventsPerSecond_ = 0.0;
+  std::size_t runsStarted_ = 0;
   bool running_ = false;
   bool shutDown_ = false;
 };

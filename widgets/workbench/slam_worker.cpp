@@ -1,11 +1,24 @@
+// TBB first: its headers use `emit` as a name, which Qt defines as a macro.
+#include <oneapi/tbb/task_arena.h>
+
 #include "workbench/slam_worker.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <exception>
+#include <limits>
 
 #include <QTimer>
 
+#include <thread>
+
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include "common/error.h"
+#include "eval/relations.h"
 #include "io/dataset_summary.h"
 #include "io/loader_registry.h"
 #include "io/report_writer.h"
@@ -18,9 +31,30 @@
 
 namespace pfslam {
 
+void SlamWorker::lowerThreadPriority() {
+#if defined(__linux__)
+  // Linux nice values are per thread: only the worker (and the threads it creates).
+  const auto tid = static_cast<id_t>(gettid());
+  errno = 0;
+  const int current = getpriority(PRIO_PROCESS, tid);
+  if (errno == 0) setpriority(PRIO_PROCESS, tid, std::min(19, current + kNice));
+#endif
+}
+
+struct SlamWorker::Arena {
+  tbb::task_arena arena{engineThreads()};
+};
+
+int SlamWorker::engineThreads() {
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+}
+
 SlamWorker::SlamWorker(std::shared_ptr<FrameMailbox> mailbox,
                        std::shared_ptr<SnapshotHistory> history)
-    : mailbox_(std::move(mailbox)), history_(std::move(history)), timer_(new QTimer(this)) {
+    : mailbox_(std::move(mailbox)),
+      history_(std::move(history)),
+      arena_(std::make_unique<Arena>()),
+      timer_(new QTimer(this)) {
   // A child of the worker, so it moves to the worker thread with it.
   timer_->setInterval(0);
   connect(timer_, &QTimer::timeout, this, &SlamWorker::tick);
@@ -36,13 +70,34 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
   if (stop_.stop_requested()) return;
   emit loadStarted(path);
   try {
-    auto dataset = std::make_shared<const Dataset>(
-        pfslam::openDataset(path.toStdString(), LoadOptions{}, {}, stop_.get_token()));
-    PreparedRun prepared = prepareRun(dataset);  // may throw: the current run is kept
-    const QString summary = QString::fromStdString(summaryText(summarizeDataset(*dataset)));
+    OpenedDataset opened;
+    opened.path = path;
+    DatasetPtr dataset;
+    arena_->arena.execute([&] {
+      dataset = std::make_shared<const Dataset>(
+          pfslam::openDataset(path.toStdString(), LoadOptions{}, {}, stop_.get_token()));
+    });
+    opened.settings = settingsFor(*dataset, opened.preset, opened.warning);
+    // The run is built once, with the preset the GUI will show (may throw: the current
+    // dataset and run are kept).
+    PreparedRun prepared = prepareRun(dataset, opened.settings);
+    opened.summary = QString::fromStdString(summaryText(summarizeDataset(*dataset)));
+    RelationsPtr relations;
+    if (const auto file = relationsFileFor(dataset->sourcePath); !file.empty()) {
+      opened.relationsFile = QString::fromStdString(file.string());
+      try {
+        relations = std::make_shared<const std::vector<Relation>>(readRelations(file));
+      } catch (const std::exception& e) {
+        opened.warning = QString::fromUtf8(e.what());
+      }
+    }
+    opened.relations = relations;
     setRunning(false);
     dataset_ = std::move(dataset);
-    emit datasetOpened(dataset_, path, summary);
+    relations_ = std::move(relations);
+    settings_ = opened.settings;
+    opened.dataset = dataset_;
+    emit datasetOpened(opened);
     beginRun(std::move(prepared));
     if (autoRun) run();
   } catch (const Cancelled&) {
@@ -52,17 +107,36 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
   }
 }
 
-SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset) const {
+RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
+                                    QString& warning) const {
+  RunSettings settings = settings_;  // the engines chosen stay
+  settings.timeBegin = 0.0;
+  settings.timeEnd = std::numeric_limits<double>::infinity();
+  try {
+    const auto file = findPreset(presetForFormat(dataset.format));
+    settings.slam = loadSlamOptions(file);
+    preset = QString::fromStdString(file.filename().string());
+  } catch (const std::exception& e) {
+    settings.slam = SlamOptions{};
+    preset.clear();
+    warning = QString::fromUtf8(e.what());
+  }
+  return settings;
+}
+
+SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
+                                               const RunSettings& settings) {
   PreparedRun prepared;
   prepared.pfTap = std::make_shared<std::vector<StepStats>>();
   prepared.drTap = std::make_shared<std::vector<StepStats>>();
   std::vector<std::unique_ptr<SlamEngine>> engines;
-  engines.push_back(
-      std::make_unique<StatsTapEngine>(makeEngine("pf", settings_.slam), prepared.pfTap));
-  engines.push_back(
-      std::make_unique<StatsTapEngine>(makeEngine("dr", settings_.slam), prepared.drTap));
+  engines.push_back(std::make_unique<StatsTapEngine>(
+      makeEngine(settings.primaryEngine, settings.slam), prepared.pfTap));
+  if (const std::string comparison = settings.comparison(); !comparison.empty())
+    engines.push_back(
+        std::make_unique<StatsTapEngine>(makeEngine(comparison, settings.slam), prepared.drTap));
   prepared.session =
-      std::make_unique<RunSession>(dataset, std::move(engines), settings_.streamOptions(*dataset));
+      std::make_unique<RunSession>(dataset, std::move(engines), settings.streamOptions(*dataset));
   return prepared;
 }
 
@@ -82,10 +156,12 @@ void SlamWorker::beginRun(PreparedRun prepared) {
 }
 
 void SlamWorker::setSettings(const RunSettings& settings) {
-  settings_ = settings;
+  if (!dataset_) settings_ = settings;  // kept for the next dataset (its engines)
   if (!dataset_ || stop_.stop_requested()) return;
   try {
-    beginRun(prepareRun(dataset_));
+    PreparedRun prepared = prepareRun(dataset_, settings);  // may throw: run kept
+    settings_ = settings;
+    beginRun(std::move(prepared));
   } catch (const std::exception& e) {
     setRunning(false);
     emit runFailed(QString::fromUtf8(e.what()));
@@ -133,8 +209,8 @@ void SlamWorker::setSpeed(double factor) {
 void SlamWorker::writeReport(const QString& file, const QString& preset) {
   try {
     if (!session_) throw Error(file.toStdString() + ": open a dataset and run first");
-    writeJsonReport(file.toStdString(),
-                    buildRunReport(*session_, settings_.slam, preset.toStdString(), nullptr));
+    writeJsonReport(file.toStdString(), buildRunReport(*session_, settings_.slam,
+                                                       preset.toStdString(), relations_.get()));
     emit reportWritten(file, QString());
   } catch (const std::exception& e) {
     emit reportWritten(file, QString::fromUtf8(e.what()));
@@ -184,7 +260,7 @@ void SlamWorker::tick() {
 
 bool SlamWorker::stepEvent() {
   try {
-    session_->advance(1, stop_.get_token());
+    arena_->arena.execute([&] { session_->advance(1, stop_.get_token()); });
   } catch (const std::exception& e) {
     setRunning(false);
     publish(true);
@@ -200,8 +276,9 @@ RunFramePtr SlamWorker::frameNow() {
   const std::size_t done = session_->position();
   if (lastFrame_ && lastFrame_->done == done) return lastFrame_;
   auto frame = std::make_shared<RunFrame>();
-  frame->pf = session_->find("pf") ? session_->find("pf")->snapshot() : nullptr;
-  frame->dr = session_->find("dr") ? session_->find("dr")->snapshot() : nullptr;
+  // Engine 0 is the primary engine, engine 1 (when run) the comparison engine.
+  frame->pf = session_->engineCount() > 0 ? session_->engine(0).snapshot() : nullptr;
+  frame->dr = session_->engineCount() > 1 ? session_->engine(1).snapshot() : nullptr;
   const auto& events = session_->events();
   frame->done = done;
   frame->total = events.size();

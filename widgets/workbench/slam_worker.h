@@ -1,7 +1,10 @@
 #pragma once
 // SlamWorker: the worker object of the GUI (DESIGN.md, Threading). Moved to its own
-// QThread, it loads datasets and owns the run: slam's RunSession driving the particle
-// filter ("pf") and dead reckoning ("dr") over the same events. Commands arrive as
+// QThread, it loads datasets and owns the run: slam's RunSession driving the primary
+// engine (the particle filter, "pf", by default) and the comparison engine (dead
+// reckoning, "dr", by default; any of slam's engineNames()) over the same events.
+// Opening a dataset applies its family's preset (demo.json, carmen.json, …) and builds
+// the run once with it; the GUI shows the settings it was built with. Commands arrive as
 // queued signals; frames leave through the FrameMailbox (latest wins) with a
 // frameAvailable() notification, per-step statistics as batches, and every k-th step's
 // frame goes into the SnapshotHistory for the timeline.
@@ -9,6 +12,11 @@
 // The run advances on a QTimer in the worker thread, at most kSliceMs of work per
 // slice, so queued commands (pause, new settings) are handled between slices. Paced
 // speeds (×1, ×10) consume the events whose dataset time the scaled wall clock reached.
+//
+// The views come first: the engines' parallel loops (TBB) run in an arena one thread
+// smaller than the machine (at least one), so a full-speed run leaves a core to the GUI
+// thread and the OpenGL rasteriser, and on Linux the worker thread lowers its own
+// scheduling priority (nice +kNice, lowerThreadPriority()).
 #include <memory>
 #include <stop_token>
 #include <vector>
@@ -19,6 +27,7 @@
 
 #include "data/dataset.h"
 #include "workbench/metatypes.h"
+#include "workbench/opened_dataset.h"
 #include "workbench/run_frame.h"
 #include "workbench/run_settings.h"
 
@@ -34,10 +43,17 @@ class SlamWorker : public QObject {
   Q_OBJECT
  public:
   static constexpr int kSliceMs = 15;         // work per timer slice
-  static constexpr int kPublishEveryMs = 30;  // at most one live frame per interval
+  static constexpr int kPublishEveryMs = 20;  // at most one live frame per interval
   static constexpr int kPacedTickMs = 10;     // timer interval at ×1 / ×10
   // Recorded frames per run before the memory budget thins them (initial stride).
   static constexpr std::size_t kTargetRecorded = 400;
+  static constexpr int kNice = 5;
+
+  // Lowers the calling thread's priority by kNice (Linux; elsewhere nothing). Called in
+  // the worker thread when it starts.
+  static void lowerThreadPriority();
+  // Threads the engines' parallel loops use: hardware threads − 1, at least 1.
+  static int engineThreads();
 
   SlamWorker(std::shared_ptr<FrameMailbox> mailbox, std::shared_ptr<SnapshotHistory> history);
   ~SlamWorker() override;
@@ -47,7 +63,8 @@ class SlamWorker : public QObject {
 
  public slots:
   // Loads a dataset ("demo" = the built-in world) and starts a new session on it with
-  // the current settings; on failure the current dataset and run stay as they were.
+  // its family's preset, the full time range and the current engines (datasetOpened
+  // carries them); on failure the current dataset and run stay as they were.
   void openDataset(const QString& path, bool autoRun);
   // New settings: the run restarts from the first event (running on if it ran).
   void setSettings(const pfslam::RunSettings& settings);
@@ -64,7 +81,7 @@ class SlamWorker : public QObject {
 
  signals:
   void loadStarted(const QString& path);
-  void datasetOpened(pfslam::DatasetPtr dataset, const QString& path, const QString& summary);
+  void datasetOpened(const pfslam::OpenedDataset& opened);
   void openFailed(const QString& path, const QString& message);
   // A new frame is in the mailbox (sent only when the previous one was taken).
   void frameAvailable();
@@ -76,14 +93,16 @@ class SlamWorker : public QObject {
   void reportWritten(const QString& file, const QString& error);
 
  private:
-  // A new session on `dataset` with the current settings; its engines report each
-  // step's statistics into the two taps.
+  // A new session on `dataset` with `settings`; its engines (primary, then the
+  // comparison engine) report each step's statistics into the two taps.
   struct PreparedRun {
     std::unique_ptr<RunSession> session;
     std::shared_ptr<std::vector<StepStats>> pfTap;
     std::shared_ptr<std::vector<StepStats>> drTap;
   };
-  PreparedRun prepareRun(const DatasetPtr& dataset) const;
+  static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings);
+  // The dataset family's preset over the current settings (engines kept, full range).
+  RunSettings settingsFor(const Dataset& dataset, QString& preset, QString& warning) const;
   void beginRun(PreparedRun prepared);
   void tick();
   // Feeds one event; false (and the run paused) when an engine threw.
@@ -97,11 +116,14 @@ class SlamWorker : public QObject {
   std::shared_ptr<FrameMailbox> mailbox_;
   std::shared_ptr<SnapshotHistory> history_;
   std::stop_source stop_;
+  struct Arena;  // a tbb::task_arena of engineThreads() threads (TBB stays out of Qt headers)
+  std::unique_ptr<Arena> arena_;
   QTimer* timer_;
   QElapsedTimer pacingClock_;
   QElapsedTimer sincePublish_;
   double pacingStartT_ = 0.0;  // dataset time when pacing (re)started
   DatasetPtr dataset_;
+  RelationsPtr relations_;
   RunSettings settings_;
   std::unique_ptr<RunSession> session_;
   std::shared_ptr<std::vector<StepStats>> pfTap_;

@@ -57,6 +57,8 @@ void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
 void GridLayer::apply(const SceneOptions& options) {
   style_ = options.gridStyle;
   visible_ = options.showGrid;
+  occupiedOverride_ = options.occupiedThreshold;
+  freeOverride_ = options.freeThreshold;
   applyStyle();
   actor_->SetVisibility(visible_ && grid_ != nullptr);
 }
@@ -64,10 +66,12 @@ void GridLayer::apply(const SceneOptions& options) {
 void GridLayer::applyStyle() {
   vtkLookupTable* lut = probabilityLut_;
   if (style_ == GridStyle::Thresholded && grid_) {
-    if (!thresholdLut_ || thresholdFree_ != grid_->freeThreshold ||
-        thresholdOccupied_ != grid_->occupiedThreshold) {
-      thresholdFree_ = grid_->freeThreshold;
-      thresholdOccupied_ = grid_->occupiedThreshold;
+    const double freeP = freeOverride_ >= 0.0 ? freeOverride_ : grid_->freeThreshold;
+    const double occupiedP =
+        occupiedOverride_ >= 0.0 ? occupiedOverride_ : grid_->occupiedThreshold;
+    if (!thresholdLut_ || thresholdFree_ != freeP || thresholdOccupied_ != occupiedP) {
+      thresholdFree_ = freeP;
+      thresholdOccupied_ = occupiedP;
       thresholdLut_ = makeThresholdLut(thresholdFree_, thresholdOccupied_);
     }
     lut = thresholdLut_;

@@ -28,6 +28,7 @@ class GridLayer {
   void set(const std::shared_ptr<const GridImage>& grid);
   void apply(const SceneOptions& options);
   Bounds2 bounds() const;
+  const GridImage* grid() const { return grid_.get(); }
 
  private:
   void applyStyle();
@@ -38,6 +39,7 @@ class GridLayer {
   vtkSmartPointer<vtkLookupTable> probabilityLut_;
   vtkSmartPointer<vtkLookupTable> thresholdLut_;
   double thresholdFree_ = -1.0, thresholdOccupied_ = -1.0;
+  double freeOverride_ = -1.0, occupiedOverride_ = -1.0;  // SceneOptions' thresholds
   GridStyle style_ = GridStyle::Probability;
   bool visible_ = true;
 };

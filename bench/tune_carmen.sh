@@ -19,8 +19,11 @@ for seed in $seeds; do
     --engine pf --quiet --seed "$seed" --out "$out/$seed" "$@"
   python3 - "$out/$seed/report.json" "$log" "$seed" "$(cat "$out/time")" <<'PY'
 import json, sys
-rel = json.load(open(sys.argv[1]))["engines"][0]["scores"]["relations"]
+rel = json.load(open(sys.argv[1]))["engines"][0]["scores"].get("relations")
 wall, cpu = sys.argv[4].split()
+if rel is None:  # e.g. mit-csail: no .relations file next to the log
+    rel = {"translationM": {"mean": float("nan"), "std": float("nan")},
+           "rotationDeg": {"mean": float("nan")}}
 print(f'{sys.argv[2]} seed {sys.argv[3]}: {rel["translationM"]["mean"]:.4f} ± '
       f'{rel["translationM"]["std"]:.3f} m, {rel["rotationDeg"]["mean"]:.3f} deg, '
       f'wall {wall} s, cpu {cpu} s')

@@ -16,7 +16,6 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   f.read("shiftPenalty", o.shiftPenalty);
   f.read("yawPenalty", o.yawPenalty);
   f.read("subCellRefine", o.subCellRefine);
-  f.read("temperatureBeams", o.temperatureBeams);
   if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
     f.fail("windowHalfCells", "expected an integer in [0, 24]");
   if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
@@ -24,8 +23,6 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   if (!(o.temperature > 0.0)) f.fail("temperature", "expected a positive number");
   if (!(o.shiftPenalty >= 0.0)) f.fail("shiftPenalty", "expected a non-negative number");
   if (!(o.yawPenalty >= 0.0)) f.fail("yawPenalty", "expected a non-negative number");
-  if (!(o.temperatureBeams >= 0.0))
-    f.fail("temperatureBeams", "expected a non-negative number (0 = off)");
 }
 
 nlohmann::json toJson(const CorrelationOptions& o) {
@@ -38,8 +35,7 @@ nlohmann::json toJson(const CorrelationOptions& o) {
           {"temperature", o.temperature},
           {"shiftPenalty", o.shiftPenalty},
           {"yawPenalty", o.yawPenalty},
-          {"subCellRefine", o.subCellRefine},
-          {"temperatureBeams", o.temperatureBeams}};
+          {"subCellRefine", o.subCellRefine}};
 }
 
 }  // namespace pfslam

@@ -34,11 +34,6 @@ struct CorrelationOptions {
   // fitted peak (up to ±½ cell, ±½ yaw step) instead of the lattice point. false = the
   // reports' whole-cell shift.
   bool subCellRefine = false;
-  // Softmax temperature scaled by the beam count: the weight exponent is
-  // score / (temperature · n / temperatureBeams) for a scan of n endpoints, so the
-  // weights' sharpness does not depend on how many beams a scan returned. 0 = off
-  // (score / temperature, the reports' softmax).
-  double temperatureBeams = 0.0;
 };
 
 class JsonFields;

@@ -134,11 +134,7 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   // w_i ← w_i · softmax(score_i / T): in log weights the softmax denominator is a
   // constant that normalise() removes.
   auto& logWeights = particles_.logWeights();
-  const CorrelationOptions& c = options_.correlation;
-  const double beams = static_cast<double>(hits.size());
-  const double temperature =
-      c.temperatureBeams > 0.0 ? c.temperature * beams / c.temperatureBeams : c.temperature;
-  const double inverseTemperature = 1.0 / temperature;
+  const double inverseTemperature = 1.0 / options_.correlation.temperature;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     poses[i] = matches_[i].pose;
     logWeights[i] += matches_[i].score * inverseTemperature;

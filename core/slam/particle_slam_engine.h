@@ -7,6 +7,9 @@
 //    multiplied by softmax(score / temperature) (log weights, normalised);
 //  - map: the scan is integrated into the single occupancy grid at the pose of the
 //    particle with the largest weight; the first scan maps at the initial pose (report 004);
+//    with mapping.updateDistance/updateAngle only after that much motion since the last
+//    integrated scan (EngineMap), so scans are matched against a map built from earlier,
+//    independent poses rather than one that follows the pose error scan by scan;
 //  - resample when N_eff = 1/Σw² < ratio·N (filter/resampler.h).
 #include <memory>
 #include <vector>

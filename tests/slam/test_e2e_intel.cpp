@@ -35,8 +35,8 @@ class TestE2eIntel : public QObject {
     QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(1500));
     QVERIFY(pf.scored > 100);
     QCOMPARE(pf.scored, dr.scored);
-    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0180 m,
-    // 0.243°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
+    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0172 m,
+    // 0.213°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
     // seconds, so the odometry is already good in translation; the filter must keep that
     // and remove most of the odometry's rotational error. Bounds: about 2× the measured
     // PF error, and better than dead reckoning in rotation.
@@ -61,8 +61,8 @@ class TestE2eIntel : public QObject {
     qInfo("relations: %zu; pf %.4f m %.3f deg", pf.scored, pf.translation.mean, pf.rotation.mean);
     QCOMPARE(session.engine(0).snapshot()->trajectory.size(), d->scans.size());
     QVERIFY(pf.scored > 2900);
-    // Measured with the carmen preset: 0.0413 m, 0.419° (seed 1; seeds 2, 3: 0.052 m,
-    // 0.047 m). Bound: about 2× the worst seed, well inside the issue's 0.22 m.
+    // Measured with the carmen preset: 0.0540 m, 0.483° (seed 1; seeds 2–5: 0.052, 0.058,
+    // 0.038, 0.060 m). Bound: about 2× the worst seed, well inside the issue's 0.22 m.
     QVERIFY2(pf.translation.mean < 0.11, "relations translation (issue #4: < 0.22 m)");
     QVERIFY2(pf.rotation.mean < 1.0, "relations rotation");
   }

@@ -69,7 +69,10 @@ SlamOptions resolveOptions(const RunArgs& a, const Dataset& d, std::string& pres
   const auto file = findPreset(presetName);
   nlohmann::json doc = readPresetDocument(file);
   for (const auto& assignment : a.overrides) applyOverride(doc, assignment);
-  if (a.particles) applyOverride(doc, "filter.particles=" + std::to_string(*a.particles));
+  if (a.particles) {  // both particle filters: the reports' ("filter") and "rbpf"
+    applyOverride(doc, "filter.particles=" + std::to_string(*a.particles));
+    applyOverride(doc, "rbpf.particles=" + std::to_string(*a.particles));
+  }
   if (a.seed) applyOverride(doc, "seed=" + std::to_string(*a.seed));
   try {
     return parseSlamOptions(doc);
@@ -185,7 +188,8 @@ void registerRunCommand(CLI::App& app, int& exitCode) {
   run->add_option("--preset", args->preset,
                   "Preset name or JSON file (default: the dataset family's)");
   run->add_option("--set", args->overrides, "Override an option: key.path=value (repeatable)");
-  run->add_option("--particles", args->particles, "Number of particles");
+  run->add_option("--particles", args->particles,
+                  "Number of particles of pf and rbpf (filter.particles, rbpf.particles)");
   run->add_option("--seed", args->seed, "Random seed");
   run->add_option("--engine", args->engine,
                   "Engines to run: pf, dr, rbpf, a comma-separated list of them (pf,rbpf), "

@@ -43,6 +43,7 @@ add_library(pfslam_widgets STATIC
   panels/dataset_panel.cpp
   panels/display_panel.cpp
   panels/parameters_panel.cpp
+  panels/parameters_panel_rbpf.cpp
   panels/playback_panel.cpp
   plots/plots_panel.cpp
   workbench/export_dialog.cpp

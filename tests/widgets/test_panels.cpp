@@ -143,6 +143,45 @@ class TestPanels : public QObject {
     panel.speedBox()->setCurrentIndex(2);
     QCOMPARE(panel.speed(), 10.0);
   }
+
+  // The CARMEN preset uses the smoothed binary score and sub-cell refinement: the form
+  // shows them (a combo without the item would show nothing and write back −1).
+  void carmenPresetShowsEveryScoreOption() {
+    ParametersPanel panel;
+    panel.loadPreset(QString::fromStdString(findPreset("carmen").string()));
+    const SlamOptions expected = loadSlamOptions(findPreset("carmen"));
+    auto* score = qobject_cast<QComboBox*>(panel.field("correlation.score"));
+    QVERIFY(score);
+    QCOMPARE(score->count(), 3);
+    QCOMPARE(score->currentIndex(), static_cast<int>(expected.correlation.score));
+    auto* refine = qobject_cast<QComboBox*>(panel.field("correlation.subCellRefine"));
+    QVERIFY(refine);
+    QCOMPARE(refine->currentIndex(), expected.correlation.subCellRefine ? 1 : 0);
+    auto* update = qobject_cast<QDoubleSpinBox*>(panel.field("mapping.updateDistance"));
+    QVERIFY(update);
+    QCOMPARE(update->value(), expected.mapping.updateDistance);
+    score->setCurrentIndex(0);
+    QCOMPARE(panel.options().correlation.score, CorrelationScore::Binary);
+  }
+
+  // The rbpf engine's own fields: typed values reach options().rbpf and restart the run.
+  void rbpfFieldsEditTheRbpfOptions() {
+    ParametersPanel panel;
+    panel.show();
+    QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.particles"));
+    QVERIFY(particles);
+    QVERIFY(!particles->toolTip().isEmpty());
+    typeInto(particles, "42");
+    QCOMPARE(panel.options().rbpf.particles, std::size_t{42});
+    QCOMPARE(panel.options().filter.particles, SlamOptions{}.filter.particles);
+    QCOMPARE(spy.last().at(1).toBool(), true);
+    auto* turn = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.angularUpdate"));
+    QVERIFY(turn);
+    QCOMPARE(turn->suffix(), QString(" °"));
+    turn->setValue(90.0);
+    QVERIFY(std::abs(panel.options().rbpf.angularUpdate - 3.14159265358979 / 2.0) < 1e-9);
+  }
 };
 
 QTEST_MAIN(TestPanels)

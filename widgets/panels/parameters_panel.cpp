@@ -44,6 +44,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   column->addWidget(buildCorrelationGroup());
   column->addWidget(buildMapGroup());
   column->addWidget(buildTextureGroup());
+  column->addWidget(buildRbpfGroup());
   column->addStretch();
   auto* scroll = new QScrollArea(this);
   scroll->setWidget(content);
@@ -192,9 +193,10 @@ QWidget* ParametersPanel::buildCorrelationGroup() {
           "radians)")},
       [](SlamOptions& o) -> double& { return o.correlation.yawStep; }, true, 1.0 / kDeg);
   addChoice(
-      form, "correlation.score", tr("Score"), {tr("Binary map"), tr("Log-odds")},
-      tr("Correlation score: count of scan endpoints on occupied cells, or the sum of "
-         "their log-odds"),
+      form, "correlation.score", tr("Score"),
+      {tr("Binary map"), tr("Log-odds"), tr("Smoothed binary")},
+      tr("Correlation score: count of scan endpoints on occupied cells, the sum of their "
+         "log-odds, or the smoothed binary map (2 on occupied cells, 1 next to them)"),
       [](const SlamOptions& o) { return static_cast<int>(o.correlation.score); },
       [](SlamOptions& o, int i) { o.correlation.score = static_cast<CorrelationScore>(i); });
   addDouble(form, "correlation.temperature", tr("Softmax temperature"),
@@ -202,6 +204,23 @@ QWidget* ParametersPanel::buildCorrelationGroup() {
              tr("Weights are multiplied by softmax(score / temperature): smaller values make "
                 "the weights peakier (fewer effective particles)")},
             [](SlamOptions& o) -> double& { return o.correlation.temperature; });
+  addDouble(form, "correlation.shiftPenalty", tr("Shift penalty"),
+            {0.0, 1000.0, 0.5, 2, tr(" score/cell²"),
+             tr("Motion prior: a shift of (dx, dy) cells loses shiftPenalty·(dx²+dy²) score, "
+                "so flat correlations (corridors) do not drag particles (0 = the reports' "
+                "plain maximum)")},
+            [](SlamOptions& o) -> double& { return o.correlation.shiftPenalty; });
+  addDouble(form, "correlation.yawPenalty", tr("Yaw penalty"),
+            {0.0, 1000.0, 0.5, 2, tr(" score/step²"),
+             tr("Motion prior on the heading: a yaw offset of n steps loses yawPenalty·n² "
+                "score (0 = none)")},
+            [](SlamOptions& o) -> double& { return o.correlation.yawPenalty; });
+  addChoice(
+      form, "correlation.subCellRefine", tr("Sub-cell refinement"), {tr("Off"), tr("On")},
+      tr("Fit a parabola to the score around the best cell and yaw and move the particle to "
+         "its peak (within ±½ cell / ±½ yaw step) instead of the lattice point"),
+      [](const SlamOptions& o) { return o.correlation.subCellRefine ? 1 : 0; },
+      [](SlamOptions& o, int i) { o.correlation.subCellRefine = i == 1; });
   return box;
 }
 
@@ -227,6 +246,16 @@ QWidget* ParametersPanel::buildMapGroup() {
   addDouble(form, "mapping.logOddsMax", tr("Clamp max"),
             {0.0, 100.0, 0.5, 3, tr(" (log-odds)"), tr("Upper clamp of a cell's log-odds")},
             [](SlamOptions& o) -> double& { return o.mapping.logOddsMax; });
+  addDouble(form, "mapping.updateDistance", tr("Map update after"),
+            {0.0, 10.0, 0.05, 2, tr(" m"),
+             tr("Integrate a scan into the map only after the best particle has travelled "
+                "this far since the last integration (0 = every scan)")},
+            [](SlamOptions& o) -> double& { return o.mapping.updateDistance; });
+  addDouble(
+      form, "mapping.updateAngle", tr("… or turned"),
+      {0.0, 180.0, 0.5, 2, tr(" °"),
+       tr("… or turned this much (shown in degrees, stored in radians; 0 = every scan)")},
+      [](SlamOptions& o) -> double& { return o.mapping.updateAngle; }, true, 1.0 / kDeg);
   addDouble(
       form, "mapping.occupiedThreshold", tr("Occupied above"),
       {0.5, 1.0, 0.05, 2, tr(" p"),

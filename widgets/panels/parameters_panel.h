@@ -1,6 +1,7 @@
 #pragma once
 // ParametersPanel: the SLAM options as a form — particles and resampling, motion noise
-// (σ and α1–α4), laser-grid correlation, the occupancy grid — each field with its unit,
+// (σ and α1–α4), laser-grid correlation, the occupancy grid, texture and the "rbpf"
+// engine's options — each field with its unit,
 // range and an explanatory tooltip; presets (load, save as, reset to default) through
 // slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
 // (the run restarts); the occupied/free thresholds only change the thresholded view
@@ -73,6 +74,7 @@ class ParametersPanel : public QWidget {
   QWidget* buildCorrelationGroup();
   QWidget* buildMapGroup();
   QWidget* buildTextureGroup();
+  QWidget* buildRbpfGroup();  // parameters_panel_rbpf.cpp
   void refreshForm();
   void changed(bool restart);
 

@@ -83,6 +83,7 @@ QWidget* DatasetPanel::buildSensorForm() {
                                  "beams run faster")},
                              1, box);
   decimation_->setPrefix(tr("every "));
+  decimation_->setSpecialValueText(tr("every beam"));  // not "every 1 beams"
   for (QDoubleSpinBox* field : {timeBegin_, timeEnd_, maxRange_})
     connect(field, &QDoubleSpinBox::valueChanged, this, &DatasetPanel::settingsEdited);
   connect(decimation_, &QSpinBox::valueChanged, this, &DatasetPanel::settingsEdited);

@@ -242,11 +242,13 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
     mapView_->setGroundTruth(std::shared_ptr<const GroundTruth>(dataset, &*dataset->groundTruth));
   playbackPanel_->resetTimeline();
   setWindowTitle(tr("%1 — PF-SLAM Workbench").arg(QString::fromStdString(dataset->name)));
-  statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s")
+  // A first-time user sees the start of the run: say how to start it.
+  statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s — press Space (Run) to start, S to "
+                              "step one scan")
                                .arg(QString::fromStdString(dataset->name))
                                .arg(dataset->scans.size())
                                .arg(dataset->endTime() - dataset->startTime(), 0, 'f', 1),
-                           8000);
+                           15000);
   // The worker built the run once with the dataset family's preset (demo.json,
   // carmen.json, …) and the full time range: the forms show those settings without
   // asking for another restart.

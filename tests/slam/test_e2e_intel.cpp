@@ -3,10 +3,7 @@
 // particle filter, the relations inside that span) and the whole log (particle filter).
 #include <QtTest>
 
-#include "eval/relations.h"
-#include "io/loader_registry.h"
-#include "slam/engine_factory.h"
-#include "slam/run_session.h"
+#include "carmen_fixture.h"
 #include "support/test_data.h"
 
 using namespace pfslam;
@@ -17,22 +14,14 @@ class TestE2eIntel : public QObject {
   void first1500ScansBeatTheBound() {
     PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
     PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
-    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
-    QVERIFY(d->scans.size() > 1500);
-    EventStreamOptions span;
-    span.endTime = d->scans[1499].t;
-    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
-    std::vector<std::unique_ptr<SlamEngine>> engines;
-    engines.push_back(makeEngine("pf", o));
-    engines.push_back(makeEngine("dr", o));
-    RunSession session(d, std::move(engines), span);
-    QVERIFY(session.run());
-    const auto relations = readRelations(relationsFile);
-    const auto pf = evaluateRelations(session.engine(0).snapshot()->trajectory, relations);
-    const auto dr = evaluateRelations(session.engine(1).snapshot()->trajectory, relations);
+    const auto run = test::runCarmenLog(log, relationsFile, 1500, {"pf", "dr"});
+    QVERIFY(run.dataset->scans.size() > 1500);
+    QCOMPARE(run.relations.size(), std::size_t{2});
+    const auto& pf = run.relations[0];
+    const auto& dr = run.relations[1];
     qInfo("relations in span: %zu; pf %.4f m %.3f deg; dr %.4f m %.3f deg", pf.scored,
           pf.translation.mean, pf.rotation.mean, dr.translation.mean, dr.rotation.mean);
-    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(1500));
+    QCOMPARE(run.poses(0), std::size_t(1500));
     QVERIFY(pf.scored > 100);
     QCOMPARE(pf.scored, dr.scored);
     // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0172 m,
@@ -50,16 +39,11 @@ class TestE2eIntel : public QObject {
     // which needs its loop closures: half the relations (1214 of 2984) span > 10 s.
     PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
     PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
-    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
-    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
-    std::vector<std::unique_ptr<SlamEngine>> engines;
-    engines.push_back(makeEngine("pf", o));
-    RunSession session(d, std::move(engines), EventStreamOptions{});
-    QVERIFY(session.run());
-    const auto pf =
-        evaluateRelations(session.engine(0).snapshot()->trajectory, readRelations(relationsFile));
+    const auto run = test::runCarmenLog(log, relationsFile, 0, {"pf"});
+    QCOMPARE(run.relations.size(), std::size_t{1});
+    const auto& pf = run.relations[0];
     qInfo("relations: %zu; pf %.4f m %.3f deg", pf.scored, pf.translation.mean, pf.rotation.mean);
-    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), d->scans.size());
+    QCOMPARE(run.poses(0), run.dataset->scans.size());
     QVERIFY(pf.scored > 2900);
     // Measured with the carmen preset: 0.0540 m, 0.483° (seed 1; seeds 2–5: 0.052, 0.058,
     // 0.038, 0.060 m). Bound: about 2× the worst seed, well inside the 0.22 m.

@@ -3,11 +3,8 @@
 // fall inside that span, beside dead reckoning.
 #include <QtTest>
 
-#include "eval/relations.h"
-#include "io/loader_registry.h"
-#include "slam/engine_factory.h"
+#include "carmen_fixture.h"
 #include "slam/rbpf_engine.h"
-#include "slam/run_session.h"
 #include "support/test_data.h"
 
 using namespace pfslam;
@@ -18,22 +15,14 @@ class TestE2eRbpfIntel : public QObject {
   void first2000ScansBeatTheBound() {
     PFSLAM_DATA_FILE(log, "carmen/intel.clf.bz2");
     PFSLAM_DATA_FILE(relationsFile, "carmen/intel.relations");
-    auto d = std::make_shared<const Dataset>(openDataset(log.string()));
-    QVERIFY(d->scans.size() > 2000);
-    EventStreamOptions span;
-    span.endTime = d->scans[1999].t;
-    const SlamOptions o = loadSlamOptions(findPreset("carmen"));
-    std::vector<std::unique_ptr<SlamEngine>> engines;
-    engines.push_back(makeEngine("rbpf", o));
-    engines.push_back(makeEngine("dr", o));
-    RunSession session(d, std::move(engines), span);
-    QVERIFY(session.run());
-    const auto relations = readRelations(relationsFile);
-    const auto rbpf = evaluateRelations(session.engine(0).snapshot()->trajectory, relations);
-    const auto dr = evaluateRelations(session.engine(1).snapshot()->trajectory, relations);
+    const auto run = test::runCarmenLog(log, relationsFile, 2000, {"rbpf", "dr"});
+    QVERIFY(run.dataset->scans.size() > 2000);
+    QCOMPARE(run.relations.size(), std::size_t{2});
+    const auto& rbpf = run.relations[0];
+    const auto& dr = run.relations[1];
     qInfo("relations in span: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
           rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
-    QCOMPARE(session.engine(0).snapshot()->trajectory.size(), std::size_t(2000));
+    QCOMPARE(run.poses(0), std::size_t(2000));
     QVERIFY(rbpf.scored > 100);
     QCOMPARE(rbpf.scored, dr.scored);
     // Measured with the carmen preset (seed 1, 30 particles): 246 relations in the span;
@@ -43,7 +32,7 @@ class TestE2eRbpfIntel : public QObject {
     QVERIFY2(rbpf.rotation.mean < 0.6, "relations rotation");
     QVERIFY2(rbpf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
     // Map memory: tiles held by all particles, each shared tile counted once.
-    const auto* engine = dynamic_cast<const RbpfEngine*>(&session.engine(0));
+    const auto* engine = dynamic_cast<const RbpfEngine*>(&run.session->engine(0));
     QVERIFY(engine);
     const double perParticle = static_cast<double>(engine->distinctTiles()) *
                                sizeof(TiledGrid::Tile) / engine->particles().size();

@@ -1,0 +1,48 @@
+#pragma once
+// End-to-end runs on a CARMEN log with the carmen preset, scored by the relations metric
+// (Kümmerle et al. 2009), shared by the Intel end-to-end tests of the pf and rbpf engines.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "eval/relations.h"
+#include "io/loader_registry.h"
+#include "slam/engine_factory.h"
+#include "slam/run_session.h"
+
+namespace pfslam::test {
+
+struct CarmenRun {
+  DatasetPtr dataset;
+  std::unique_ptr<RunSession> session;    // finished; engine i is engines[i]
+  std::vector<RelationsError> relations;  // per engine, relations inside the run's span
+  std::size_t poses(std::size_t i) const {
+    return session->engine(i).snapshot()->trajectory.size();
+  }
+};
+
+// Runs `engines` (makeEngine names) side by side with the carmen preset over the first
+// `scans` scans of `log` (0 = all) and scores each trajectory against `relationsFile`.
+// Throws on a load or configuration error; run() returning false is a cancelled run.
+inline CarmenRun runCarmenLog(const std::filesystem::path& log,
+                              const std::filesystem::path& relationsFile, std::size_t scans,
+                              const std::vector<std::string>& engines) {
+  CarmenRun run;
+  run.dataset = std::make_shared<const Dataset>(openDataset(log.string()));
+  EventStreamOptions span;
+  if (scans > 0 && scans <= run.dataset->scans.size())
+    span.endTime = run.dataset->scans[scans - 1].t;
+  const SlamOptions options = loadSlamOptions(findPreset("carmen"));
+  std::vector<std::unique_ptr<SlamEngine>> made;
+  for (const auto& name : engines) made.push_back(makeEngine(name, options));
+  run.session = std::make_unique<RunSession>(run.dataset, std::move(made), span);
+  if (!run.session->run()) return run;
+  const auto relations = readRelations(relationsFile);
+  for (std::size_t i = 0; i < engines.size(); ++i)
+    run.relations.push_back(
+        evaluateRelations(run.session->engine(i).snapshot()->trajectory, relations));
+  return run;
+}
+
+}  // namespace pfslam::test

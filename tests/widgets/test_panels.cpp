@@ -8,6 +8,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QWheelEvent>
 
 #include <fstream>
 
@@ -181,6 +182,28 @@ class TestPanels : public QObject {
     QCOMPARE(turn->suffix(), QString(" °"));
     turn->setValue(90.0);
     QVERIFY(std::abs(panel.options().rbpf.angularUpdate - 3.14159265358979 / 2.0) < 1e-9);
+  }
+
+  // Scrolling the form over a field that has no focus leaves its value (and the run) alone.
+  void wheelOverUnfocusedFieldDoesNotEdit() {
+    ParametersPanel panel;
+    panel.show();
+    QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
+    auto* temperature = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.temperature"));
+    auto* score = qobject_cast<QComboBox*>(panel.field("correlation.score"));
+    QVERIFY(temperature && score);
+    QVERIFY(!temperature->hasFocus() && !score->hasFocus());
+    const double before = temperature->value();
+    const int index = score->currentIndex();
+    for (QWidget* field : {static_cast<QWidget*>(temperature), static_cast<QWidget*>(score)}) {
+      const QPointF at(field->width() / 2.0, field->height() / 2.0);
+      QWheelEvent wheel(at, field->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton,
+                        Qt::NoModifier, Qt::NoScrollPhase, false);
+      QCoreApplication::sendEvent(field, &wheel);
+    }
+    QCOMPARE(temperature->value(), before);
+    QCOMPARE(score->currentIndex(), index);
+    QCOMPARE(spy.size(), 0);
   }
 };
 

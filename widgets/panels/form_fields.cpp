@@ -1,8 +1,31 @@
 #include "panels/form_fields.h"
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <QSignalBlocker>
 
 namespace pfslam {
+
+namespace {
+// Passes wheel events of an unfocused field on to its parent, so that scrolling the
+// form over a field scrolls the form instead of changing the value (and restarting the
+// run); a focused field (clicked or tabbed into) still takes the wheel.
+class WheelGuard : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    auto* widget = qobject_cast<QWidget*>(watched);
+    if (event->type() != QEvent::Wheel || !widget || widget->hasFocus()) return false;
+    if (QWidget* parent = widget->parentWidget()) QCoreApplication::sendEvent(parent, event);
+    return true;
+  }
+};
+}  // namespace
+
+void guardWheel(QWidget* field) {
+  field->setFocusPolicy(Qt::StrongFocus);
+  field->installEventFilter(new WheelGuard(field));
+}
 
 QDoubleSpinBox* makeDoubleField(const DoubleFieldSpec& spec, double value, QWidget* parent) {
   auto* box = new QDoubleSpinBox(parent);
@@ -13,6 +36,7 @@ QDoubleSpinBox* makeDoubleField(const DoubleFieldSpec& spec, double value, QWidg
   box->setToolTip(spec.tooltip);
   box->setKeyboardTracking(false);  // one valueChanged per edit, not per keystroke
   box->setValue(value);
+  guardWheel(box);
   return box;
 }
 
@@ -24,6 +48,7 @@ QSpinBox* makeIntField(const IntFieldSpec& spec, int value, QWidget* parent) {
   box->setToolTip(spec.tooltip);
   box->setKeyboardTracking(false);
   box->setValue(value);
+  guardWheel(box);
   return box;
 }
 

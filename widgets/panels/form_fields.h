@@ -25,6 +25,10 @@ struct IntFieldSpec {
   QString tooltip;
 };
 
+// Wheel events over the field scroll its parent unless the field has the keyboard focus
+// (the factories below apply it; combo boxes built elsewhere call it).
+void guardWheel(QWidget* field);
+
 QDoubleSpinBox* makeDoubleField(const DoubleFieldSpec& spec, double value, QWidget* parent);
 QSpinBox* makeIntField(const IntFieldSpec& spec, int value, QWidget* parent);
 

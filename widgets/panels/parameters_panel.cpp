@@ -343,6 +343,7 @@ void ParametersPanel::addChoice(QFormLayout* form, const QString& key, const QSt
   box->addItems(items);
   box->setObjectName(key);
   box->setToolTip(tooltip);
+  guardWheel(box);
   form->addRow(label, box);
   connect(box, &QComboBox::currentIndexChanged, this, [this, set](int i) {
     set(options_, i);

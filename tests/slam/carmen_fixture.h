@@ -8,6 +8,7 @@
 
 #include "eval/relations.h"
 #include "io/loader_registry.h"
+#include "session_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
 
@@ -24,7 +25,7 @@ struct CarmenRun {
 
 // Runs `engines` (makeEngine names) side by side with the carmen preset over the first
 // `scans` scans of `log` (0 = all) and scores each trajectory against `relationsFile`.
-// Throws on a load or configuration error; run() returning false is a cancelled run.
+// Throws on a load or configuration error; an unfinished run leaves `relations` empty.
 inline CarmenRun runCarmenLog(const std::filesystem::path& log,
                               const std::filesystem::path& relationsFile, std::size_t scans,
                               const std::vector<std::string>& engines) {
@@ -33,11 +34,8 @@ inline CarmenRun runCarmenLog(const std::filesystem::path& log,
   EventStreamOptions span;
   if (scans > 0 && scans <= run.dataset->scans.size())
     span.endTime = run.dataset->scans[scans - 1].t;
-  const SlamOptions options = loadSlamOptions(findPreset("carmen"));
-  std::vector<std::unique_ptr<SlamEngine>> made;
-  for (const auto& name : engines) made.push_back(makeEngine(name, options));
-  run.session = std::make_unique<RunSession>(run.dataset, std::move(made), span);
-  if (!run.session->run()) return run;
+  run.session = runEngines(run.dataset, loadSlamOptions(findPreset("carmen")), engines, span);
+  if (!run.session->finished()) return run;
   const auto relations = readRelations(relationsFile);
   for (std::size_t i = 0; i < engines.size(); ++i)
     run.relations.push_back(

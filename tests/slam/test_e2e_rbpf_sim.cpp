@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include "eval/trajectory_metrics.h"
+#include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
@@ -17,13 +18,10 @@ class TestE2eRbpfSim : public QObject {
     const DatasetPtr d = test::shortSimRun(120.0, 3);
     QVERIFY(d->groundTruth.has_value());
     const SlamOptions o = loadSlamOptions(findPreset("demo"));
-    std::vector<std::unique_ptr<SlamEngine>> engines;
-    engines.push_back(makeEngine("rbpf", o));
-    engines.push_back(makeEngine("dr", o));
-    RunSession session(d, std::move(engines));
-    QVERIFY(session.run());
-    const auto rbpf = session.engine(0).snapshot();
-    const auto dr = session.engine(1).snapshot();
+    const auto session = test::runEngines(d, o, {"rbpf", "dr"});
+    QVERIFY(session->finished());
+    const auto rbpf = session->engine(0).snapshot();
+    const auto dr = session->engine(1).snapshot();
     const TrajectoryError e = compareTrajectories(rbpf->trajectory, d->groundTruth->poses);
     const TrajectoryError drError = compareTrajectories(dr->trajectory, d->groundTruth->poses);
     qInfo("ATE rmse: rbpf %.3f m, dr %.3f m over %zu poses", e.ateRmse, drError.ateRmse, e.pairs);

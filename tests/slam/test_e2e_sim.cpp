@@ -4,6 +4,7 @@
 
 #include "eval/map_agreement.h"
 #include "eval/trajectory_metrics.h"
+#include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
@@ -17,13 +18,10 @@ class TestE2eSim : public QObject {
     const DatasetPtr d = test::shortSimRun(120.0, 3);
     QVERIFY(d->groundTruth.has_value());
     const SlamOptions o = loadSlamOptions(findPreset("demo"));
-    std::vector<std::unique_ptr<SlamEngine>> engines;
-    engines.push_back(makeEngine("pf", o));
-    engines.push_back(makeEngine("dr", o));
-    RunSession session(d, std::move(engines));
-    QVERIFY(session.run());
-    const auto pf = session.engine(0).snapshot();
-    const auto dr = session.engine(1).snapshot();
+    const auto session = test::runEngines(d, o, {"pf", "dr"});
+    QVERIFY(session->finished());
+    const auto pf = session->engine(0).snapshot();
+    const auto dr = session->engine(1).snapshot();
     const TrajectoryError pfError = compareTrajectories(pf->trajectory, d->groundTruth->poses);
     const TrajectoryError drError = compareTrajectories(dr->trajectory, d->groundTruth->poses);
     qInfo("ATE rmse: pf %.3f m, dr %.3f m over %zu poses", pfError.ateRmse, drError.ateRmse,

@@ -3,10 +3,9 @@
 // shared between particles after resampling, and the demo's loops closed (ATE bound).
 #include <QtTest>
 
-#include <tbb/global_control.h>
-
 #include "common/error.h"
 #include "eval/trajectory_metrics.h"
+#include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/rbpf_engine.h"
@@ -30,12 +29,7 @@ std::string parseError(const std::string& text) {
 }
 
 std::vector<TimedPose> runRbpf(const DatasetPtr& d, std::size_t threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  std::vector<std::unique_ptr<SlamEngine>> engines;
-  engines.push_back(makeEngine("rbpf", demoOptions()));
-  RunSession session(d, std::move(engines));
-  session.run();
-  return session.engine(0).snapshot()->trajectory;
+  return test::trajectoryWithThreads(d, "rbpf", demoOptions(), threads);
 }
 
 }  // namespace

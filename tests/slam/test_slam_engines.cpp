@@ -3,10 +3,9 @@
 // events are no updates, cancellation.
 #include <QtTest>
 
-#include <tbb/global_control.h>
-
 #include "common/error.h"
 #include "motion/motion_model.h"
+#include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/dead_reckoning_engine.h"
 #include "slam/engine_factory.h"
@@ -25,12 +24,7 @@ SlamOptions simOptions() {
 }
 
 std::vector<TimedPose> runPf(const DatasetPtr& d, std::size_t threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  std::vector<std::unique_ptr<SlamEngine>> engines;
-  engines.push_back(makeEngine("pf", simOptions()));
-  RunSession session(d, std::move(engines));
-  session.run();
-  return session.engine(0).snapshot()->trajectory;
+  return test::trajectoryWithThreads(d, "pf", simOptions(), threads);
 }
 
 }  // namespace

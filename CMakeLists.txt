@@ -39,7 +39,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 if(PFSLAM_BUILD_GUI OR PFSLAM_BUILD_TESTS)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
 endif()
 if(PFSLAM_BUILD_GUI)
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore

@@ -29,11 +29,11 @@ target_link_libraries(pfslam_scene PUBLIC pfslam_core ${VTK_LIBRARIES} opencv_co
 # device) register through generated autoinit code.
 vtk_module_autoinit(TARGETS pfslam_scene MODULES ${VTK_LIBRARIES})
 
-# pfslam_vtkview: the QOpenGLWidget that hosts VTK renderers (the Qt ↔ VTK bridge).
+# pfslam_vtkview: the widget that hosts VTK renderers (the Qt ↔ VTK bridge).
 add_library(pfslam_vtkview STATIC bridge/vtk_view_widget.cpp)
 set_target_properties(pfslam_vtkview PROPERTIES AUTOMOC ON)
 target_include_directories(pfslam_vtkview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pfslam_vtkview PUBLIC pfslam_scene Qt6::OpenGLWidgets Qt6::Widgets
+target_link_libraries(pfslam_vtkview PUBLIC pfslam_scene Qt6::OpenGL Qt6::Widgets
   PRIVATE pfslam_warnings)
 
 # pfslam_widgets: the workbench's Qt widgets — panels, plots, views, the main window,
@@ -62,5 +62,5 @@ add_library(pfslam_widgets STATIC
 set_target_properties(pfslam_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(pfslam_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_widgets
-  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets Qt6::OpenGLWidgets TBB::tbb
+  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets TBB::tbb
   PRIVATE pfslam_warnings)

@@ -6,6 +6,7 @@
 #include <vtkRenderer.h>
 
 #include "scene/camera_2d.h"
+#include "scene/detail/polyline_layer.h"
 #include "scene/detail/scale_bar.h"
 #include "scene/map_scene.h"
 #include "scene/offscreen_render.h"
@@ -26,6 +27,19 @@ cv::Vec3b pixelAt(const cv::Mat& image, double x, double y) {
 
 int grey(const cv::Vec3b& p) {
   return (p[0] + p[1] + p[2]) / 3;
+}
+
+// Distance, metres, from (x, y) to the nearest segment of a polyline.
+double distanceToPolyline(const std::vector<std::array<double, 2>>& line, double x, double y) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double ax = line[i][0], ay = line[i][1];
+    const double dx = line[i + 1][0] - ax, dy = line[i + 1][1] - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(x - (ax + t * dx), y - (ay + t * dy)));
+  }
+  return best;
 }
 
 cv::Mat render(MapScene& scene) {
@@ -211,6 +225,37 @@ class TestMapScene : public QObject {
     r->GetActiveCamera()->GetFocalPoint(f1);
     QVERIFY(std::abs((f0[0] - f1[0]) - 30 * metresPerPixel) < 1e-9);
     QVERIFY(std::abs(f0[1] - f1[1]) < 1e-12);
+  }
+
+  void trajectoriesSimplifiedWithinTolerance() {
+    // Two laps of a 3 m circle at 100 Hz sampling (3 mm apart), ending exactly where
+    // they start, then a 2 m straight run: every pose stays within the tolerance of
+    // the drawn line, the straight run keeps its two ends, and the loop is not
+    // collapsed by its coincident end points.
+    std::vector<TimedPose> poses;
+    const int lap = 6283;
+    for (int i = 0; i <= 2 * lap; ++i) {
+      const double a = 2.0 * M_PI * i / lap;
+      poses.push_back({0.01 * i, Pose2{10.0 + 3.0 * std::cos(a), 5.0 + 3.0 * std::sin(a), 0.0}});
+    }
+    poses.back().pose = poses.front().pose;
+    detail::PolylineLayer closed(0.0);
+    closed.set(poses);
+    const auto loop = closed.drawnPoints();
+    QVERIFY(loop.size() > 20);
+    QVERIFY(loop.size() < poses.size() / 20);
+    for (const TimedPose& p : poses)
+      QVERIFY(distanceToPolyline(loop, p.pose.x, p.pose.y) <=
+              detail::PolylineLayer::kSimplifyTolerance + 1e-6);
+    for (int i = 1; i <= 2000; ++i)
+      poses.push_back({100.0 + 0.01 * i, Pose2{13.0 + 0.001 * i, 5.0, 0.0}});
+    detail::PolylineLayer open(0.0);
+    open.set(poses);
+    const auto line = open.drawnPoints();
+    QVERIFY(std::abs(line.back()[0] - 15.0) < 1e-6 && std::abs(line.back()[1] - 5.0) < 1e-6);
+    QVERIFY(line.size() <= loop.size() + 2);  // the straight run adds at most its end
+    const Bounds2 b = open.bounds();
+    QVERIFY(std::abs(b.xmin - 7.0) < 1e-6 && std::abs(b.xmax - 15.0) < 1e-9);
   }
 
   void dataBoundsCoverObservedCells() {

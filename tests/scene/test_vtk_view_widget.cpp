@@ -1,5 +1,6 @@
-// VtkViewWidget in a shown window: the grabbed frame has the known scene's pixels;
-// wheel, drag and double click change the camera as documented.
+// VtkViewWidget in a shown window: the grabbed frame and the painted widget have the
+// known scene's pixels, a hidden view renders too; wheel, drag and double click change
+// the camera as documented.
 #include <QApplication>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -61,6 +62,33 @@ class TestVtkViewWidget : public QObject {
     const QColor c = image.pixelColor(p.x, p.y);
     QVERIFY(colourDistance(cv::Vec3b(c.red(), c.green(), c.blue()), ScenePalette{}.pfTrajectory) <=
             20);
+  }
+
+  void paintedWidgetShowsTheScene() {
+    // What the window shows: the widget painted through Qt's raster backing store.
+    const QImage image = view_->grab().toImage();
+    QCOMPARE(image.width(), qRound(320 * view_->devicePixelRatioF()));
+    QVERIFY(greyAt(image, 3.0, 3.0) <= 5);
+    QVERIFY(greyAt(image, 1.0, 1.0) >= 250);
+    QVERIFY(std::abs(greyAt(image, 8.0, 5.0) - 127) <= 4);
+  }
+
+  void hiddenViewRendersOffscreen() {
+    // The context draws on an offscreen surface: a view never shown still renders.
+    MapScene scene;
+    scene.setOptions(plainOptions());
+    scene.update(SceneInput{makeBlockSnapshot(), nullptr, {}, nullptr});
+    VtkViewWidget hidden;
+    hidden.setRenderer(scene.renderer());
+    hidden.setFitFunction([&scene](vtkRenderer*) { scene.fitCamera(kBox); });
+    hidden.resize(200, 150);
+    hidden.fitView();
+    const QImage image = hidden.grabImage();
+    QVERIFY(hidden.hasContext());
+    QCOMPARE(image.size(), QSize(200, 150));
+    QVERIFY(greyAt(image, 3.0, 3.0) <= 5);
+    QVERIFY(greyAt(image, 1.0, 1.0) >= 250);
+    hidden.removeRenderer(scene.renderer());
   }
 
   void wheelZoomsAndDoubleClickFits() {

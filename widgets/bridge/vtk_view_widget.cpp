@@ -1,8 +1,10 @@
 #include "bridge/vtk_view_widget.h"
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <cmath>
@@ -22,22 +24,13 @@ namespace pfslam {
 namespace {
 
 // vtkGenericOpenGLRenderWindow asks its host, through events, to make the context
-// current and whether it is current; the host here is the QOpenGLWidget.
-// Context-level makeCurrent, as VTK's own Qt adapter does: QOpenGLWidget::makeCurrent()
-// would also bind the widget's framebuffer behind VTK's state cache, so that VTK's
-// framebuffer set-up (which calls MakeCurrent() midway) attached its textures to Qt's
-// framebuffer and left its own ones incomplete.
+// current and whether it is current; the host here is the widget's own context.
 void onMakeCurrent(vtkObject*, unsigned long, void* widget, void*) {
-  auto* self = static_cast<VtkViewWidget*>(widget);
-  QOpenGLContext* context = self->context();
-  if (context == nullptr || QOpenGLContext::currentContext() == context) return;
-  context->makeCurrent(context->surface());
+  static_cast<VtkViewWidget*>(widget)->makeContextCurrent();
 }
 
 void onIsCurrent(vtkObject*, unsigned long, void* widget, void* answer) {
-  auto* self = static_cast<VtkViewWidget*>(widget);
-  *static_cast<bool*>(answer) =
-      self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
+  *static_cast<bool*>(answer) = static_cast<VtkViewWidget*>(widget)->isContextCurrent();
 }
 
 void onSupportsOpenGL(vtkObject*, unsigned long, void*, void* answer) {
@@ -59,15 +52,19 @@ void defaultFit(vtkRenderer* renderer) {
 }  // namespace
 
 VtkViewWidget::VtkViewWidget(QWidget* parent)
-    : QOpenGLWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
+    : QWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
+  // paintEvent() covers every pixel with the frame: no background erase first.
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setAttribute(Qt::WA_NoSystemBackground);
   window_->SetReadyForRendering(false);
   window_->SetOwnContext(false);
-  // VTK renders into its own framebuffers; paintGL() blits its display framebuffer
-  // into the widget's (SwapBuffers on makes Frame() fill the display framebuffer).
+  // VTK renders into its own render framebuffer and readFrame() reads it there:
+  // SwapBuffers off skips the copy into VTK's display framebuffer (a full-frame blit,
+  // ≈ 5 ms per frame under llvmpipe).
   window_->SetFrameBlitModeToNoBlit();
-  window_->SwapBuffersOn();
+  window_->SwapBuffersOff();
   window_->SetMultiSamples(0);  // Mesa cannot blit a multisampled VTK framebuffer here
   const std::pair<unsigned long, void (*)(vtkObject*, unsigned long, void*, void*)> hooks[] = {
       {vtkCommand::WindowMakeCurrentEvent, onMakeCurrent},
@@ -85,10 +82,46 @@ VtkViewWidget::VtkViewWidget(QWidget* parent)
 
 VtkViewWidget::~VtkViewWidget() {
   // Release VTK's GL objects while the widget's context still exists.
-  makeCurrent();
+  if (context_) context_->makeCurrent(surface_.get());
   for (const auto& r : renderers_) window_->RemoveRenderer(r);
-  window_->Finalize();
-  doneCurrent();
+  if (context_) {
+    window_->Finalize();
+    context_->doneCurrent();
+  }
+}
+
+void VtkViewWidget::makeContextCurrent() {
+  if (context_ && QOpenGLContext::currentContext() != context_.get())
+    context_->makeCurrent(surface_.get());
+}
+
+bool VtkViewWidget::isContextCurrent() const {
+  return context_ && QOpenGLContext::currentContext() == context_.get();
+}
+
+bool VtkViewWidget::ensureContext() {
+  if (context_) return true;
+  if (contextFailed_) return false;
+  auto surface = std::make_unique<QOffscreenSurface>();
+  surface->setFormat(QSurfaceFormat::defaultFormat());
+  surface->create();
+  auto context = std::make_unique<QOpenGLContext>();
+  context->setFormat(QSurfaceFormat::defaultFormat());
+  const QSurfaceFormat got = context->format();
+  if (!surface->isValid() || !context->create() || !context->makeCurrent(surface.get()) ||
+      context->format().version() < qMakePair(3, 2)) {
+    contextFailed_ = true;
+    qWarning("VtkViewWidget: no OpenGL 3.2 context (asked for %d.%d)", got.majorVersion(),
+             got.minorVersion());
+    return false;
+  }
+  surface_ = std::move(surface);
+  context_ = std::move(context);
+  // A new context: VTK loads its GL functions and creates its objects in it.
+  window_->SetReadyForRendering(true);
+  window_->SetForceMaximumHardwareLineWidth(1);
+  window_->OpenGLInitContext();
+  return true;
 }
 
 void VtkViewWidget::setDefaultSurfaceFormat() {
@@ -116,7 +149,7 @@ void VtkViewWidget::addRenderer(vtkRenderer* renderer) {
 
 void VtkViewWidget::removeRenderer(vtkRenderer* renderer) {
   if (!window_->HasRenderer(renderer)) return;
-  if (context()) makeCurrent();
+  makeContextCurrent();
   window_->RemoveRenderer(renderer);
   std::erase_if(renderers_, [renderer](const auto& r) { return r.Get() == renderer; });
   update();
@@ -136,7 +169,8 @@ vtkGenericOpenGLRenderWindow* VtkViewWidget::renderWindow() const {
 }
 
 QImage VtkViewWidget::grabImage() {
-  return grabFramebuffer();
+  renderFrame();
+  return frame_;
 }
 
 void VtkViewWidget::fitView() {
@@ -144,14 +178,6 @@ void VtkViewWidget::fitView() {
   for (const auto& r : renderers_) fit_(r);
   update();
   emit cameraChanged();
-}
-
-void VtkViewWidget::initializeGL() {
-  // A (new) context: VTK loads its GL functions and creates its objects in it.
-  window_->SetReadyForRendering(true);
-  window_->SetForceMaximumHardwareLineWidth(1);
-  window_->SetOwnContext(false);
-  window_->OpenGLInitContext();
 }
 
 void VtkViewWidget::updateWindowSize() {
@@ -162,38 +188,54 @@ void VtkViewWidget::updateWindowSize() {
   if (size[0] != w || size[1] != h) window_->SetSize(w, h);
 }
 
-void VtkViewWidget::resizeGL(int, int) {
+void VtkViewWidget::renderFrame() {
+  if (!ensureContext()) return;
+  makeContextCurrent();
   updateWindowSize();
-}
-
-void VtkViewWidget::paintGL() {
-  updateWindowSize();
-  // Qt changed GL state behind VTK's cache (it bound this widget's framebuffer, among
-  // others): re-read it before VTK renders.
+  // Other code may have used the context (VTK's cache must match): re-read the state.
   vtkOpenGLState* state = window_->GetState();
   state->Reset();
   state->Push();
-  state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS; VTK expects GL_LEQUAL
+  state->vtkglDepthFunc(GL_LEQUAL);
   window_->Render();
   state->Pop();
-  blitToWidget();
+  readFrame();
 }
 
-void VtkViewWidget::blitToWidget() {
-  QOpenGLExtraFunctions* gl = context()->extraFunctions();
-  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  const GLenum colour0 = GL_COLOR_ATTACHMENT0;
-  gl->glDrawBuffers(1, &colour0);
-  gl->glDisable(GL_SCISSOR_TEST);
-  window_->GetState()->vtkglDisable(GL_SCISSOR_TEST);
-  const int* size = window_->GetRenderFramebuffer()->GetLastSize();
-  window_->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1],
-                                  GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  // Opaque alpha: Qt composes the widget's framebuffer with what lies below it.
-  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  gl->glClear(GL_COLOR_BUFFER_BIT);
-  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+void VtkViewWidget::readFrame() {
+  QOpenGLExtraFunctions* gl = context_->extraFunctions();
+  vtkOpenGLFramebufferObject* framebuffer = window_->GetRenderFramebuffer();
+  const int* size = framebuffer->GetLastSize();
+  vtkOpenGLState* state = window_->GetState();
+  state->PushFramebufferBindings();
+  framebuffer->Bind();
+  framebuffer->ActivateDrawBuffer(0);
+  framebuffer->ActivateReadBuffer(0);
+  // Opaque alpha (renderers clear with alpha 0): the image is painted as RGB32.
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 1.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (frame_.width() != size[0] || frame_.height() != size[1])
+    frame_ = QImage(size[0], size[1], QImage::Format_RGB32);
+  // BGRA bytes are Format_RGB32 on little-endian machines (0xAARRGGBB words).
+  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl->glReadPixels(0, 0, size[0], size[1], GL_BGRA, GL_UNSIGNED_BYTE, frame_.bits());
+  state->PopFramebufferBindings();
+  frame_.mirror(false, true);  // GL's first row is the bottom one
+  frame_.setDevicePixelRatio(devicePixelRatioF());
+}
+
+void VtkViewWidget::paintEvent(QPaintEvent*) {
+  renderFrame();
+  QPainter painter(this);
+  if (frame_.isNull()) {
+    painter.fillRect(rect(), palette().window());
+    painter.drawText(rect(), Qt::AlignCenter, tr("No OpenGL 3.2 context: the view cannot draw"));
+    return;
+  }
+  painter.drawImage(QPointF(0, 0), frame_);
 }
 
 vtkRenderer* VtkViewWidget::rendererAt(double x, double y, double& vx, double& vy, int& vw,
@@ -216,7 +258,7 @@ vtkRenderer* VtkViewWidget::rendererAt(double x, double y, double& vx, double& v
 
 void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
   if (!navigation2d_ || !(event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton))
-    return QOpenGLWidget::mousePressEvent(event);
+    return QWidget::mousePressEvent(event);
   updateWindowSize();
   const qreal dpr = devicePixelRatioF();
   double vx = 0, vy = 0;
@@ -229,7 +271,7 @@ void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
-  if (!dragging_ || !dragRenderer_) return QOpenGLWidget::mouseMoveEvent(event);
+  if (!dragging_ || !dragRenderer_) return QWidget::mouseMoveEvent(event);
   const qreal dpr = devicePixelRatioF();
   const QPointF delta = (event->position() - lastPos_) * dpr;
   lastPos_ = event->position();
@@ -241,7 +283,7 @@ void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
-  if (!dragging_) return QOpenGLWidget::mouseReleaseEvent(event);
+  if (!dragging_) return QWidget::mouseReleaseEvent(event);
   dragging_ = false;
   dragRenderer_ = nullptr;
   event->accept();
@@ -249,13 +291,13 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
 
 void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
   if (!navigation2d_ || event->button() != Qt::LeftButton)
-    return QOpenGLWidget::mouseDoubleClickEvent(event);
+    return QWidget::mouseDoubleClickEvent(event);
   fitView();
   event->accept();
 }
 
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {
-  if (!navigation2d_) return QOpenGLWidget::wheelEvent(event);
+  if (!navigation2d_) return QWidget::wheelEvent(event);
   updateWindowSize();
   const qreal dpr = devicePixelRatioF();
   double vx = 0, vy = 0;

@@ -1,26 +1,37 @@
 #pragma once
 // VtkViewWidget: the Qt ↔ VTK bridge (DESIGN.md, Views). Debian's VTK 9.1 has no Qt 6
-// module, so this QOpenGLWidget owns a vtkGenericOpenGLRenderWindow that draws into
-// the widget's context: own-context off, OpenGLInitContext() in initializeGL(),
-// Render() in paintGL(), then VTK's display framebuffer blitted into the widget's
-// framebuffer (defaultFramebufferObject()).
+// module, so this widget owns a vtkGenericOpenGLRenderWindow that draws with the
+// widget's own QOpenGLContext on a QOffscreenSurface (own-context off,
+// OpenGLInitContext() once the context exists, 3.2 core). paintEvent() renders, reads
+// VTK's render framebuffer back into a QImage and paints it with QPainter.
+//
+// Why not a QOpenGLWidget: a top-level window holding one composes the whole window
+// with OpenGL on every frame (Qt's backing store turns to GL composition). Under a
+// software renderer (Mesa llvmpipe, Xvfb) that composition and present of 1920×1080
+// cost as much as VTK's own render; the map view ran at 10 frames/s while the demo
+// ran. Reading back only the view's pixels keeps the window on Qt's raster backing
+// store, which flushes just the view's rectangle.
 //
 // Shows any set of vtkRenderers (a MapScene, a ChartFigure, several side by side).
 // With 2D navigation on (the default), left/middle drag pans, the wheel zooms about
 // the cursor and a double click (or fitView()) fits the view; navigation acts on the
 // renderer under the cursor. Call update() (QWidget) to repaint after changing a scene.
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
+class QOffscreenSurface;
+class QOpenGLContext;
 
 namespace pfslam {
 
-class VtkViewWidget : public QOpenGLWidget {
+class VtkViewWidget : public QWidget {
   Q_OBJECT
 
  public:
@@ -28,7 +39,8 @@ class VtkViewWidget : public QOpenGLWidget {
   ~VtkViewWidget() override;
 
   // Sets the default surface format VTK needs (OpenGL 3.2 core, depth + stencil,
-  // no multisampling at the Qt level). Call before constructing QApplication.
+  // no multisampling at the Qt level); the view's context uses it. Call before
+  // constructing QApplication.
   static void setDefaultSurfaceFormat();
 
   // Renderers shown, drawn in order (each keeps its own viewport). The widget does not
@@ -48,7 +60,16 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkGenericOpenGLRenderWindow* renderWindow() const;
 
   // Renders now and returns the widget's frame (device pixels). For tests and snapshots.
+  // Works on a hidden widget too (the context draws on an offscreen surface).
   QImage grabImage();
+
+  // Whether an OpenGL 3.2 context could be made; false leaves the view painting a
+  // message instead of the scene.
+  bool hasContext() const { return context_ != nullptr; }
+
+  // For VTK's make-current / is-current requests (vtkGenericOpenGLRenderWindow events).
+  void makeContextCurrent();
+  bool isContextCurrent() const;
 
  public slots:
   void fitView();
@@ -58,9 +79,10 @@ class VtkViewWidget : public QOpenGLWidget {
   void cameraChanged();
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
+  // Renders the renderers into frame_ (VTK Render + read-back). Subclasses may wrap it
+  // (MapView counts and times the frames).
+  virtual void renderFrame();
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -72,8 +94,15 @@ class VtkViewWidget : public QOpenGLWidget {
   // the point relative to the viewport's lower-left corner.
   vtkRenderer* rendererAt(double x, double y, double& vx, double& vy, int& vw, int& vh) const;
   void updateWindowSize();
-  // Copies VTK's display framebuffer into the widget's framebuffer.
-  void blitToWidget();
+  // Creates the context and surface and lets VTK load its functions, once.
+  bool ensureContext();
+  // Copies VTK's render framebuffer into frame_ (top row first, opaque).
+  void readFrame();
+
+  std::unique_ptr<QOpenGLContext> context_;
+  std::unique_ptr<QOffscreenSurface> surface_;
+  bool contextFailed_ = false;
+  QImage frame_;
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   std::vector<vtkSmartPointer<vtkRenderer>> renderers_;

@@ -5,6 +5,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkNew.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -60,6 +61,7 @@ Rgb trajectoryColour(const ScenePalette& c, const std::string& engine, bool prim
 
 struct MapScene::Impl {
   vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderStepsPass> renderSteps;
   SceneOptions options;
   detail::GridLayer grid;
   detail::TextureLayer texture{kTextureZ};
@@ -92,6 +94,12 @@ struct MapScene::Impl {
 
 MapScene::Impl::Impl() {
   renderer->SetBackground(options.palette.background.data());
+  // VTK 9.1 draws translucent props (texture layer, legend and bar boxes) with
+  // order-independent transparency unless depth peeling is on: two float framebuffers
+  // and a full-viewport composite pass on every frame. The plain render steps blend
+  // them in draw order instead; the layers lie on separate z planes, so depth testing
+  // already orders them against the opaque ones.
+  renderer->SetPass(renderSteps);
   grid.addTo(renderer);
   texture.addTo(renderer);
   groundTruth.addTo(renderer);

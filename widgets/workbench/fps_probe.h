@@ -19,7 +19,7 @@ class MainWindow;
 
 struct FpsReport {
   double seconds = 0.0;  // measured wall time
-  long long frames = 0;  // map frames rendered (paintGL)
+  long long frames = 0;  // map frames rendered (VtkViewWidget::renderFrame)
   double fps = 0.0;
   double latencyMeanMs = 0.0;  // event-loop latency: timer lateness
   double latencyP95Ms = 0.0;

@@ -19,11 +19,11 @@ class MapView::CountingView : public VtkViewWidget {
   double milliseconds() const { return ms_; }
 
  protected:
-  void paintGL() override {
+  void renderFrame() override {
     QElapsedTimer clock;
     clock.start();
     ++frames_;
-    VtkViewWidget::paintGL();
+    VtkViewWidget::renderFrame();
     ms_ += clock.nsecsElapsed() / 1e6;
   }
 

@@ -62,7 +62,7 @@ class MapView : public QWidget {
   vtkCamera* camera() const;
   MapScene& pfScene() { return *pfScene_; }
   MapScene& drScene() { return *drScene_; }
-  // Frames the view has rendered (paintGL calls) since it was created, and the
+  // Frames the view has rendered (renderFrame calls) since it was created, and the
   // milliseconds spent rendering them and updating the scenes (setFrame).
   long long paintCount() const;
   double paintMs() const;

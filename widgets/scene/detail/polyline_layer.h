@@ -1,5 +1,8 @@
 #pragma once
-// A trajectory drawn as one polyline at a fixed height z (metres) above the grid.
+// A trajectory drawn as one polyline at a fixed height z (metres) above the grid,
+// simplified for display (Douglas–Peucker, kSimplifyTolerance); bounds() covers every
+// pose.
+#include <array>
 #include <vector>
 
 #include <vtkNew.h>
@@ -16,6 +19,12 @@ namespace pfslam::detail {
 
 class PolylineLayer {
  public:
+  // Largest distance, metres, between a drawn pose and the line that replaces it: a
+  // eighth of a pixel when a 40 m map fills 1000 pixels (one pixel at 8× zoom).
+  static constexpr double kSimplifyTolerance = 0.005;
+  // Positions drawn after simplification, metres (for tests).
+  std::vector<std::array<double, 2>> drawnPoints() const;
+
   explicit PolylineLayer(double z);
   ~PolylineLayer();
   void addTo(vtkRenderer* renderer);

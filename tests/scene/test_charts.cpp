@@ -2,6 +2,11 @@
 // timing lines and error lines appear in their colours where the data puts them.
 #include <QtTest>
 
+#include <vtkChartXY.h>
+#include <vtkPlot.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
+
 #include "scene/charts.h"
 #include "scene/offscreen_render.h"
 #include "scene_fixtures.h"
@@ -64,6 +69,46 @@ class TestCharts : public QObject {
     const cv::Mat e = renderToImage(error, 600, 400);
     QVERIFY(columnsWith(e, ScenePalette{}.pfTrajectory) > 300);
     QVERIFY(columnsWith(e, ScenePalette{}.drTrajectory) > 300);
+  }
+
+  void timeAxesCountFromTheRunStart() {
+    // CARMEN-like stamps (Unix time): every chart's x values start near 0, not 9.8e8.
+    const RoomRun run = makeRoomRun();
+    RunHistory pf = run.pfHistory, dr = run.drHistory;
+    constexpr double kEpoch = 9.8e8;
+    for (RunHistory* h : {&pf, &dr})
+      for (auto& e : h->entries) e.stats.t += kEpoch;
+    const double first = run.pfHistory.entries.front().stats.t;
+    std::vector<double> updates;  // times of the scan updates, where both charts have rows
+    for (const auto& e : run.pfHistory.entries)
+      if (e.stats.updated) updates.push_back(e.stats.t);
+    QVERIFY(updates.size() > 2);
+    auto xRange = [](const ChartFigure& f) {
+      vtkTable* table = f.chart()->GetPlot(0)->GetInput();
+      const vtkIdType rows = table->GetNumberOfRows();
+      return std::pair{table->GetValue(0, 0).ToDouble(), table->GetValue(rows - 1, 0).ToDouble()};
+    };
+    ChartFigure neff, timing, error;
+    buildNeffChart(neff, pf);
+    buildTimingChart(timing, pf);
+    buildErrorChart(error, {&pf, &dr});
+    for (const ChartFigure* f : {&neff, &timing}) {
+      const auto [x0, x1] = xRange(*f);
+      QVERIFY(std::abs(x0 - (updates.front() - first)) < 1e-6);
+      QVERIFY(std::abs(x1 - (updates.back() - first)) < 1e-6);
+    }
+    QVERIFY(xRange(error).first >= 0.0 && xRange(error).second < 1e3);
+    // Relations: the same origin, given by the caller (the run's first event).
+    std::vector<TimedPose> trajectory = run.pf->trajectory;
+    for (TimedPose& p : trajectory) p.t += kEpoch;
+    const double t2 = trajectory.back().t;
+    const std::vector<Relation> relations{
+        {trajectory.front().t, t2,
+         Pose2::between(trajectory.front().pose, trajectory.back().pose)}};
+    const RelationSeries series = relationSeries("pf", trajectory, relations, first + kEpoch);
+    QCOMPARE(series.t.size(), std::size_t{1});
+    QVERIFY(std::abs(series.t[0] - (t2 - kEpoch - first)) < 1e-6);
+    QVERIFY(series.translation[0] < 1e-6);
   }
 };
 

@@ -139,7 +139,8 @@ void PlotsPanel::rebuild(PlotKind kind) {
       if (relations_) {
         std::vector<RelationSeries> series;
         for (const SnapshotPtr& s : {frame_ ? frame_->pf : nullptr, frame_ ? frame_->dr : nullptr})
-          if (s) series.push_back(relationSeries(s->engine, s->trajectory, *relations_));
+          if (s)
+            series.push_back(relationSeries(s->engine, s->trajectory, *relations_, frame_->tBegin));
         buildRelationsChart(figure, series);
         break;
       }

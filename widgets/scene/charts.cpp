@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
@@ -57,6 +58,16 @@ void styleText(vtkTextProperty* text, int size, bool bold = false) {
 }
 
 // Resets the chart and sets its title, axis titles and font sizes.
+constexpr const char* kTimeAxis = "time since start (s)";
+
+// The run's first event time, seconds: the earliest first entry of the histories.
+double runStart(const std::vector<const RunHistory*>& histories) {
+  double t0 = std::numeric_limits<double>::infinity();
+  for (const RunHistory* h : histories)
+    if (h && !h->entries.empty()) t0 = std::min(t0, h->entries.front().stats.t);
+  return std::isfinite(t0) ? t0 : 0.0;
+}
+
 void prepare(ChartFigure& figure, const std::string& title, const std::string& xTitle,
              const std::string& yTitle) {
   const int fontSize = figure.fontSize();
@@ -80,7 +91,8 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
 
 vtkPlot* addLine(vtkChartXY* chart, vtkTable* table, int yColumn, const Rgb& colour,
                  float width = 2.0f) {
-  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+  // One sample cannot make a line (vtkContext2D refuses, with an error): show a marker.
+  vtkPlot* line = chart->AddPlot(table->GetNumberOfRows() < 2 ? vtkChart::POINTS : vtkChart::LINE);
   line->SetInputData(table, 0, yColumn);
   line->SetColor(colour[0], colour[1], colour[2]);
   line->SetWidth(width);
@@ -127,17 +139,18 @@ int ChartFigure::fontSize() const {
 void buildNeffChart(ChartFigure& figure, const RunHistory& history) {
   std::vector<double> t, neff, tResampled, neffResampled;
   double n = static_cast<double>(history.particleCount);
+  const double t0 = runStart({&history});
   for (const RunHistoryEntry& e : history.entries) {
     if (!e.stats.updated) continue;
-    t.push_back(e.stats.t);
+    t.push_back(e.stats.t - t0);
     neff.push_back(e.stats.neff);
     n = std::max(n, e.stats.neff);
     if (e.stats.resampled) {
-      tResampled.push_back(e.stats.t);
+      tResampled.push_back(e.stats.t - t0);
       neffResampled.push_back(e.stats.neff);
     }
   }
-  prepare(figure, "Effective sample size", "time (s)", "N_eff (particles)");
+  prepare(figure, "Effective sample size", kTimeAxis, "N_eff (particles)");
   vtkChartXY* chart = figure.chart();
   const Rgb pf = ScenePalette{}.pfTrajectory;
   vtkSmartPointer<vtkTable> line = makeTable({{"t", t}, {"N_eff", neff}});
@@ -181,6 +194,7 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
   // One row per scan update: the phases' times summed since the previous update.
   std::vector<double> t, predict, update, map, resample, texture, total;
   double sums[5] = {0, 0, 0, 0, 0};
+  const double t0 = runStart({&history});
   const bool anyUpdate = std::any_of(history.entries.begin(), history.entries.end(),
                                      [](const RunHistoryEntry& e) { return e.stats.updated; });
   for (const RunHistoryEntry& e : history.entries) {
@@ -188,7 +202,7 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
     const double phase[5] = {s.predictMs, s.updateMs, s.mapMs, s.resampleMs, s.textureMs};
     for (int i = 0; i < 5; ++i) sums[i] += phase[i];
     if (anyUpdate && !s.updated) continue;
-    t.push_back(s.t);
+    t.push_back(s.t - t0);
     predict.push_back(sums[0]);
     update.push_back(sums[1]);
     map.push_back(sums[2]);
@@ -197,7 +211,7 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
     total.push_back(sums[0] + sums[1] + sums[2] + sums[3] + sums[4]);
     std::fill(std::begin(sums), std::end(sums), 0.0);
   }
-  prepare(figure, "Time per scan", "time (s)", "wall time (ms)");
+  prepare(figure, "Time per scan", kTimeAxis, "wall time (ms)");
   vtkSmartPointer<vtkTable> table = makeTable({{"t", t},
                                                {"predict", predict},
                                                {"scan match", update},
@@ -216,14 +230,15 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
 }
 
 void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories) {
-  prepare(figure, "Position error against ground truth", "time (s)", "position error (m)");
+  prepare(figure, "Position error against ground truth", kTimeAxis, "position error (m)");
   std::size_t index = 0;
+  const double t0 = runStart(histories);
   for (const RunHistory* h : histories) {
     if (!h || !h->hasErrors()) continue;
     std::vector<double> t, err;
     for (const RunHistoryEntry& e : h->entries) {
       if (!std::isfinite(e.positionError)) continue;
-      t.push_back(e.stats.t);
+      t.push_back(e.stats.t - t0);
       err.push_back(e.positionError);
     }
     const std::string label = engineLabel(h->engine);
@@ -234,7 +249,7 @@ void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& 
 }
 
 RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
-                              const std::vector<Relation>& relations) {
+                              const std::vector<Relation>& relations, double timeOrigin) {
   RelationSeries series;
   series.engine = engine;
   series.summary = evaluateRelations(trajectory, relations);
@@ -245,14 +260,14 @@ RelationSeries relationSeries(const std::string& engine, const std::vector<Timed
     // One relation at a time through eval's metric (same matching and error).
     const RelationsError e = evaluateRelations(trajectory, std::vector<Relation>{r});
     if (e.scored == 0) continue;
-    series.t.push_back(std::max(r.t1, r.t2));
+    series.t.push_back(std::max(r.t1, r.t2) - timeOrigin);
     series.translation.push_back(e.translation.mean);
   }
   return series;
 }
 
 void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series) {
-  prepare(figure, "Relations error (K\xC3\xBCmmerle 2009)", "time (s)", "translational error (m)");
+  prepare(figure, "Relations error (K\xC3\xBCmmerle 2009)", kTimeAxis, "translational error (m)");
   std::size_t index = 0;
   for (const RelationSeries& s : series) {
     if (s.t.empty()) continue;

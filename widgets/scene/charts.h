@@ -39,6 +39,8 @@ class ChartFigure {
 
 // Each function clears `figure`'s chart and fills it from the data. Rebuilding is
 // cheap (tables of a few thousand rows); call again when the history grows.
+// Time axes count seconds since the run's first event (its first history entry), as
+// the Playback panel does: datasets stamp in their own clock (CARMEN: Unix time).
 void buildNeffChart(ChartFigure& figure, const RunHistory& history);
 void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bins = 30);
 void buildTimingChart(ChartFigure& figure, const RunHistory& history);
@@ -46,7 +48,8 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history);
 void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories);
 
 // One engine's relations error (Kümmerle 2009, eval/relations.h) per relation scored so
-// far: t = the relation's second time stamp, translational error in metres.
+// far: t = the relation's second time stamp minus `timeOrigin` (the run's first event,
+// seconds), translational error in metres.
 struct RelationSeries {
   std::string engine;
   std::vector<double> t;
@@ -54,7 +57,7 @@ struct RelationSeries {
   RelationsError summary;           // over the relations scored
 };
 RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
-                              const std::vector<Relation>& relations);
+                              const std::vector<Relation>& relations, double timeOrigin);
 // Translational relations error per relation, one colour per engine.
 void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series);
 

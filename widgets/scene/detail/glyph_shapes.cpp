@@ -43,13 +43,15 @@ vtkSmartPointer<vtkPolyData> makeDart() {
   return poly;
 }
 
+// Legend symbols are centred on the origin: vtkLegendBoxActor scales a symbol by its
+// bounds but places its origin (not its bounds) at the entry's symbol centre.
 vtkSmartPointer<vtkPolyData> makeLineSymbol() {
   // A thick bar reads better than a hairline in the legend box.
-  return polygon({{{0.0, 0.4}}, {{1.0, 0.4}}, {{1.0, 0.6}}, {{0.0, 0.6}}});
+  return polygon({{{-0.5, -0.1}}, {{0.5, -0.1}}, {{0.5, 0.1}}, {{-0.5, 0.1}}});
 }
 
 vtkSmartPointer<vtkPolyData> makeDotSymbol() {
-  return polygon({{{0.35, 0.3}}, {{0.65, 0.3}}, {{0.65, 0.7}}, {{0.35, 0.7}}});
+  return polygon({{{-0.15, -0.2}}, {{0.15, -0.2}}, {{0.15, 0.2}}, {{-0.15, 0.2}}});
 }
 
 }  // namespace pfslam::detail

@@ -9,7 +9,7 @@ namespace pfslam::detail {
 // A filled dart (concave triangle) of length 1 pointing along +x, centred on the
 // origin, in the z = 0 plane.
 vtkSmartPointer<vtkPolyData> makeDart();
-// Legend symbols in a unit box: a horizontal line, a dot (small square), a dart.
+// Legend symbols centred on the origin: a horizontal bar and a dot (small rectangle).
 vtkSmartPointer<vtkPolyData> makeLineSymbol();
 vtkSmartPointer<vtkPolyData> makeDotSymbol();
 

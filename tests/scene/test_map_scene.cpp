@@ -253,7 +253,28 @@ class TestMapScene : public QObject {
     open.set(poses);
     const auto line = open.drawnPoints();
     QVERIFY(std::abs(line.back()[0] - 15.0) < 1e-6 && std::abs(line.back()[1] - 5.0) < 1e-6);
-    QVERIFY(line.size() <= loop.size() + 2);  // the straight run adds at most its end
+    // The straight run keeps its end only.
+    QCOMPARE(std::count_if(line.begin(), line.end(), [](const auto& p) { return p[0] > 13.001; }),
+             std::ptrdiff_t{1});
+    // A jittery estimate (±4 mm noise around a slow 5 m arc), as a filter's path looks.
+    std::vector<TimedPose> noisy;
+    std::uint64_t state = 12345;
+    auto jitter = [&state] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return 0.008 * (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5);
+    };
+    for (int i = 0; i < 5000; ++i) {
+      const double a = 1e-4 * i;
+      noisy.push_back(
+          {0.1 * i, Pose2{5.0 * std::cos(a) + jitter(), 5.0 * std::sin(a) + jitter(), 0}});
+    }
+    detail::PolylineLayer rough(0.0);
+    rough.set(noisy);
+    const auto roughLine = rough.drawnPoints();
+    QVERIFY(roughLine.size() < noisy.size());
+    for (const TimedPose& p : noisy)
+      QVERIFY(distanceToPolyline(roughLine, p.pose.x, p.pose.y) <=
+              detail::PolylineLayer::kSimplifyTolerance + 1e-6);
     const Bounds2 b = open.bounds();
     QVERIFY(std::abs(b.xmin - 7.0) < 1e-6 && std::abs(b.xmax - 15.0) < 1e-9);
   }

@@ -14,14 +14,18 @@ namespace pfslam::detail {
 namespace {
 
 // Douglas–Peucker through OpenCV (Douglas & Peucker, Cartographica 1973), on an open
-// curve. cv::approxPolyDP's first segment joins the two end points; when they coincide
-// (a trajectory that returns exactly to its start) every point would lie "on" it, so
-// the curve is split at the point farthest from the start first.
+// curve, keeping every pose within `tolerance` metres of the drawn line.
+// cv::approxPolyDP's final clean-up pass drops further near-collinear points, which
+// moves the line by up to ≈ 3× its epsilon on jittery trajectories (15 mm at 5 mm on
+// the Intel pf estimate), so it gets a third of the tolerance (then 4.0 mm worst on
+// Intel, 3.1 mm on the demo; 68 % and 73 % of the poses kept). Its first segment joins
+// the two end points; when they coincide (a trajectory that returns exactly to its
+// start) the curve is split at the point farthest from the start first.
 std::vector<cv::Point2f> simplify(const std::vector<cv::Point2f>& path, double tolerance) {
   if (path.size() <= 2) return path;
   if (path.front() != path.back()) {
     std::vector<cv::Point2f> kept;
-    cv::approxPolyDP(path, kept, tolerance, false);
+    cv::approxPolyDP(path, kept, tolerance / 3.0, false);
     return kept;
   }
   std::size_t far = 0;

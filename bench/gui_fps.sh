@@ -6,18 +6,20 @@
 # since the figures depend on it. Exit status 1 when the map renders under 20 frames/s.
 # Builds nothing: PFSLAM_WORKBENCH points at the executable (default build/release).
 # Usage: bench/gui_fps.sh [SECONDS (default 20)] [WIDTHxHEIGHT screen (default 1920x1080)]
+#        [extra pfslam-workbench options, e.g. --side-by-side]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="${PFSLAM_WORKBENCH:-$here/build/release/app/gui/pfslam-workbench}"
 seconds="${1:-20}"
 screen="${2:-1920x1080}"
+shift $(( $# < 2 ? $# : 2 ))
 [[ -x "$bin" ]] || { echo "pfslam-workbench not found at $bin (set PFSLAM_WORKBENCH)" >&2; exit 2; }
 settings="$(mktemp -d)"
 trap 'rm -rf "$settings"' EXIT
 
 echo "machine: $(nproc) cores; before: $(uptime)"
 out="$(XDG_CONFIG_HOME="$settings" LIBGL_ALWAYS_SOFTWARE="${LIBGL_ALWAYS_SOFTWARE:-1}" \
-  xvfb-run -a -s "-screen 0 ${screen}x24" "$bin" --measure-fps "$seconds")"
+  xvfb-run -a -s "-screen 0 ${screen}x24" "$bin" --measure-fps "$seconds" "$@")"
 echo "$out"
 echo "after: $(uptime)"
 fps="$(sed -n 's/^map_fps: //p' <<<"$out")"

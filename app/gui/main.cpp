@@ -33,9 +33,12 @@ int main(int argc, char** argv) {
       "Run the demo (or the dataset given) at full speed, measure the map view's frames per "
       "second and the UI event-loop latency for SECONDS, print them and quit.",
       "SECONDS");
+  const QCommandLineOption sideBySide(
+      "side-by-side", "Start in the side-by-side comparison layout (two maps, linked cameras).");
   parser.addOption(demo);
   parser.addOption(run);
   parser.addOption(measure);
+  parser.addOption(sideBySide);
   parser.addPositionalArgument("dataset", "Dataset file or folder (default: the demo world).",
                                "[dataset]");
   parser.process(app);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
   if (!positional.isEmpty()) startup.path = positional.first();
   startup.autoRun = parser.isSet(demo) || parser.isSet(run) || parser.isSet(measure);
   if (parser.isSet(demo)) startup.path = "demo";
+  startup.sideBySide = parser.isSet(sideBySide);
   double measureSeconds = 0.0;
   if (parser.isSet(measure)) {
     bool ok = false;

@@ -175,6 +175,21 @@ class TestMapScene : public QObject {
     QVERIFY(grey(pixelAt(image, 2.0, 5.0)) >= 250);  // between particles: free grid
   }
 
+  void singlePoseIsNoParticleCloud() {
+    // Dead reckoning reports its one pose as a "particle": no dart is drawn for it.
+    auto snap = makeBlockSnapshot();
+    snap->particles = {Pose2{1.0, 5.0, 0.0}};
+    snap->weights = {1.0};
+    MapScene scene;
+    SceneOptions o = plainOptions();
+    o.showParticles = true;
+    o.particleSize = 1.0;
+    scene.setOptions(o);
+    scene.update(SceneInput{snap, nullptr, {}, nullptr});
+    const cv::Mat image = render(scene);
+    QVERIFY(grey(pixelAt(image, 1.2, 5.05)) >= 250);  // free grid where the dart would be
+  }
+
   void legendAndScaleBarAreDrawn() {
     MapScene scene;
     SceneOptions o;  // defaults: legend and scale bar on

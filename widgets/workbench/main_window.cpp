@@ -66,6 +66,7 @@ MainWindow::MainWindow(const StartupOptions& startup, QWidget* parent)
   restoreWindowState();
   datasetPanel_->setRecent(RecentDatasets::load());
   applySettings();
+  if (startup.sideBySide) actions_.sideBySide->setChecked(true);
   if (!startup.path.isEmpty()) openPath(startup.path, startup.autoRun);
 }
 

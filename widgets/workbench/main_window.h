@@ -29,8 +29,9 @@ class PlotsPanel;
 class SessionController;
 
 struct StartupOptions {
-  QString path = "demo";  // dataset to open at start ("demo" = the built-in world)
-  bool autoRun = false;   // start running once opened
+  QString path = "demo";    // dataset to open at start ("demo" = the built-in world)
+  bool autoRun = false;     // start running once opened
+  bool sideBySide = false;  // start in the side-by-side comparison layout
 };
 
 class MainWindow : public QMainWindow {

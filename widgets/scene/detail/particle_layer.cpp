@@ -85,6 +85,7 @@ void ParticleLayer::set(const std::vector<Pose2>& particles, const std::vector<d
     hi = i == 0 ? w : std::max(hi, w);
     bounds_.include(p.x, p.y);
   }
+  if (n < 2) bounds_ = Bounds2{};  // no cloud (see updateVisibility)
   if (hi - lo < 1e-6) lo = std::max(0.0, hi - 0.5), hi = lo + 1.0;  // flat weights: mid colour
   lut_->SetRange(lo, hi);
   polyData_->SetPoints(points);
@@ -110,7 +111,9 @@ void ParticleLayer::apply(const SceneOptions& options) {
 }
 
 void ParticleLayer::updateVisibility() {
-  const bool has = polyData_->GetNumberOfPoints() > 0;
+  // One "particle" is an engine's single pose (dead reckoning): the robot marker shows
+  // it; a cloud and a weight bar need at least two.
+  const bool has = polyData_->GetNumberOfPoints() > 1;
   actor_->SetVisibility(visible_ && has);
   scalarBar_->SetVisibility(visible_ && barVisible_ && has);
 }

@@ -321,6 +321,17 @@ class TestMainWindow : public QObject {
     QCOMPARE(window.displayPanel()->comparisonEngine(), QString());
   }
 
+  void startsSideBySideWhenAsked() {
+    StartupOptions o = noDataset();
+    o.sideBySide = true;
+    MainWindow window(o);
+    QCOMPARE(window.mapView()->layout(), MapLayout::SideBySide);
+    QVERIFY(window.actions().sideBySide->isChecked());
+    QCOMPARE(window.displayPanel()->layoutBox()->currentIndex(), 1);
+    MainWindow plain(noDataset());
+    QCOMPARE(plain.mapView()->layout(), MapLayout::Overlay);
+  }
+
   void fpsProbeMeasuresARun() {
     MainWindow window(noDataset());
     window.show();

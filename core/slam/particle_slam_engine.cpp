@@ -9,7 +9,6 @@
 
 #include "filter/resampler.h"
 #include "motion/motion_model.h"
-#include "texture/texture_mapper.h"
 
 namespace pfslam {
 namespace {
@@ -18,29 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// Frames may carry only time stamps (a simulation run without rendering).
-bool hasImage(const RgbdFrame& f) {
-  return !f.disparity.empty() || !f.disparityPath.empty();
-}
-bool hasImage(const StereoFrame& f) {
-  return !f.left.empty() || !f.leftPath.empty();
-}
-
-// A texture mapper when texturing is on and the dataset has images its robot model is
-// calibrated for; null otherwise.
-std::unique_ptr<TextureMapper> makeTextureMapper(const SlamOptions& o, const Dataset& d) {
-  const RobotModel& r = d.robot;
-  const auto any = [](const auto& frames) {
-    return std::any_of(frames.begin(), frames.end(), [](const auto& f) { return hasImage(f); });
-  };
-  const bool rgbd = any(d.rgbd) && r.depthCameraToBody && r.depthIntrinsics;
-  const bool stereo = any(d.stereo) && r.stereo && r.stereoToBody;
-  if (!o.texture.enabled || (!rgbd && !stereo)) return nullptr;
-  TextureOptions t = o.texture;
-  t.resolution = o.mapping.resolution;  // texture cells = occupancy cells
-  return std::make_unique<TextureMapper>(t, r);
 }
 
 }  // namespace
@@ -65,8 +41,7 @@ void ParticleSlamEngine::reset(DatasetPtr dataset) {
   steps_ = 0;
   best_ = 0;
   last_ = StepStats{};
-  texture_ = dataset_ ? makeTextureMapper(options_, *dataset_) : nullptr;
-  pendingImages_.clear();
+  texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
 }
 
 StepStats ParticleSlamEngine::step(const Event& event) {
@@ -170,40 +145,15 @@ void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
 
 void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {
   stats.updated = false;
-  if (!texture_) return;
-  const bool scanBefore = !map_.trajectory().empty();
-  const bool scanAfter = !dataset_->scans.empty() && dataset_->scans.back().t > event.t;
-  if (scanBefore && scanAfter) {
-    pendingImages_.push_back(event);  // mapped when the next scan has its pose
-    return;
-  }
-  const auto start = Clock::now();
-  integrateImage(event, particles_.poses()[best_]);
-  stats.textureMs = msSince(start);
+  stats.textureMs = texture_.onImage(event, !map_.trajectory().empty(), particles_.poses()[best_]);
 }
 
 void ParticleSlamEngine::flushImages(StepStats& stats) {
-  if (pendingImages_.empty()) return;
-  const auto start = Clock::now();
+  if (!texture_.pending()) return;
   const auto& trajectory = map_.trajectory();
   const TimedPose& b = trajectory.back();
   const TimedPose& a = trajectory.size() > 1 ? trajectory[trajectory.size() - 2] : b;
-  for (const Event& e : pendingImages_) {
-    const double s = b.t > a.t ? std::clamp((e.t - a.t) / (b.t - a.t), 0.0, 1.0) : 1.0;
-    integrateImage(e, interpolate(a.pose, b.pose, s));
-  }
-  pendingImages_.clear();
-  stats.textureMs = msSince(start);
-}
-
-void ParticleSlamEngine::integrateImage(const Event& event, const Pose2& bodyPose) {
-  if (event.kind == EventKind::Rgbd) {
-    const RgbdFrame& f = dataset_->rgbd.at(event.index);
-    if (hasImage(f)) texture_->integrateRgbd(f, bodyPose);
-  } else {
-    const StereoFrame& f = dataset_->stereo.at(event.index);
-    if (hasImage(f)) texture_->integrateStereo(f, bodyPose);
-  }
+  stats.textureMs = texture_.flush(a, b);
 }
 
 SnapshotPtr ParticleSlamEngine::snapshot() const {
@@ -216,7 +166,7 @@ SnapshotPtr ParticleSlamEngine::snapshot() const {
   s->weights = particles_.weights();
   s->last = last_;
   map_.fillSnapshot(*s, s->bestPose);
-  if (texture_) s->texture = texture_->image();
+  s->texture = texture_.image();
   return s;
 }
 

@@ -18,7 +18,7 @@
 #include "observation/correlation_matcher.h"
 #include "slam/engine_map.h"
 #include "slam/slam_engine.h"
-#include "texture/texture_mapper.h"
+#include "texture/texture_feed.h"
 
 namespace pfslam {
 
@@ -47,7 +47,6 @@ class ParticleSlamEngine : public SlamEngine {
   // predicted pose when no scan precedes or follows it.
   void imageStep(const Event& event, StepStats& stats);
   void flushImages(StepStats& stats);
-  void integrateImage(const Event& event, const Pose2& bodyPose);
 
   struct Workspaces;
   SlamOptions options_;
@@ -62,8 +61,7 @@ class ParticleSlamEngine : public SlamEngine {
   std::size_t steps_ = 0;
   std::size_t best_ = 0;
   StepStats last_;
-  std::unique_ptr<TextureMapper> texture_;  // null: texture off or no calibrated images
-  std::vector<Event> pendingImages_;
+  TextureFeed texture_;
 };
 
 }  // namespace pfslam

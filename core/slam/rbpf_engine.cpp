@@ -49,6 +49,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   best_ = 0;
   last_ = StepStats{};
   image_.reset();
+  texture_.reset(options_.texture, rbpf_.resolution, dataset_);
 }
 
 StepStats RbpfEngine::step(const Event& event) {
@@ -64,6 +65,11 @@ StepStats RbpfEngine::step(const Event& event) {
     stats.predictMs = msSince(start);
   } else if (event.kind == EventKind::Scan) {
     scanStep(event, stats);
+    if (texture_.pending() && scans_.size() >= 2)
+      stats.textureMs = texture_.flush({scans_[scans_.size() - 2].t, scanPose(scans_.size() - 2)},
+                                       {scans_.back().t, scanPose(scans_.size() - 1)});
+  } else {
+    stats.textureMs = texture_.onImage(event, !scans_.empty(), currentPose(best_));
   }
   ++steps_;
   // N_eff as the update left it (resample() recorded it before resetting the weights).
@@ -86,6 +92,14 @@ std::vector<double> RbpfEngine::normalisedWeights() const {
 Pose2 RbpfEngine::currentPose(std::size_t i) const {
   if (updateOdometry_.empty()) return particles_[i].pose;
   return particles_[i].pose * Pose2::between(updateOdometry_.back(), odometry_);
+}
+
+Pose2 RbpfEngine::scanPose(std::size_t scan) const {
+  // As snapshot() places every scan: the best path's pose at its update ⊕ the motion since.
+  const ScanRecord& r = scans_.at(scan);
+  const PathNode* n = particles_[best_].path.get();
+  while (n && n->update > r.update) n = n->parent.get();
+  return n ? n->pose * r.sinceUpdate : r.odometry;
 }
 
 void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
@@ -240,6 +254,7 @@ SnapshotPtr RbpfEngine::snapshot() const {
     imageKey_ = key;
   }
   s->grid = image_;
+  s->texture = texture_.image();
   const double c = std::cos(s->bestPose.theta), sn = std::sin(s->bestPose.theta);
   for (const auto& p : scan_.hits) {
     s->scanWorld.emplace_back(static_cast<float>(s->bestPose.x + c * p.x() - sn * p.y()),

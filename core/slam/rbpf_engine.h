@@ -13,7 +13,9 @@
 //  - every scan gets a pose: the best particle's pose at the last update composed with
 //    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
 //    against the best particle's map (one match per scan, not per particle; the map is
-//    not changed), so that the scans between updates do not carry the odometry's drift.
+//    not changed), so that the scans between updates do not carry the odometry's drift;
+//  - camera frames are texture-mapped (texture/texture_feed.h) at the best particle's
+//    pose for their time, as in the "pf" engine.
 // Frames: odometry poses in the log's odometry frame, particle poses in the world frame
 // (the first scan's body pose is the world origin).
 #include <memory>
@@ -24,6 +26,7 @@
 #include "slam/rbpf_particle.h"
 #include "slam/slam_engine.h"
 #include "slam/slam_options.h"
+#include "texture/texture_feed.h"
 
 namespace pfslam {
 
@@ -59,6 +62,8 @@ class RbpfEngine : public SlamEngine {
   std::vector<double> normalisedWeights() const;  // Σ = 1
   // Pose of particle i now: its update pose ⊕ odometry since the update.
   Pose2 currentPose(std::size_t i) const;
+  // World pose of scan `scan` (index into scans_) on the best particle's path.
+  Pose2 scanPose(std::size_t scan) const;
 
   SlamOptions options_;
   RbpfOptions rbpf_;
@@ -72,6 +77,7 @@ class RbpfEngine : public SlamEngine {
   std::size_t steps_ = 0;
   std::size_t best_ = 0;
   StepStats last_;
+  TextureFeed texture_;
   mutable std::shared_ptr<const GridImage> image_;
   mutable std::pair<std::size_t, std::size_t> imageKey_{0, 0};  // (updates, best) of image_
 };

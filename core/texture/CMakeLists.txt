@@ -6,7 +6,8 @@ add_library(pfslam_texture STATIC
   stereo_processor.cpp
   image_loading.cpp
   texture_export.cpp
-  texture_mapper.cpp)
+  texture_mapper.cpp
+  texture_feed.cpp)
 target_include_directories(pfslam_texture PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_texture
   PUBLIC pfslam_data opencv_core

@@ -1,6 +1,7 @@
 // The "rbpf" engine (slam/rbpf_engine.h): selectable by name, strict options, one pose
 // per scan, identical seeded runs with one or two threads, copy-on-write map tiles
-// shared between particles after resampling, and the demo's loops closed (ATE bound).
+// shared between particles after resampling, and the demo's loops closed (ATE bound);
+// camera frames texture the floor as in the "pf" engine.
 #include <QtTest>
 
 #include "common/error.h"
@@ -10,6 +11,7 @@
 #include "slam/engine_factory.h"
 #include "slam/rbpf_engine.h"
 #include "slam/run_session.h"
+#include "slam/snapshot.h"
 
 using namespace pfslam;
 
@@ -26,6 +28,14 @@ std::string parseError(const std::string& text) {
     return e.what();
   }
   return {};
+}
+
+// The texture an engine maps over a whole run.
+std::shared_ptr<const TextureImage> textureOf(const std::string& engine, const DatasetPtr& d) {
+  const std::unique_ptr<SlamEngine> e = makeEngine(engine, demoOptions());
+  e->reset(d);
+  for (const Event& event : buildEventStream(*d)) e->step(event);
+  return e->snapshot()->texture;
 }
 
 std::vector<TimedPose> runRbpf(const DatasetPtr& d, std::size_t threads) {
@@ -119,6 +129,37 @@ class TestRbpfEngine : public QObject {
     QVERIFY(!s->scanWorld.empty());
     QCOMPARE(s->trajectory.size(), dataset_->scans.size());
     QCOMPARE(s->bestPose, s->particles[engine.bestIndex()]);
+  }
+
+  void camerasTextureTheFloorAsPfDoes() {
+    // 20 s of the demo with rendered RGB-D frames: rbpf maps the floor texture, and
+    // where both engines saw the floor their colours agree (poses a few cm apart,
+    // floor tiles far larger).
+    sim::SimOptions o = sim::demoOptions(1);
+    o.path.duration = 20.0;
+    const auto d = std::make_shared<const Dataset>(sim::simulate(o));
+    QVERIFY(!d->rgbd.empty());
+    const auto rbpf = textureOf("rbpf", d), pf = textureOf("pf", d);
+    QVERIFY(rbpf && pf);
+    int both = 0, agree = 0, seen = 0;
+    for (int row = 0; row < rbpf->colour.rows; ++row)
+      for (int col = 0; col < rbpf->colour.cols; ++col) {
+        if (!rbpf->observed.at<unsigned char>(row, col)) continue;
+        ++seen;
+        const double x = rbpf->originX + (col + 0.5) * rbpf->resolution;
+        const double y = rbpf->originY + (row + 0.5) * rbpf->resolution;
+        const int c = static_cast<int>(std::floor((x - pf->originX) / pf->resolution));
+        const int r = static_cast<int>(std::floor((y - pf->originY) / pf->resolution));
+        if (c < 0 || r < 0 || c >= pf->colour.cols || r >= pf->colour.rows) continue;
+        if (!pf->observed.at<unsigned char>(r, c)) continue;
+        ++both;
+        const cv::Vec3b a = rbpf->colour.at<cv::Vec3b>(row, col),
+                        b = pf->colour.at<cv::Vec3b>(r, c);
+        if (cv::norm(cv::Vec3d(a) - cv::Vec3d(b)) < 40.0) ++agree;
+      }
+    QVERIFY2(seen > 1000, qPrintable(QString("%1 cells textured").arg(seen)));
+    QVERIFY(both > seen / 2);
+    QVERIFY2(agree > 0.8 * both, qPrintable(QString("%1 of %2 agree").arg(agree).arg(both)));
   }
 };
 

@@ -99,8 +99,9 @@ class VtkViewWidget : public QWidget {
   // Copies VTK's render framebuffer into frame_ (top row first, opaque).
   void readFrame();
 
-  std::unique_ptr<QOpenGLContext> context_;
+  // Declared surface first: the context is destroyed before the surface it was made on.
   std::unique_ptr<QOffscreenSurface> surface_;
+  std::unique_ptr<QOpenGLContext> context_;
   bool contextFailed_ = false;
   QImage frame_;
 

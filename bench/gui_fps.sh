@@ -19,7 +19,7 @@ trap 'rm -rf "$settings"' EXIT
 
 echo "machine: $(nproc) cores; before: $(uptime)"
 out="$(XDG_CONFIG_HOME="$settings" LIBGL_ALWAYS_SOFTWARE="${LIBGL_ALWAYS_SOFTWARE:-1}" \
-  xvfb-run -a -s "-screen 0 ${screen}x24" "$bin" --measure-fps "$seconds" "$@")"
+  xvfb-run -a -s "-screen 0 ${screen}x24 -noreset" "$bin" --measure-fps "$seconds" "$@")"
 echo "$out"
 echo "after: $(uptime)"
 fps="$(sed -n 's/^map_fps: //p' <<<"$out")"

@@ -32,10 +32,7 @@ std::string parseError(const std::string& text) {
 
 // The texture an engine maps over a whole run.
 std::shared_ptr<const TextureImage> textureOf(const std::string& engine, const DatasetPtr& d) {
-  const std::unique_ptr<SlamEngine> e = makeEngine(engine, demoOptions());
-  e->reset(d);
-  for (const Event& event : buildEventStream(*d)) e->step(event);
-  return e->snapshot()->texture;
+  return test::runEngines(d, demoOptions(), {engine})->engine(0).snapshot()->texture;
 }
 
 std::vector<TimedPose> runRbpf(const DatasetPtr& d, std::size_t threads) {

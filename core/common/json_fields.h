@@ -62,6 +62,14 @@ class JsonFields {
       value = v->get<std::string>();
     }
   }
+  // Range checks of a value read: fail naming the key's path unless value > 0 / >= 0
+  // (a NaN fails both).
+  void requirePositive(const char* key, double value) {
+    if (!(value > 0.0)) fail(key, "expected a positive number");
+  }
+  void requireNonNegative(const char* key, double value) {
+    if (!(value >= 0.0)) fail(key, "expected a non-negative number");
+  }
   // An enumeration spelt as one of `names`.
   template <class E>
   void readEnum(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {

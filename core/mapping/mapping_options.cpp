@@ -16,11 +16,11 @@ void parseMappingOptions(JsonFields& f, MappingOptions& o) {
   f.read("freeThreshold", o.freeThreshold);
   f.read("updateDistance", o.updateDistance);
   f.read("updateAngle", o.updateAngle);
-  if (!(o.updateDistance >= 0.0)) f.fail("updateDistance", "expected a non-negative number");
-  if (!(o.updateAngle >= 0.0)) f.fail("updateAngle", "expected a non-negative number");
-  if (!(o.resolution > 0.0)) f.fail("resolution", "expected a positive number");
-  if (!(o.initialSize > 0.0)) f.fail("initialSize", "expected a positive number");
-  if (!(o.growMargin >= 0.0)) f.fail("growMargin", "expected a non-negative number");
+  f.requireNonNegative("updateDistance", o.updateDistance);
+  f.requireNonNegative("updateAngle", o.updateAngle);
+  f.requirePositive("resolution", o.resolution);
+  f.requirePositive("initialSize", o.initialSize);
+  f.requireNonNegative("growMargin", o.growMargin);
   if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))
     f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
   if (!(o.freeThreshold > 0.0 && o.freeThreshold <= o.occupiedThreshold &&
@@ -38,8 +38,7 @@ void parseScanOptions(JsonFields& f, ScanOptions& o) {
   f.read("groundHeight", o.groundHeight);
   if (!(o.maxRange > o.minRange)) f.fail("maxRange", "expected maxRange > minRange");
   if (o.beamStride < 1) f.fail("beamStride", "expected an integer >= 1");
-  if (!(o.noReturnClearDistance >= 0.0))
-    f.fail("noReturnClearDistance", "expected a non-negative number");
+  f.requireNonNegative("noReturnClearDistance", o.noReturnClearDistance);
 }
 
 nlohmann::json toJson(const MappingOptions& o) {

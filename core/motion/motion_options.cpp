@@ -17,7 +17,7 @@ void parseMotionOptions(JsonFields& f, MotionOptions& o) {
       {"stationaryRotation", &o.stationaryRotation}};
   for (const auto& [key, value] : fields) {
     f.read(key, *value);
-    if (!(*value >= 0.0)) f.fail(key, "expected a non-negative number");
+    f.requireNonNegative(key, *value);
   }
 }
 

@@ -19,10 +19,10 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
     f.fail("windowHalfCells", "expected an integer in [0, 24]");
   if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
-  if (!(o.yawStep >= 0.0)) f.fail("yawStep", "expected a non-negative number");
-  if (!(o.temperature > 0.0)) f.fail("temperature", "expected a positive number");
-  if (!(o.shiftPenalty >= 0.0)) f.fail("shiftPenalty", "expected a non-negative number");
-  if (!(o.yawPenalty >= 0.0)) f.fail("yawPenalty", "expected a non-negative number");
+  f.requireNonNegative("yawStep", o.yawStep);
+  f.requirePositive("temperature", o.temperature);
+  f.requireNonNegative("shiftPenalty", o.shiftPenalty);
+  f.requireNonNegative("yawPenalty", o.yawPenalty);
 }
 
 nlohmann::json toJson(const CorrelationOptions& o) {

@@ -11,13 +11,6 @@ float logit(double p) {
   return static_cast<float>(std::log(p / (1.0 - p)));
 }
 
-void positive(JsonFields& f, const char* key, double value) {
-  if (!(value > 0.0)) f.fail(key, "expected a positive number");
-}
-void nonNegative(JsonFields& f, const char* key, double value) {
-  if (!(value >= 0.0)) f.fail(key, "expected a non-negative number");
-}
-
 void parseMatch(JsonFields& f, ScanRefinerOptions& m) {
   f.read("searchHalfCells", m.searchHalfCells);
   f.read("searchStep", m.searchStep);
@@ -30,8 +23,8 @@ void parseMatch(JsonFields& f, ScanRefinerOptions& m) {
     f.fail("searchHalfCells", "expected an integer in [0, 20]");
   if (m.searchYawHalfSteps < 0 || m.searchYawHalfSteps > 20)
     f.fail("searchYawHalfSteps", "expected an integer in [0, 20]");
-  positive(f, "searchStep", m.searchStep);
-  nonNegative(f, "searchYawStep", m.searchYawStep);
+  f.requirePositive("searchStep", m.searchStep);
+  f.requireNonNegative("searchYawStep", m.searchYawStep);
   if (m.iterations < 0) f.fail("iterations", "expected a non-negative integer");
   if (m.beamStride < 1) f.fail("matchBeamStride", "expected an integer >= 1");
   if (!(m.minMatchedFraction >= 0.0 && m.minMatchedFraction <= 1.0))
@@ -70,7 +63,7 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   f.read("maxDistance", o.maxDistance);
   parseMatch(f, o.match);
   f.read("matchPriorGain", o.matchPriorGain);
-  nonNegative(f, "matchPriorGain", o.matchPriorGain);
+  f.requireNonNegative("matchPriorGain", o.matchPriorGain);
   f.read("sampleHalfSteps", o.sampleHalfSteps);
   f.read("sampleStepXY", o.sampleStepXY);
   f.read("sampleStepTheta", o.sampleStepTheta);
@@ -83,35 +76,35 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
                             {"sigmaXY0", &o.sigmaXY0},
                             {"sigmaTheta0", &o.sigmaTheta0}}) {
     f.read(key, *value);
-    nonNegative(f, key, *value);
+    f.requireNonNegative(key, *value);
   }
   f.read("weightGain", o.weightGain);
   if (o.particles < 1 || o.particles > 10000)
     f.fail("particles", "expected an integer in [1, 10000]");
-  nonNegative(f, "linearUpdate", o.linearUpdate);
-  nonNegative(f, "angularUpdate", o.angularUpdate);
+  f.requireNonNegative("linearUpdate", o.linearUpdate);
+  f.requireNonNegative("angularUpdate", o.angularUpdate);
   if (!(o.resampleThreshold >= 0.0 && o.resampleThreshold <= 1.0))
     f.fail("resampleThreshold", "expected a number in [0, 1]");
-  positive(f, "resolution", o.resolution);
-  positive(f, "maxUrange", o.maxUrange);
-  positive(f, "logOddsHit", o.logOddsHit);
-  nonNegative(f, "logOddsMiss", o.logOddsMiss);
+  f.requirePositive("resolution", o.resolution);
+  f.requirePositive("maxUrange", o.maxUrange);
+  f.requirePositive("logOddsHit", o.logOddsHit);
+  f.requireNonNegative("logOddsMiss", o.logOddsMiss);
   if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))
     f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
   if (!(o.occupiedThreshold > 0.5 && o.occupiedThreshold < 1.0))
     f.fail("occupiedThreshold", "expected a number in (0.5, 1)");
   if (!(o.freeThreshold > 0.0 && o.freeThreshold < 0.5))
     f.fail("freeThreshold", "expected a number in (0, 0.5)");
-  positive(f, "sigma", o.sigma);
+  f.requirePositive("sigma", o.sigma);
   if (!(o.maxDistance >= o.resolution && o.maxDistance <= 15.0 * o.resolution))
     f.fail("maxDistance", "expected a number in [resolution, 15·resolution]");
   if (o.sampleHalfSteps < 0 || o.sampleHalfSteps > 5)
     f.fail("sampleHalfSteps", "expected an integer in [0, 5]");
-  positive(f, "sampleStepXY", o.sampleStepXY);
-  positive(f, "sampleStepTheta", o.sampleStepTheta);
-  positive(f, "minSigmaXY", o.minSigmaXY);
-  positive(f, "minSigmaTheta", o.minSigmaTheta);
-  nonNegative(f, "weightGain", o.weightGain);
+  f.requirePositive("sampleStepXY", o.sampleStepXY);
+  f.requirePositive("sampleStepTheta", o.sampleStepTheta);
+  f.requirePositive("minSigmaXY", o.minSigmaXY);
+  f.requirePositive("minSigmaTheta", o.minSigmaTheta);
+  f.requireNonNegative("weightGain", o.weightGain);
 }
 
 nlohmann::json toJson(const RbpfOptions& o) {

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "eval/trajectory_metrics.h"
+#include "options_fixture.h"
 #include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
@@ -14,20 +15,12 @@
 #include "slam/snapshot.h"
 
 using namespace pfslam;
+using test::parseError;
 
 namespace {
 
 SlamOptions demoOptions() {
   return loadSlamOptions(findPreset("demo"));
-}
-
-std::string parseError(const std::string& text) {
-  try {
-    parseSlamOptions(nlohmann::json::parse(text));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return {};
 }
 
 // The texture an engine maps over a whole run.

@@ -5,24 +5,12 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "options_fixture.h"
 #include "slam/slam_options.h"
 #include "support/temp_dir.h"
 
 using namespace pfslam;
-
-namespace {
-
-// The ConfigError message of parsing `text`, or "" when it parses.
-std::string parseError(const std::string& text) {
-  try {
-    parseSlamOptions(nlohmann::json::parse(text));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return {};
-}
-
-}  // namespace
+using test::parseError;
 
 class TestSlamOptions : public QObject {
   Q_OBJECT

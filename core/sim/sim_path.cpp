@@ -176,6 +176,17 @@ SimPath SimPath::drive(const std::vector<Eigen::Vector2d>& route, const PathOpti
   return path;
 }
 
+SimPath SimPath::fromStates(std::vector<PathState> states, double step) {
+  if (states.size() < 2 || !(step > 0.0)) {
+    throw ConfigError("sim path: expected at least 2 states and a step > 0 s");
+  }
+  SimPath path;
+  path.states_ = std::move(states);
+  path.step_ = step;
+  path.referenceLength_ = path.states_.back().distance;
+  return path;
+}
+
 PathState SimPath::at(double t) const {
   if (t <= 0.0) return states_.front();
   const double u = t / step_;

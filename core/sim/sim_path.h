@@ -45,6 +45,9 @@ class SimPath {
  public:
   // Drives the closed `route` (corner points, first == last) as described above.
   static SimPath drive(const std::vector<Eigen::Vector2d>& route, const PathOptions& options);
+  // A path from states sampled every `step` seconds from t = 0 (as drive() makes them;
+  // other motion generators, e.g. turning_path.h, build theirs and wrap them here).
+  static SimPath fromStates(std::vector<PathState> states, double step);
 
   double duration() const { return states_.back().t; }
   double length() const { return states_.back().distance; }

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/run_figures_option.h"
 #include "common/error.h"
+#include "io/laser_usability.h"
 #include "io/loader_registry.h"
 #include "io/map_writer.h"
 #include "io/report_writer.h"
@@ -154,6 +155,7 @@ int runCommand(const RunArgs& a) {
   if (a.start) load.timeBegin = *a.start;
   if (a.end) load.timeEnd = *a.end;
   auto dataset = std::make_shared<Dataset>(openDataset(a.dataset, load));
+  checkLaserUsable(*dataset);  // a laser the engines cannot use: refused with the count
   std::string presetName;
   const SlamOptions options = resolveOptions(a, *dataset, presetName);
   std::vector<std::unique_ptr<SlamEngine>> engines;

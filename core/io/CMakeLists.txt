@@ -16,6 +16,7 @@ add_library(pfslam_io STATIC
   stamped_csv.cpp
   kaist_loader.cpp
   dataset_summary.cpp
+  laser_usability.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io

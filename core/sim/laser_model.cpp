@@ -71,12 +71,13 @@ std::vector<Scan> simulateLaser(const SimWorld& world, const SimPath& path, cons
       const RayHit hit = world.castRay(origin, {std::cos(a), std::sin(a)}, c.rangeMax);
       const double noise = rng.normal(c.rangeNoise);
       const bool dropped = rng.chance(c.dropoutRate);
+      const bool noEcho = rng.chance(c.noReturnRate);
       // k / q (q = 1 / resolution, an integer) is the double nearest the decimal k / q,
       // so the float written as text and parsed back is this same float.
       const double r = std::round((hit.range + noise) * perMetre) / perMetre;
       if (dropped) {
         s.ranges[i] = 0.0F;
-      } else if (!hit.hit || !(r < c.rangeMax)) {
+      } else if (noEcho || !hit.hit || !(r < c.rangeMax)) {
         s.ranges[i] = c.noReturn;
       } else {
         s.ranges[i] = static_cast<float>(std::max(r, c.resolution));

@@ -5,7 +5,8 @@
 // the line), Gaussian range noise, ranges quantised to the scanner's resolution (1 cm),
 // dropouts reported as 0 m (no measurement, below the loader's minimum range) and beams
 // without a return within the scanner's range reported as `noReturn` (SICK: 81.91 m,
-// at or beyond the 80 m maximum). The scanner sits at `mount` in the body frame.
+// at or beyond the 80 m maximum), as do a few beams at random (no echo from a dark or
+// specular surface). The scanner sits at `mount` in the body frame.
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct LaserConfig {
   double rangeNoise = 0.01;    // metres, std
   double resolution = 0.01;    // metres, range quantum
   double dropoutRate = 0.005;  // probability a beam reports 0 m
+  double noReturnRate = 0.01;  // probability a beam gets no echo (dark or glass surface)
   double rate = 5.0;           // Hz
   Pose2 mount;                 // laser pose in the body frame (m, rad)
 };

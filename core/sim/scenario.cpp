@@ -106,7 +106,7 @@ ScenarioPlan bigLoop(std::uint64_t seed) {
   p.path = driveRing(p.layout.route, o, 20.0);
   p.laser = flaserConfig(180);
   SimRandom err = makeStream(seed, SimStream::Wheels, 0xB100);
-  p.errors = drawErrors(err, 0.02, 0.02, 6e-4);
+  p.errors = drawErrors(err, 0.02, 0.02, 1.2e-3);
   return p;
 }
 
@@ -145,6 +145,7 @@ ScenarioPlan laserVariants(std::uint64_t seed) {
   o.cruiseSpeed = 0.5;
   p.path = SimPath::drive(p.layout.route, o);
   p.laser = laserVariant(seed);
+  p.laser.noReturnRate = 0.03;
   SimRandom err = makeStream(seed, SimStream::Wheels, 0x1A5E);
   p.errors = drawErrors(err, 0.015, 0.03, 3e-4);
   return p;
@@ -209,7 +210,7 @@ void checkScenarioName(const std::string& name) {
   throw ConfigError("unknown scenario \"" + name + "\" (known: " + list + ")");
 }
 
-ScenarioRun makeScenarioRun(const std::string& name, std::uint64_t seed) {
+ScenarioRun makeScenarioRun(const std::string& name, std::uint64_t seed, bool withRanges) {
   checkScenarioName(name);
   ScenarioPlan plan = planFor(name, seed);
   ScenarioRun run{name,        seed,       SimWorld(std::move(plan.layout), plan.world),
@@ -228,7 +229,12 @@ ScenarioRun makeScenarioRun(const std::string& name, std::uint64_t seed) {
   d.format = "carmen";
   d.sourcePath = "sim:" + name + ":" + std::to_string(seed);
   d.robot = carmenRobot(run.laser);
-  d.scans = simulateLaser(run.world, run.path, run.laser, scanTimes, t0, seed);
+  if (withRanges) {
+    d.scans = simulateLaser(run.world, run.path, run.laser, scanTimes, t0, seed);
+  } else {
+    d.scans.assign(scanTimes.size(), scanGeometry(run.laser));
+    for (std::size_t k = 0; k < scanTimes.size(); ++k) d.scans[k].t = scanTimes[k];
+  }
   for (Scan& s : d.scans) {
     s.odometry = odometryAt(run.odometry, s.t - t0);
     run.scanTruth.push_back({s.t, run.path.pose(s.t - t0)});

@@ -50,8 +50,10 @@ struct ScenarioRun {
 };
 
 // Generates scenario `name` for `seed` (deterministic). Throws ConfigError for an
-// unknown name (listing the known ones).
-ScenarioRun makeScenarioRun(const std::string& name, std::uint64_t seed);
+// unknown name (listing the known ones). Without `withRanges` the scans carry their
+// time, geometry and odometry but no ranges (the laser is not ray cast: for checks of
+// the world, path and odometry only).
+ScenarioRun makeScenarioRun(const std::string& name, std::uint64_t seed, bool withRanges = true);
 
 // The dataset alone (what `pfslam sim --scenario NAME --seed S --format carmen` writes and
 // the CARMEN loader reads back), e.g. for sweeps over "sim:NAME:SEED" datasets.

@@ -52,6 +52,7 @@ if(PFSLAM_BUILD_GUI)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(sweep)
 if(PFSLAM_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

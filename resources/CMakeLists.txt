@@ -12,3 +12,6 @@ install(FILES pfslam-workbench.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/appl
 install(FILES icons/pfslam.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps
         RENAME pfslam-workbench.svg)
 install(FILES org.pfslam.Workbench.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES sweep.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/pfslam)
+install(DIRECTORY sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pfslam/sweeps
+        FILES_MATCHING PATTERN "*.json")

@@ -45,6 +45,7 @@ add_library(pfslam_widgets STATIC
   panels/parameters_panel.cpp
   panels/parameters_panel_rbpf.cpp
   panels/playback_panel.cpp
+  panels/sweeps_panel.cpp
   plots/plots_panel.cpp
   workbench/export_dialog.cpp
   workbench/figure_exporter.cpp
@@ -52,6 +53,7 @@ add_library(pfslam_widgets STATIC
   workbench/frame_mailbox.cpp
   workbench/main_window.cpp
   workbench/main_window_exports.cpp
+  workbench/main_window_sweeps.cpp
   workbench/opened_dataset.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
@@ -62,5 +64,5 @@ add_library(pfslam_widgets STATIC
 set_target_properties(pfslam_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(pfslam_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_widgets
-  PUBLIC pfslam_core pfslam_scene pfslam_vtkview Qt6::Widgets TBB::tbb
+  PUBLIC pfslam_core pfslam_sweep pfslam_scene pfslam_vtkview Qt6::Widgets TBB::tbb
   PRIVATE pfslam_warnings)

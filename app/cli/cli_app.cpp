@@ -16,6 +16,7 @@ void registerCommands(CLI::App& app, int& exitCode) {
   registerRunCommand(app, exitCode);
   registerEvalCommand(app, exitCode);
   registerSimCommand(app, exitCode);
+  registerSweepCommand(app, exitCode);
 }
 
 int reportError(const char* what, int status) {

@@ -10,3 +10,6 @@ pfslam_add_test(test_panels SOURCES test_panels.cpp
 # suite run under ASan: see tests/widgets/lsan.supp).
 pfslam_add_test(test_main_window SOURCES test_main_window.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+# The Sweeps dock on a sweep folder written by the test (table, filter, figures, hand-over).
+pfslam_add_test(test_sweeps_panel SOURCES test_sweeps_panel.cpp
+  LIBS pfslam_widgets LABELS widgets sweep TIMEOUT 120 GL)

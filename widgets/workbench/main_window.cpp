@@ -95,6 +95,7 @@ void MainWindow::buildDocks() {
   auto* plots = makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
   resizeDocks({dataset, playback}, {420, 460}, Qt::Horizontal);
   resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
+  buildSweepsDock(plots);
 }
 
 void MainWindow::buildMenus() {
@@ -263,6 +264,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
                           settings_.slam.mapping.freeThreshold);
   plotsPanel_->setRelations(opened.relations, opened.relationsFile);
   if (!opened.warning.isEmpty()) statusBar()->showMessage(opened.warning, 10000);
+  applyPendingReplay();
 }
 
 void MainWindow::onOpenFailed(const QString& path, const QString& message) {

@@ -16,6 +16,7 @@
 #include "workbench/run_settings.h"
 #include "workbench/workbench_actions.h"
 
+class QDockWidget;
 class QLabel;
 
 namespace pfslam {
@@ -26,6 +27,7 @@ class MapView;
 class ParametersPanel;
 class PlaybackPanel;
 class PlotsPanel;
+class SweepsPanel;
 class SessionController;
 
 struct StartupOptions {
@@ -64,6 +66,7 @@ class MainWindow : public QMainWindow {
   DisplayPanel* displayPanel() const { return displayPanel_; }
   PlaybackPanel* playbackPanel() const { return playbackPanel_; }
   PlotsPanel* plotsPanel() const { return plotsPanel_; }
+  SweepsPanel* sweepsPanel() const { return sweepsPanel_; }
   const WorkbenchActions& actions() const { return actions_; }
   const RunSettings& settings() const { return settings_; }
   QLabel* fpsLabel() const { return fpsLabel_; }
@@ -75,6 +78,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void buildSweepsDock(QDockWidget* besides);  // main_window_sweeps.cpp
+  void applyPendingReplay();                   // main_window_sweeps.cpp
   void buildMenus();
   void connectPanels();
   void connectSession();
@@ -105,6 +110,8 @@ class MainWindow : public QMainWindow {
   DisplayPanel* displayPanel_ = nullptr;
   PlaybackPanel* playbackPanel_ = nullptr;
   PlotsPanel* plotsPanel_ = nullptr;
+  SweepsPanel* sweepsPanel_ = nullptr;
+  QString pendingReplayPreset_, pendingReplayEngine_;  // a sweep run to replay once opened
   QLabel* fpsLabel_ = nullptr;
   QTimer fpsTimer_;
   RunSettings settings_;

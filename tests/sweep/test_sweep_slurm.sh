@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# `pfslam sweep --backend slurm` against a real one-node Slurm cluster (slurm_cluster.sh):
+# a 6-run sweep as a job array gives the same table as the local sweep (errors bit for
+# bit); one array task killed mid-run is completed by re-submitting, and the five
+# finished runs are not re-run (their report.json files are untouched).
+# Usage: test_sweep_slurm.sh PFSLAM_BINARY TESTS_SWEEP_DIR
+set -euo pipefail
+pfslam="${1:?usage: $0 PFSLAM_BINARY TESTS_SWEEP_DIR}"
+here="${2:?usage: $0 PFSLAM_BINARY TESTS_SWEEP_DIR}"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+[[ "$(id -u)" -eq 0 ]] || fail "needs root to start slurmctld/slurmd (scripts/test runs as root in CI)"
+for tool in munged slurmctld slurmd sbatch squeue scancel sinfo; do
+  command -v "$tool" >/dev/null || fail "$tool not found: scripts/setup-deps installs slurm-wlm and munge"
+done
+tmp="$(mktemp -d)"
+mkdir "$tmp/cluster"
+cleanup() { "$here/slurm_cluster.sh" stop "$tmp/cluster" || true; rm -rf "$tmp"; }
+trap cleanup EXIT
+
+# 6 runs: particles 4, 8, 150 x seeds 1, 2 on the first 6 s of the demo; task i runs run i,
+# tasks 4 and 5 (150 particles) are the slow ones, so task 4 is killed while it runs.
+cat >"$tmp/spec.json" <<'SPEC'
+{"datasets": ["demo:1"], "engines": ["pf"],
+ "axes": [{"key": "filter.particles", "values": [4, 8, 150]}],
+ "seeds": [1, 2], "run": {"end": 6}}
+SPEC
+
+"$pfslam" sweep "$tmp/spec.json" --out "$tmp/local" --jobs 2 --quiet
+"$pfslam" sweep collect "$tmp/local" >/dev/null
+
+eval "$("$here/slurm_cluster.sh" start "$tmp/cluster")"
+export SLURM_CONF
+
+waitJob() {  # until squeue lists no task of job $1 (at most 240 s)
+  for _ in $(seq 2400); do
+    [[ -z "$(squeue -h -r -j "$1" -o %i 2>/dev/null)" ]] && return 0
+    sleep 0.1
+  done
+  fail "job $1 still queued after 240 s"
+}
+
+t0=$(date +%s.%N)
+"$pfslam" sweep "$tmp/spec.json" --out "$tmp/slurm" --backend slurm --max-parallel 2
+job="$(tail -n1 "$tmp/slurm/slurm_jobs.txt")"
+grep -q -- "--array=0-5%2" "$tmp/slurm/sweep.sbatch" || fail "sbatch script lacks the array line"
+killed=""
+for _ in $(seq 2400); do
+  if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
+    sleep 1
+    scancel "${job}_4"
+    killed=yes
+    break
+  fi
+  sleep 0.1
+done
+[[ -n "$killed" ]] || fail "task ${job}_4 never ran"
+waitJob "$job"
+reports=("$tmp"/slurm/runs/*/report.json)
+[[ ${#reports[@]} -eq 5 ]] || fail "expected 5 finished runs after killing task 4, found ${#reports[@]}"
+"$pfslam" sweep status "$tmp/slurm" | tee "$tmp/status.txt"
+grep -q "5/6 done" "$tmp/status.txt" || fail "status does not report 5/6 done"
+stat -c '%n %i %Y %y' "${reports[@]}" >"$tmp/before.txt"
+
+"$pfslam" sweep "$tmp/spec.json" --out "$tmp/slurm" --backend slurm --max-parallel 2
+job2="$(tail -n1 "$tmp/slurm/slurm_jobs.txt")"
+[[ "$job2" != "$job" ]] || fail "re-submission did not submit a new job"
+waitJob "$job2"
+"$pfslam" sweep collect "$tmp/slurm" >/dev/null
+t1=$(date +%s.%N)
+stat -c '%n %i %Y %y' "${reports[@]}" >"$tmp/after.txt"
+diff "$tmp/before.txt" "$tmp/after.txt" || fail "finished runs were re-run by the re-submission"
+n=$(ls "$tmp"/slurm/runs/*/report.json | wc -l)
+[[ "$n" -eq 6 ]] || fail "expected 6 finished runs after re-submitting, found $n"
+
+# Same rows, same errors and N_eff, bit for bit (columns 1-12: ids .. neff_mean; wall,
+# CPU and memory differ between machines and runs).
+cut -d, -f1-12 "$tmp/local/results.csv" >"$tmp/local.cut"
+cut -d, -f1-12 "$tmp/slurm/results.csv" >"$tmp/slurm.cut"
+diff "$tmp/local.cut" "$tmp/slurm.cut" || fail "Slurm results differ from the local sweep"
+[[ "$(grep -c ',ok,' "$tmp/slurm.cut")" -eq 6 ]] || fail "not every Slurm run is ok"
+awk -v a="$t0" -v b="$t1" 'BEGIN { printf "PASS: slurm sweep equals local (6 runs); kill + re-submit re-ran only task 4; submit to collected %.1f s\n", b - a }'

@@ -36,6 +36,11 @@ Interval readInterval(const nlohmann::json& r, const std::string& path) {
   return in;
 }
 
+// A non-negative JSON integer (parsed text is unsigned, a value built from an int signed).
+bool isCount(const nlohmann::json& v) {
+  return v.is_number_integer() && v.get<long long>() >= 0;
+}
+
 nlohmann::json valueOf(double v, bool integer) {
   if (integer) return static_cast<long long>(std::llround(v));
   return v;
@@ -77,7 +82,7 @@ std::vector<nlohmann::json> axisValues(const nlohmann::json& axis, const std::st
       throw ConfigError(rp + "." + item.key() + ": unknown key");
   }
   const Interval in = readInterval(r, rp);
-  if (!r.contains("steps") || !r["steps"].is_number_unsigned() || r["steps"].get<int>() < 1)
+  if (!r.contains("steps") || !isCount(r["steps"]) || r["steps"].get<int>() < 1)
     throw ConfigError(rp + ".steps: expected a positive integer");
   const int steps = r["steps"].get<int>();
   for (int i = 0; i < steps; ++i) {
@@ -98,13 +103,12 @@ SampledPoints samplePoints(
   const std::string method = s.value("method", std::string("latin-hypercube"));
   if (method != "random" && method != "latin-hypercube")
     throw ConfigError(path + ".method: expected \"random\" or \"latin-hypercube\"");
-  if (!s.contains("count") || !s["count"].is_number_unsigned() || s["count"].get<int>() < 1)
+  if (!s.contains("count") || !isCount(s["count"]) || s["count"].get<int>() < 1)
     throw ConfigError(path + ".count: expected a positive integer");
   const auto count = s["count"].get<std::size_t>();
   std::uint64_t seed = 1;
   if (s.contains("seed")) {
-    if (!s["seed"].is_number_unsigned())
-      throw ConfigError(path + ".seed: expected a non-negative integer");
+    if (!isCount(s["seed"])) throw ConfigError(path + ".seed: expected a non-negative integer");
     seed = s["seed"].get<std::uint64_t>();
   }
   if (!s.contains("ranges") || !s["ranges"].is_array() || s["ranges"].empty())

@@ -126,7 +126,8 @@ std::vector<std::uint64_t> parseSeeds(const nlohmann::json& doc) {
   const auto& s = doc["seeds"];
   std::vector<std::uint64_t> seeds;
   const auto seedAt = [](const nlohmann::json& v, const std::string& path) {
-    if (!v.is_number_unsigned()) throw ConfigError(path + ": expected a non-negative integer");
+    if (!v.is_number_integer() || v.get<long long>() < 0)
+      throw ConfigError(path + ": expected a non-negative integer");
     return v.get<std::uint64_t>();
   };
   if (s.is_object()) {

@@ -16,6 +16,7 @@ option(PFSLAM_BUILD_TESTS "Build the test suites" ON)
 option(PFSLAM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(PFSLAM_FUZZ "Build libFuzzer targets (requires clang)" OFF)
 option(PFSLAM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PFSLAM_TSAN "Build with ThreadSanitizer" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -23,6 +24,17 @@ include(PfslamWarnings)
 
 if(PFSLAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# ThreadSanitizer (the `tsan` preset): the tests whose code crosses threads.
+if(PFSLAM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+# Fuzzing (the `fuzz` preset): everything instrumented for coverage, ASan and UBSan;
+# fuzz/ links the libFuzzer driver into its targets.
+if(PFSLAM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

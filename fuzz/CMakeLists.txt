@@ -1,34 +1,34 @@
-# libFuzzer targets, one per parser (-DPFSLAM_FUZZ=ON with clang). Run e.g.
-#   build/fuzz/fuzz/fuzz_npy fuzz/corpus/npy -max_total_time=60
-# The parsers are pure functions of their input; they are compiled here, instrumented
-# for coverage and AddressSanitizer, without the rest of pfslam_io.
+# libFuzzer targets, one per parser (-DPFSLAM_FUZZ=ON with clang; `scripts/fuzz [SECONDS]`
+# builds the `fuzz` preset and runs them all on their corpora). With PFSLAM_FUZZ the
+# whole of core/ is compiled with coverage instrumentation, ASan and UBSan (top-level
+# CMakeLists.txt), so the targets link the real libraries. Targets that read files
+# write their input to /dev/shm first (fuzz_files.h). Seed corpora: the small committed
+# ones in fuzz/corpus/ plus those scripts/fuzz-corpus generates in build/fuzz/corpus/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PFSLAM_FUZZ needs clang (CC=clang CXX=clang++)")
 endif()
 
-set(PFSLAM_FUZZ_FLAGS -fsanitize=fuzzer,address -fno-omit-frame-pointer)
-set(io ${PROJECT_SOURCE_DIR}/core/io)
-add_library(pfslam_fuzz_parsers OBJECT
-  ${io}/carmen_line_parser.cpp
-  ${io}/npy_header.cpp
-  ${io}/npy_array.cpp
-  ${io}/compressed_file.cpp
-  ${io}/stamped_csv.cpp
-  ${io}/kaist_param.cpp)
-target_include_directories(pfslam_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_compile_options(pfslam_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link,address
-  -fno-omit-frame-pointer)
-target_link_libraries(pfslam_fuzz_parsers PUBLIC Eigen3::Eigen BZip2::BZip2 ZLIB::ZLIB
-  PRIVATE pfslam_warnings)
-
+add_custom_target(pfslam_fuzzers)
 function(pfslam_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_compile_options(${name} PRIVATE ${PFSLAM_FUZZ_FLAGS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(${name} PRIVATE pfslam_fuzz_parsers pfslam_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ${ARGN} pfslam_warnings)
+  add_dependencies(pfslam_fuzzers ${name})
 endfunction()
 
-pfslam_add_fuzzer(fuzz_carmen_line)
-pfslam_add_fuzzer(fuzz_npy)
-pfslam_add_fuzzer(fuzz_csv)
-pfslam_add_fuzzer(fuzz_kaist_param)
+# Single parsers (pure functions of their input).
+pfslam_add_fuzzer(fuzz_carmen_line pfslam_io)
+pfslam_add_fuzzer(fuzz_npy pfslam_io)
+pfslam_add_fuzzer(fuzz_csv pfslam_io)
+pfslam_add_fuzzer(fuzz_kaist_param pfslam_io)
+# Whole files and folders.
+pfslam_add_fuzzer(fuzz_compressed pfslam_io)
+pfslam_add_fuzzer(fuzz_npz pfslam_io)
+pfslam_add_fuzzer(fuzz_mat pfslam_io PkgConfig::MATIO)
+pfslam_add_fuzzer(fuzz_carmen_file pfslam_io)
+pfslam_add_fuzzer(fuzz_kaist_folder pfslam_io)
+pfslam_add_fuzzer(fuzz_ground_truth pfslam_io)
+pfslam_add_fuzzer(fuzz_tum pfslam_io)
+pfslam_add_fuzzer(fuzz_relations pfslam_eval pfslam_io)
+pfslam_add_fuzzer(fuzz_options_json pfslam_slam pfslam_io)

@@ -1,12 +1,14 @@
 #include "cli/cli_app.h"
 
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "common/error.h"
 #include "common/version.h"
+#include "io/unpack_limit.h"
 
 namespace pfslam::cli {
 namespace {
@@ -31,6 +33,17 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exitCode = 0;
   registerCommands(app, exitCode);
+  app.add_option_function<double>(
+         "--max-unpack-ratio",
+         [](double ratio) {
+           UnpackLimit limit = unpackLimit();
+           limit.ratio = ratio;
+           setUnpackLimit(limit);
+         },
+         "Refuse gzip/bzip2 files and npz members that unpack to more than this many times "
+         "their compressed size (default 50, at least 64 MiB; 0 = no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->trigger_on_parse();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +52,10 @@ int runCli(int argc, char** argv) {
     return reportError(e.what(), 2);
   } catch (const ConfigError& e) {
     return reportError(e.what(), 2);
+  } catch (const ResourceError& e) {
+    return reportError(e.what(), 2);
+  } catch (const std::bad_alloc&) {
+    return reportError("out of memory (std::bad_alloc)", 1);
   } catch (const std::exception& e) {
     return reportError(e.what(), 1);
   }

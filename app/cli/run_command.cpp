@@ -1,7 +1,11 @@
 // `pfslam run DATASET`: runs the particle filter and/or dead reckoning over a dataset and
 // writes map.pgm + map.yaml (ROS map_server), trajectory_<engine>.tum (one pose per
 // scan), texture.png (when the dataset has images) and report.json, all atomically,
-// into --out.
+// into --out. The folder as a whole is crash-consistent (common/run_folder.h): it is
+// staged and moved into place, report.json marks a complete run, a complete run is not
+// overwritten without --force, and --out is checked writable before the run. Before any
+// engine allocates, the run's memory is estimated (slam/memory_estimate.h) and refused
+// beyond --max-memory (default: half of physical memory).
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,11 +19,13 @@
 #include "cli/commands.h"
 #include "cli/run_figures_option.h"
 #include "common/error.h"
+#include "common/run_folder.h"
 #include "io/loader_registry.h"
 #include "io/map_writer.h"
 #include "io/report_writer.h"
 #include "io/trajectory_io.h"
 #include "slam/engine_factory.h"
+#include "slam/memory_estimate.h"
 #include "slam/run_report.h"
 #include "slam/run_session.h"
 #include "slam/slam_options.h"
@@ -39,7 +45,9 @@ struct RunArgs {
   std::optional<double> start, end;
   std::string relations;  // empty: <dataset stem>.relations beside the dataset, if any
   bool quiet = false;
-  bool figures = false;  // also write the run figures (run_figures_option.h)
+  bool figures = false;   // also write the run figures (run_figures_option.h)
+  bool force = false;     // replace a complete run in --out
+  std::string maxMemory;  // "8G"; empty: half of physical memory
 };
 
 // A progress bar on stderr, redrawn at most every 0.1 s, only when stderr is a terminal.
@@ -68,16 +76,28 @@ SlamOptions resolveOptions(const RunArgs& a, const Dataset& d, std::string& pres
   presetName = a.preset.empty() ? presetForFormat(d.format) : a.preset;
   const auto file = findPreset(presetName);
   nlohmann::json doc = readPresetDocument(file);
-  for (const auto& assignment : a.overrides) applyOverride(doc, assignment);
-  if (a.particles) {  // both particle filters: the reports' ("filter") and "rbpf"
-    applyOverride(doc, "filter.particles=" + std::to_string(*a.particles));
-    applyOverride(doc, "rbpf.particles=" + std::to_string(*a.particles));
+  try {
+    (void)parseSlamOptions(doc);  // the preset alone: its errors name the file
+  } catch (const ConfigError& e) {
+    throw ConfigError(file.string() + ": " + e.what());
   }
-  if (a.seed) applyOverride(doc, "seed=" + std::to_string(*a.seed));
+  std::vector<std::string> assignments = a.overrides;
+  if (a.particles) {  // both particle filters: the reports' ("filter") and "rbpf"
+    assignments.push_back("filter.particles=" + std::to_string(*a.particles));
+    assignments.push_back("rbpf.particles=" + std::to_string(*a.particles));
+  }
+  if (a.seed) assignments.push_back("seed=" + std::to_string(*a.seed));
+  for (const auto& assignment : assignments) applyOverride(doc, assignment);
   try {
     return parseSlamOptions(doc);
   } catch (const ConfigError& e) {
-    throw ConfigError(file.string() + ": " + e.what());
+    // An error the overrides brought in names the assignment that caused it.
+    const std::string what = e.what();
+    for (const auto& assignment : assignments) {
+      const std::string key = assignment.substr(0, assignment.find('='));
+      if (what.starts_with(key + ":")) throw ConfigError("--set " + assignment + ": " + what);
+    }
+    throw ConfigError("--set: " + what);
   }
 }
 
@@ -148,14 +168,44 @@ void printSummary(const nlohmann::json& report) {
             << report["timesRealTime"].get<double>() << "x real time\n";
 }
 
-int runCommand(const RunArgs& a) {
+// Refuses (ResourceError) a run whose estimate exceeds the limit, naming the option that
+// drives it; prints the estimate unless quiet.
+void checkMemory(const RunArgs& a, const SlamOptions& options,
+                 const std::vector<std::string>& engines, const Dataset& dataset) {
+  const double limit =
+      a.maxMemory.empty() ? defaultMemoryLimit() : parseByteSize(a.maxMemory, "--max-memory");
+  const MemoryEstimate estimate = estimateRunMemory(options, engines, dataset);
+  const double total = estimate.totalBytes();
+  if (limit > 0.0 && total > limit) {
+    const MemoryItem& big = estimate.driving();
+    throw ResourceError("the run would need about " + formatBytes(total) +
+                        " of memory, more than " + "--max-memory " + formatBytes(limit) +
+                        (a.maxMemory.empty() ? " (half of "
+                                               "physical memory)"
+                                             : "") +
+                        "; most of it is the " + big.what + ", " + formatBytes(big.bytes) +
+                        ", driven by " + big.option + " (change it, or raise --max-memory)");
+  }
+}
+
+// Phase names for a std::bad_alloc that escapes despite the estimate.
+struct Phase {
+  const char* what = "parsing the arguments";
+};
+
+int runCommand(const RunArgs& a, Phase& phase) {
   const std::vector<std::string> engineNamesToRun = engineList(a.engine);  // before loading
+  RunFolder folder(a.out, a.force);  // before loading: --out must be usable
+  const std::filesystem::path out = folder.staging();
+  phase.what = "loading the dataset";
   LoadOptions load;
   if (a.start) load.timeBegin = *a.start;
   if (a.end) load.timeEnd = *a.end;
   auto dataset = std::make_shared<Dataset>(openDataset(a.dataset, load));
   std::string presetName;
   const SlamOptions options = resolveOptions(a, *dataset, presetName);
+  checkMemory(a, options, engineNamesToRun, *dataset);
+  phase.what = "creating the engines";
   std::vector<std::unique_ptr<SlamEngine>> engines;
   for (const auto& name : engineNamesToRun) engines.push_back(makeEngine(name, options));
   std::vector<Relation> relations;
@@ -167,13 +217,16 @@ int runCommand(const RunArgs& a) {
   figures.wrap(engines);
   RunSession session(dataset, std::move(engines));
   ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
+  phase.what = "running the engines";
   session.run([&](std::size_t done, std::size_t total) { return bar(done, total); });
-  writeOutputs(session, a.out);
-  figures.write(session, a.out);
+  phase.what = "writing the results";
+  writeOutputs(session, out);
+  figures.write(session, out);
   nlohmann::json report =
       buildRunReport(session, options, presetName, relationsFile.empty() ? nullptr : &relations);
   if (!relationsFile.empty()) report["relationsFile"] = relationsFile.string();
-  writeJsonReport(std::filesystem::path(a.out) / "report.json", report);
+  writeJsonReport(out / RunFolder::kMarker, report);  // the completion marker, last
+  folder.commit();
   if (!a.quiet) printSummary(report);
   return 0;
 }
@@ -204,7 +257,20 @@ void registerRunCommand(CLI::App& app, int& exitCode) {
   run->add_flag("--quiet", args->quiet, "No progress bar and no summary");
   run->add_flag("--figures", args->figures,
                 "Also write map/comparison/neff/timing figures (PNG; map also SVG, PDF)");
-  run->callback([args, &exitCode] { exitCode = runCommand(*args); });
+  run->add_flag("--force", args->force, "Replace a complete run already in --out");
+  run->add_option("--max-memory", args->maxMemory,
+                  "Refuse runs estimated to need more memory (e.g. 8G, 512M; default: half "
+                  "of physical memory)");
+  run->callback([args, &exitCode] {
+    Phase phase;
+    try {
+      exitCode = runCommand(*args, phase);
+    } catch (const std::bad_alloc&) {
+      throw ResourceError(std::string("out of memory while ") + phase.what +
+                          " (the memory estimate did not foresee it; lower the particle count "
+                          "or coarsen mapping.resolution)");
+    }
+  });
 }
 
 }  // namespace pfslam::cli

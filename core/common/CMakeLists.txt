@@ -2,6 +2,7 @@ add_library(pfslam_common STATIC
   error.cpp
   data_locator.cpp
   atomic_file.cpp
+  run_folder.cpp
   version.cpp)
 target_include_directories(pfslam_common PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_features(pfslam_common PUBLIC cxx_std_20)

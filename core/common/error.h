@@ -23,6 +23,13 @@ class ConfigError : public Error {
   using Error::Error;
 };
 
+// A run would need more memory than allowed or available: the message names what was
+// to be allocated, its size and the option that drives it (slam/memory_estimate.h).
+class ResourceError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Thrown by long loops when their stop token or progress callback asks them to stop.
 class Cancelled : public Error {
  public:

@@ -70,6 +70,17 @@ class JsonFields {
   void requireNonNegative(const char* key, double value) {
     if (!(value >= 0.0)) fail(key, "expected a non-negative number");
   }
+  // A hard bound of an option (DESIGN.md, Configuration): fail naming the key's path
+  // unless lo <= value <= hi (a NaN fails). Sizes that drive allocations (particles,
+  // resolution, window sizes, beam strides) are bounded so that no preset or --set can
+  // ask for an allocation the machine cannot make (see slam/memory_estimate.h for the
+  // finer, dataset-dependent check).
+  void requireRange(const char* key, double value, double lo, double hi) {
+    if (!(value >= lo && value <= hi)) {
+      fail(key,
+           "expected a value in [" + number(lo) + ", " + number(hi) + "], got " + number(value));
+    }
+  }
   // An enumeration spelt as one of `names`.
   template <class E>
   void readEnum(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
@@ -107,6 +118,11 @@ class JsonFields {
     read_.insert(key);
     const auto it = json_.find(key);
     return it == json_.end() ? nullptr : &*it;
+  }
+  static std::string number(double v) {
+    std::string s = nlohmann::json(v).dump();
+    if (s.ends_with(".0")) s.resize(s.size() - 2);
+    return s;
   }
   std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
   std::string where() const { return path_.empty() ? "options: " : path_ + ": "; }

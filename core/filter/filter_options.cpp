@@ -11,7 +11,7 @@ void parseFilterOptions(JsonFields& f, FilterOptions& o) {
              {{"stratified", ResampleMethod::Stratified},
               {"systematic", ResampleMethod::Systematic},
               {"multinomial", ResampleMethod::Multinomial}});
-  if (o.particles == 0) f.fail("particles", "expected at least 1");
+  f.requireRange("particles", static_cast<double>(o.particles), 1, FilterOptions::kMaxParticles);
   if (!(o.resampleRatio >= 0.0 && o.resampleRatio <= 1.0))
     f.fail("resampleRatio", "expected a value in [0, 1]");
 }

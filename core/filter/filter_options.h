@@ -10,6 +10,8 @@ namespace pfslam {
 enum class ResampleMethod { Stratified, Systematic, Multinomial };
 
 struct FilterOptions {
+  // Hard bound 1 … kMaxParticles (the GUI's range; 100,000 poses are ~16 MB).
+  static constexpr double kMaxParticles = 100000;
   std::size_t particles = 100;
   // Resample when N_eff < resampleRatio · N (report 000: 40 %).
   double resampleRatio = 0.4;

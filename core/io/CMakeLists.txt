@@ -1,6 +1,7 @@
 # pfslam_io: dataset loaders (one file each) + LoaderRegistry, npz/npy reader.
 add_library(pfslam_io STATIC
   compressed_file.cpp
+  unpack_limit.cpp
   load_options.cpp
   carmen_line_parser.cpp
   carmen_loader.cpp

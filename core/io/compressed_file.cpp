@@ -8,11 +8,20 @@
 #include <vector>
 
 #include "common/error.h"
+#include "io/unpack_limit.h"
 
 namespace pfslam {
 namespace {
 
 constexpr std::size_t kChunk = 1 << 20;
+
+// Throws once a stream has unpacked beyond `cap` (UnpackLimit), at most one chunk late.
+void checkCap(std::size_t unpacked, std::size_t cap, std::size_t packed,
+              const std::filesystem::path& path) {
+  if (unpacked > cap) {
+    throw DataError("'" + path.string() + "' " + unpackLimit().describe(packed));
+  }
+}
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -41,7 +50,8 @@ std::string readPlain(std::FILE* f, std::size_t maxBytes) {
 }
 
 // zlib inflate with gzip header detection (windowBits 15 + 32); concatenated members ok.
-std::string readGzip(std::FILE* f, const std::filesystem::path& path, std::size_t maxBytes) {
+std::string readGzip(std::FILE* f, const std::filesystem::path& path, std::size_t maxBytes,
+                     std::size_t cap, std::size_t packed) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw DataError("zlib init failed for " + path.string());
   std::vector<unsigned char> in(kChunk);
@@ -59,6 +69,8 @@ std::string readGzip(std::FILE* f, const std::filesystem::path& path, std::size_
       zs.avail_out = static_cast<uInt>(kChunk);
       rc = inflate(&zs, Z_NO_FLUSH);
       out.resize(old + kChunk - zs.avail_out);
+      if (out.size() > cap) inflateEnd(&zs);
+      checkCap(out.size(), cap, packed, path);
       if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
         inflateEnd(&zs);
         throw DataError("corrupt gzip data in '" + path.string() + "' at decompressed byte " +
@@ -87,7 +99,8 @@ void restartBzip2(bz_stream& bs, const std::filesystem::path& path) {
   bs.avail_in = restLen;
 }
 
-std::string readBzip2(std::FILE* f, const std::filesystem::path& path, std::size_t maxBytes) {
+std::string readBzip2(std::FILE* f, const std::filesystem::path& path, std::size_t maxBytes,
+                      std::size_t cap, std::size_t packed) {
   bz_stream bs{};
   if (BZ2_bzDecompressInit(&bs, 0, 0) != BZ_OK) {
     throw DataError("bzip2 init failed for " + path.string());
@@ -107,6 +120,8 @@ std::string readBzip2(std::FILE* f, const std::filesystem::path& path, std::size
       bs.avail_out = static_cast<unsigned>(kChunk);
       rc = BZ2_bzDecompress(&bs);
       out.resize(old + kChunk - bs.avail_out);
+      if (out.size() > cap) BZ2_bzDecompressEnd(&bs);
+      checkCap(out.size(), cap, packed, path);
       if (rc != BZ_OK && rc != BZ_STREAM_END) {
         BZ2_bzDecompressEnd(&bs);
         throw DataError("corrupt bzip2 data in '" + path.string() + "' at decompressed byte " +
@@ -134,11 +149,14 @@ Compression sniff(std::FILE* f) {
 
 std::string readUpTo(const std::filesystem::path& path, std::size_t maxBytes) {
   FilePtr f = openFile(path);
+  std::error_code ec;
+  const auto packed = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
+  const std::size_t cap = unpackLimit().capFor(ec ? 0 : packed);
   switch (sniff(f.get())) {
     case Compression::Gzip:
-      return readGzip(f.get(), path, maxBytes);
+      return readGzip(f.get(), path, maxBytes, cap, packed);
     case Compression::Bzip2:
-      return readBzip2(f.get(), path, maxBytes);
+      return readBzip2(f.get(), path, maxBytes, cap, packed);
     case Compression::None:
       break;
   }

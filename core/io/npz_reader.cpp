@@ -14,6 +14,7 @@
 
 #include "common/error.h"
 #include "io/quoted_path.h"
+#include "io/unpack_limit.h"
 
 namespace pfslam {
 namespace {
@@ -131,6 +132,7 @@ void readDeflated(zip_t* zip, zip_uint64_t index, const zip_stat_t& st, char* ou
 
 struct NpzReader::Archive {
   zip_t* zip = nullptr;
+  std::size_t bytes = 0;  // of the archive file (the input UnpackLimit is relative to)
   ~Archive() {
     if (zip != nullptr) zip_discard(zip);
   }
@@ -142,6 +144,8 @@ NpzReader::NpzReader(const std::filesystem::path& path)
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw DataError("cannot open '" + path.string() + "': no such file");
   }
+  const auto fileBytes = std::filesystem::file_size(path, ec);
+  archive_->bytes = ec ? 0 : static_cast<std::size_t>(fileBytes);
   int err = 0;
   archive_->zip = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
   if (archive_->zip == nullptr) {
@@ -190,6 +194,12 @@ NpyArray NpzReader::read(const std::string& name) const {
   if (known && st.comp_method == ZIP_CM_DEFLATE && st.size > st.comp_size * 1032 + 1024) {
     throw DataError(where + ": corrupt zip data: declared size " + std::to_string(st.size) +
                     " bytes from " + std::to_string(st.comp_size) + " compressed bytes");
+  }
+
+  // A member may not unpack beyond the UnpackLimit of the whole archive's size.
+  if (st.size > unpackLimit().capFor(archive_->bytes)) {
+    throw DataError(where + ": declared size " + std::to_string(st.size) + " bytes; the archive " +
+                    unpackLimit().describe(archive_->bytes));
   }
 
   // The whole member (.npy header and data), decompressed straight into the buffer the

@@ -18,9 +18,10 @@ void parseMappingOptions(JsonFields& f, MappingOptions& o) {
   f.read("updateAngle", o.updateAngle);
   f.requireNonNegative("updateDistance", o.updateDistance);
   f.requireNonNegative("updateAngle", o.updateAngle);
-  f.requirePositive("resolution", o.resolution);
-  f.requirePositive("initialSize", o.initialSize);
-  f.requireNonNegative("growMargin", o.growMargin);
+  f.requireRange("resolution", o.resolution, MappingOptions::kMinResolution,
+                 MappingOptions::kMaxResolution);
+  f.requireRange("initialSize", o.initialSize, o.resolution, MappingOptions::kMaxSide);
+  f.requireRange("growMargin", o.growMargin, 0.0, MappingOptions::kMaxSide);
   if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))
     f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
   if (!(o.freeThreshold > 0.0 && o.freeThreshold <= o.occupiedThreshold &&
@@ -37,7 +38,7 @@ void parseScanOptions(JsonFields& f, ScanOptions& o) {
   f.read("removeGround", o.removeGround);
   f.read("groundHeight", o.groundHeight);
   if (!(o.maxRange > o.minRange)) f.fail("maxRange", "expected maxRange > minRange");
-  if (o.beamStride < 1) f.fail("beamStride", "expected an integer >= 1");
+  f.requireRange("beamStride", o.beamStride, 1, ScanOptions::kMaxBeamStride);
   f.requireNonNegative("noReturnClearDistance", o.noReturnClearDistance);
 }
 

@@ -10,6 +10,9 @@ namespace pfslam {
 // logOddsHit at its endpoint cell and subtracts logOddsMiss along the ray (Bresenham),
 // each cell clamped to [logOddsMin, logOddsMax]; probability p = 1/(1 + e^-l).
 struct MappingOptions {
+  // Hard bounds: resolution 1 mm … 10 m per cell; initialSize and growMargin at most
+  // 10 km (whether the grid then fits in memory is slam/memory_estimate.h's check).
+  static constexpr double kMinResolution = 0.001, kMaxResolution = 10.0, kMaxSide = 10000.0;
   double resolution = 0.05;                  // metres per cell
   double initialSize = 20.0;                 // metres, side of the square grid at the start
   double growMargin = 10.0;                  // metres added beyond what must fit when growing
@@ -32,7 +35,8 @@ struct MappingOptions {
 struct ScanOptions {
   double minRange = 0.1;   // metres; shorter returns are dropped
   double maxRange = 30.0;  // metres; returns at or beyond are "no return" (also the scan's own max)
-  int beamStride = 1;      // use every n-th beam (decimation)
+  static constexpr int kMaxBeamStride = 10000;
+  int beamStride = 1;  // use every n-th beam (decimation), 1 … kMaxBeamStride
   // Beams with no return clear free space along the ray up to this distance (metres);
   // 0 skips them (the reports' choice).
   double noReturnClearDistance = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.h"
 #include "mapping/bresenham.h"
 
 namespace pfslam {
@@ -10,6 +11,15 @@ namespace {
 
 float logit(double p) {
   return static_cast<float>(std::log(p / (1.0 - p)));
+}
+
+// A std::bad_alloc of the grid's buffers, reported with what was being allocated.
+[[noreturn]] void throwGridTooLarge(int width, int height, double resolution) {
+  const double cells = static_cast<double>(width) * height;
+  throw ResourceError("cannot allocate an occupancy grid of " + std::to_string(width) + " x " +
+                      std::to_string(height) + " cells (" + std::to_string(cells * 7.0 / 1e6) +
+                      " MB at " + std::to_string(resolution) +
+                      " m per cell): coarsen mapping.resolution or lower --max-memory's estimate");
 }
 
 }  // namespace
@@ -24,9 +34,13 @@ OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2
   originX_ = (std::floor(centre.x() / resolution_) - side / 2) * resolution_;
   originY_ = (std::floor(centre.y() / resolution_) - side / 2) * resolution_;
   width_ = height_ = side;
-  logOdds_.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
-  raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
-  rebuildSmoothed();
+  try {
+    logOdds_.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
+    raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
+    rebuildSmoothed();
+  } catch (const std::bad_alloc&) {
+    throwGridTooLarge(width_, height_, resolution_);
+  }
 }
 
 Eigen::Vector2i OccupancyGrid::cellOf(double x, double y) const {
@@ -91,6 +105,14 @@ void OccupancyGrid::ensureContains(double minX, double minY, double maxX, double
 }
 
 void OccupancyGrid::resize(int col0, int row0, int newWidth, int newHeight) {
+  try {
+    resizeCells(col0, row0, newWidth, newHeight);
+  } catch (const std::bad_alloc&) {
+    throwGridTooLarge(newWidth, newHeight, resolution_);
+  }
+}
+
+void OccupancyGrid::resizeCells(int col0, int row0, int newWidth, int newHeight) {
   std::vector<float> cells(static_cast<std::size_t>(newWidth) * newHeight, 0.0F);
   for (int r = 0; r < height_; ++r) {
     std::copy_n(&logOdds_[index(0, r)], width_,

@@ -76,7 +76,8 @@ class OccupancyGrid {
 
  private:
   std::size_t index(int col, int row) const { return static_cast<std::size_t>(row) * width_ + col; }
-  void resize(int newCol0, int newRow0, int newWidth, int newHeight);
+  void resize(int newCol0, int newRow0, int newWidth, int newHeight);  // ResourceError on bad_alloc
+  void resizeCells(int newCol0, int newRow0, int newWidth, int newHeight);
   void integrateRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit);
   // Adds `delta` (±1) to the occupied-neighbour counts around raster index `at` and
   // refreshes their smoothed values.

@@ -18,7 +18,7 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   f.read("subCellRefine", o.subCellRefine);
   if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
     f.fail("windowHalfCells", "expected an integer in [0, 24]");
-  if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
+  f.requireRange("yawOffsets", o.yawOffsets, 1, CorrelationOptions::kMaxYawOffsets);
   f.requireNonNegative("yawStep", o.yawStep);
   f.requirePositive("temperature", o.temperature);
   f.requireNonNegative("shiftPenalty", o.shiftPenalty);

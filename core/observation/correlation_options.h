@@ -16,8 +16,9 @@ enum class CorrelationScore {
 };
 
 struct CorrelationOptions {
-  int windowHalfCells = 4;  // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
-  int yawOffsets = 5;       // number of yaw hypotheses, centred on the particle's heading
+  int windowHalfCells = 4;                    // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
+  static constexpr int kMaxYawOffsets = 361;  // hard bound (one per degree and a half)
+  int yawOffsets = 5;  // number of yaw hypotheses, centred on the particle's heading
   double yawStep = 0.0087266462599716477;  // radians between yaw hypotheses (0.5°)
   CorrelationScore score = CorrelationScore::Binary;
   // Weights are multiplied by softmax(score / temperature) (score units).

@@ -8,7 +8,8 @@ add_library(pfslam_slam STATIC
   rbpf_engine.cpp
   engine_factory.cpp
   run_session.cpp
-  run_report.cpp)
+  run_report.cpp
+  memory_estimate.cpp)
 target_include_directories(pfslam_slam PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_definitions(pfslam_slam PRIVATE
   PFSLAM_SOURCE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/json_fields.h"
+#include "mapping/mapping_options.h"
 
 namespace pfslam {
 namespace {
@@ -25,8 +26,8 @@ void parseMatch(JsonFields& f, ScanRefinerOptions& m) {
     f.fail("searchYawHalfSteps", "expected an integer in [0, 20]");
   f.requirePositive("searchStep", m.searchStep);
   f.requireNonNegative("searchYawStep", m.searchYawStep);
-  if (m.iterations < 0) f.fail("iterations", "expected a non-negative integer");
-  if (m.beamStride < 1) f.fail("matchBeamStride", "expected an integer >= 1");
+  f.requireRange("iterations", m.iterations, 0, 1000);
+  f.requireRange("matchBeamStride", m.beamStride, 1, ScanOptions::kMaxBeamStride);
   if (!(m.minMatchedFraction >= 0.0 && m.minMatchedFraction <= 1.0))
     f.fail("minMatchedFraction", "expected a number in [0, 1]");
 }
@@ -85,8 +86,9 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   f.requireNonNegative("angularUpdate", o.angularUpdate);
   if (!(o.resampleThreshold >= 0.0 && o.resampleThreshold <= 1.0))
     f.fail("resampleThreshold", "expected a number in [0, 1]");
-  f.requirePositive("resolution", o.resolution);
-  f.requirePositive("maxUrange", o.maxUrange);
+  f.requireRange("resolution", o.resolution, MappingOptions::kMinResolution,
+                 MappingOptions::kMaxResolution);
+  f.requireRange("maxUrange", o.maxUrange, 1e-3, MappingOptions::kMaxSide);
   f.requirePositive("logOddsHit", o.logOddsHit);
   f.requireNonNegative("logOddsMiss", o.logOddsMiss);
   if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))

@@ -24,7 +24,7 @@ struct RbpfOptions {
   bool refineIntermediate = true;
 
   // Per-particle maps (log-odds, tiled copy-on-write).
-  double resolution = 0.05;  // metres per cell [delta]
+  double resolution = 0.05;  // metres per cell [delta], 1 mm … 10 m (hard bound)
   double maxUrange = 20.0;   // metres: beams are hits up to this range, longer ones only clear
   double logOddsHit = 1.3862943611198906;
   double logOddsMiss = 0.4;

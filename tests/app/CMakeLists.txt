@@ -10,3 +10,11 @@ if(PFSLAM_BUILD_GUI)
            ${PROJECT_BINARY_DIR})
   set_tests_properties(test_package PROPERTIES LABELS "app" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# `pfslam run` resource limits and crash-consistent output folders (run as subprocesses).
+pfslam_add_test(test_cli_limits SOURCES test_cli_limits.cpp LIBS pfslam_common Qt6::Core
+  LABELS app TIMEOUT 300)
+add_dependencies(test_cli_limits pfslam)
+pfslam_add_test(test_run_kill SOURCES test_run_kill.cpp
+  LIBS pfslam_common nlohmann_json::nlohmann_json LABELS app TIMEOUT 300)
+add_dependencies(test_run_kill pfslam)

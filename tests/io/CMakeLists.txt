@@ -14,3 +14,5 @@ pfslam_add_test(test_loader_registry SOURCES test_loader_registry.cpp
 pfslam_add_test(test_info_command SOURCES test_info_command.cpp
   LIBS pfslam_io PkgConfig::LIBZIP LABELS io TIMEOUT 120)
 add_dependencies(test_info_command pfslam)
+pfslam_add_test(test_unpack_limit SOURCES test_unpack_limit.cpp
+  LIBS pfslam_io PkgConfig::LIBZIP BZip2::BZip2 ZLIB::ZLIB LABELS io TIMEOUT 60)

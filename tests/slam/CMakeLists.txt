@@ -30,3 +30,5 @@ pfslam_add_test(test_e2e_rbpf_sim SOURCES test_e2e_rbpf_sim.cpp
   LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 120)
 pfslam_add_test(test_e2e_rbpf_intel SOURCES test_e2e_rbpf_intel.cpp
   LIBS pfslam_slam pfslam_io LABELS slam e2e TIMEOUT 120)
+pfslam_add_test(test_memory_estimate SOURCES test_memory_estimate.cpp
+  LIBS pfslam_slam LABELS slam TIMEOUT 30)

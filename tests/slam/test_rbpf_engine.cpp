@@ -52,7 +52,7 @@ class TestRbpfEngine : public QObject {
     QCOMPARE(parseError(R"({"rbpf": {"particles": "many"}})"),
              std::string("rbpf.particles: expected a non-negative integer"));
     QCOMPARE(parseError(R"({"rbpf": {"matchBeamStride": 0}})"),
-             std::string("rbpf.matchBeamStride: expected an integer >= 1"));
+             std::string("rbpf.matchBeamStride: expected a value in [1, 10000], got 0"));
     SlamOptions o;
     o.rbpf.sigma = 0.07;
     o.rbpf.match.searchHalfCells = 3;

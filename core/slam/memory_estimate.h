@@ -1,0 +1,53 @@
+#pragma once
+// MemoryEstimate: the memory a run will need, computed from the options and the loaded
+// dataset before any engine allocates, so an impossible setting (a billion particles, a
+// 0.1 mm grid) is refused with the option that drives it instead of ending in the OOM
+// killer or std::bad_alloc. An order-of-magnitude model, not an accounting: per engine
+//   grid:       cells × 15 B (float log-odds + the grid's three uint8 rasters + the
+//               snapshot's float copy + a grown copy), cells = (initialSize / resolution)²
+//               (the grid at the start: how far it will grow is not known before the
+//               run; a growth that cannot be allocated is a ResourceError naming the
+//               grid, occupancy_grid.cpp). Demo at 0.002 m: 3.0 GB estimated for pf + dr,
+//               2.0 GB peak RSS measured;
+//   particles:  N × 160 B (pose, weight, match, resample buffer, snapshot copy);
+//   rbpf maps:  side max(initialSize, 2·maxUrange);
+//               shared tiles of the whole map (5 B per cell) + N × (the tile table,
+//               16 B per 32×32 tile, + the tiles one scan writes, 5 KiB each);
+//   history:    scans × 200 B (trajectory + snapshot copy + step record);
+// plus the dataset's ranges already in memory (4 B per beam).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "data/dataset.h"
+#include "slam/slam_options.h"
+
+namespace pfslam {
+
+struct MemoryItem {
+  std::string what;    // "pf grid (400 × 400 cells)"
+  std::string option;  // the option that drives it, e.g. "mapping.resolution"; "" for data
+  double bytes = 0.0;  // double: a billion particles × 160 B must not overflow
+};
+
+struct MemoryEstimate {
+  std::vector<MemoryItem> items;
+  double totalBytes() const;
+  // The largest item (the one to change); items must not be empty.
+  const MemoryItem& driving() const;
+};
+
+// Estimate for running `engines` ("pf", "dr", "rbpf") with `options` over `dataset`.
+MemoryEstimate estimateRunMemory(const SlamOptions& options,
+                                 const std::vector<std::string>& engines, const Dataset& dataset);
+
+// "2.1 GB", "340 MB", "12 kB" (decimal units).
+std::string formatBytes(double bytes);
+
+// Half of the physical memory (the default --max-memory); 0 when unknown.
+double defaultMemoryLimit();
+// Parses "4G", "512M", "2.5GB", "1000000" (bytes; k/M/G/T decimal, Ki/Mi/Gi/Ti binary).
+// Throws ConfigError naming `what` for anything else.
+double parseByteSize(const std::string& text, const std::string& what);
+
+}  // namespace pfslam

@@ -1,6 +1,7 @@
 // VtkViewWidget in a shown window: the grabbed frame and the painted widget have the
 // known scene's pixels, a hidden view renders too; wheel, drag and double click change
-// the camera as documented.
+// the camera as documented; figure exports (their own offscreen windows) between frames
+// leave the view rendering the same pixels (issue 15, defect 1).
 #include <QApplication>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -11,6 +12,7 @@
 
 #include "bridge/vtk_view_widget.h"
 #include "scene/map_scene.h"
+#include "scene/offscreen_render.h"
 #include "scene_fixtures.h"
 
 using namespace pfslam;
@@ -23,6 +25,17 @@ const Bounds2 kBox{0.0, 10.0, 0.0, 10.0};
 int greyAt(const QImage& image, double x, double y) {
   const cv::Point p = worldToPixel(kBox, image.width(), image.height(), x, y);
   return qGray(image.pixel(p.x, p.y));
+}
+
+// Mean absolute grey-level difference of two frames of the same size (255 when the
+// sizes differ).
+double meanDifference(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return 255.0;
+  double sum = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      sum += std::abs(qGray(a.pixel(x, y)) - qGray(b.pixel(x, y)));
+  return sum / (static_cast<double>(a.width()) * a.height());
 }
 
 }  // namespace
@@ -131,6 +144,36 @@ class TestVtkViewWidget : public QObject {
     const QImage image = view_->grabImage();
     const cv::Point p = worldToPixel(kBox, image.width(), image.height(), 3.0, 3.0);
     QVERIFY(qGray(image.pixel(p.x + qRound(40 * dpr), p.y - qRound(20 * dpr))) <= 5);
+  }
+
+  void viewKeepsRenderingAcrossFigureExports() {
+    // Export → new data → export, five times (the workbench's export → restart → run →
+    // export): each export renders its own MapScene offscreen; the live view must keep
+    // its context and its graphics resources and show the pixels it showed before.
+    const RoomRun room = makeRoomRun();
+    const SceneInput block{makeBlockSnapshot(), nullptr, {}, nullptr};
+    const SceneInput full{room.pf, room.dr, {}, room.groundTruth};
+    SceneOptions everything;  // particles, scan, robot, legend, scale bar: every layer
+    scene_->setOptions(everything);
+    auto shown = [&](const SceneInput& input) {
+      scene_->update(input);
+      view_->fitView();
+      return view_->grabImage();
+    };
+    const QImage blockReference = shown(block);
+    const QImage fullReference = shown(full);
+    for (int cycle = 0; cycle < 5; ++cycle) {
+      MapScene figure;
+      figure.setOptions(everything);
+      figure.update(full);
+      figure.fitCamera();
+      const cv::Mat exported = renderToImage(figure, 800, 600);
+      QCOMPARE(exported.cols, 800);
+      QVERIFY2(meanDifference(shown(block), blockReference) < 1.0,
+               qPrintable(QString("cycle %1: block scene after export").arg(cycle)));
+      QVERIFY2(meanDifference(shown(full), fullReference) < 1.0,
+               qPrintable(QString("cycle %1: room scene after export").arg(cycle)));
+    }
   }
 
  private:

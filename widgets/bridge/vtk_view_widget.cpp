@@ -91,8 +91,13 @@ VtkViewWidget::~VtkViewWidget() {
 }
 
 void VtkViewWidget::makeContextCurrent() {
-  if (context_ && QOpenGLContext::currentContext() != context_.get())
-    context_->makeCurrent(surface_.get());
+  // Always binds, even when Qt believes this context is current: Qt only remembers the
+  // last context it made current, and a figure export's offscreen VTK window binds (and
+  // on Finalize() unbinds) its own GLX context behind Qt's back. Trusting that memory
+  // made VTK create this view's buffers with no context or in the export's context
+  // ("attribute without a handleless buffer", then a crash in the driver; issue 15).
+  // Binding a context that is already current is a no-op in Mesa's GLX.
+  if (context_) context_->makeCurrent(surface_.get());
 }
 
 bool VtkViewWidget::isContextCurrent() const {

@@ -29,3 +29,9 @@ endif()
 # rbpf kernels: tiled copy-on-write map integration, scan refinement, improved proposal.
 add_executable(bench_rbpf bench_rbpf.cpp)
 target_link_libraries(bench_rbpf PRIVATE pfslam_slam benchmark::benchmark pfslam_warnings)
+
+# Wide-window branch-and-bound scan matcher: score raster, max-pyramid, search, brute force.
+add_executable(bench_wide_matcher bench_wide_matcher.cpp)
+target_link_libraries(bench_wide_matcher PRIVATE pfslam_observation benchmark::benchmark
+  pfslam_warnings)
+target_include_directories(bench_wide_matcher PRIVATE ${PROJECT_SOURCE_DIR}/tests/slam)

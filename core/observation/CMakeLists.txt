@@ -2,7 +2,9 @@ add_library(pfslam_observation STATIC
   correlation_options.cpp
   correlation_matcher.cpp
   likelihood_field.cpp
-  scan_refiner.cpp)
+  scan_refiner.cpp
+  score_pyramid.cpp
+  branch_bound_matcher.cpp)
 target_include_directories(pfslam_observation PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_observation
   PUBLIC pfslam_mapping nlohmann_json::nlohmann_json

@@ -68,6 +68,22 @@ Eigen::Vector3d odometryPrior(double sigmaXY, double sigmaTheta, double sigma) {
   return {s2 / (sigmaXY * sigmaXY), s2 / (sigmaXY * sigmaXY), s2 / (sigmaTheta * sigmaTheta)};
 }
 
+Eigen::Matrix3d scanInformation(const LikelihoodField& field,
+                                const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                int stride) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  Eigen::Vector2d grad;
+  for (std::size_t i = 0; i < body.size(); i += static_cast<std::size_t>(stride)) {
+    const auto& p = body[i];
+    const double rx = c * p.x() - s * p.y(), ry = s * p.x() + c * p.y();
+    field.distance(pose.x + rx, pose.y + ry, grad);
+    const Eigen::Vector3d j(grad.x(), grad.y(), -grad.x() * ry + grad.y() * rx);
+    h.noalias() += j * j.transpose();
+  }
+  return h / (field.sigma() * field.sigma());
+}
+
 Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& body,
                         const Pose2& start, int stride, int iterations, const Pose2& guess,
                         const Eigen::Vector3d& prior) {

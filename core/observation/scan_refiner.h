@@ -50,6 +50,14 @@ Pose2 gaussNewtonRefine(const LikelihoodField& field, const std::vector<Eigen::V
                         const Pose2& start, int stride, int iterations, const Pose2& guess = {},
                         const Eigen::Vector3d& prior = Eigen::Vector3d::Zero());
 
+// The information matrix of the scan at `pose`: Σ_i J_iᵀ J_i / σ² over every stride-th
+// endpoint, J_i = ∂d(T(ξ)·p_i)/∂(x, y, θ) (the Gauss–Newton Hessian of the likelihood
+// field's negative log-likelihood, σ the field's endpoint deviation). Along a direction
+// the scan does not constrain (a featureless corridor's axis) it is ~0.
+Eigen::Matrix3d scanInformation(const LikelihoodField& field,
+                                const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
+                                int stride);
+
 // The prior weights for odometry standard deviations σ_xy (m), σ_θ (rad) and an endpoint
 // standard deviation σ (m): (σ²/σ_xy², σ²/σ_xy², σ²/σ_θ²).
 Eigen::Vector3d odometryPrior(double sigmaXY, double sigmaTheta, double sigma);

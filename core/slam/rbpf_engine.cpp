@@ -10,6 +10,7 @@
 #include "filter/particle_set.h"
 #include "filter/random_stream.h"
 #include "filter/resampler.h"
+#include "geometry/angle.h"
 #include "motion/motion_model.h"
 #include "slam/rbpf_proposal.h"
 
@@ -45,6 +46,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   updateOdometry_.clear();
   odometry_ = Pose2{};
   travelled_ = turned_ = 0.0;
+  lastUpdateT_ = 0.0;
   steps_ = 0;
   best_ = 0;
   last_ = StepStats{};
@@ -110,17 +112,29 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
       firstScan();
       stats.updated = true;
     }
-  } else if (!scan_.hits.empty() &&
-             (travelled_ >= rbpf_.linearUpdate || turned_ >= rbpf_.angularUpdate)) {
+  } else if (!scan_.hits.empty() && updateDue(event.t)) {
     filterUpdate(stats.step, stats);
     stats.updated = true;
   }
+  if (stats.updated) lastUpdateT_ = event.t;
   // Scans before the first mapped one are placed by odometry from the origin.
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
   const auto start = Clock::now();
   const Pose2 since = stats.updated ? Pose2{} : motionSinceUpdate();
   if (!stats.updated) stats.updateMs = msSince(start);  // the intermediate refinement
   scans_.push_back({event.t, odometry_, update, since});
+}
+
+bool RbpfEngine::updateDue(double t) const {
+  if (travelled_ >= rbpf_.linearUpdate || turned_ >= rbpf_.angularUpdate) return true;
+  if (rbpf_.temporalUpdate > 0.0 && t - lastUpdateT_ >= rbpf_.temporalUpdate) return true;
+  if (rbpf_.maxTurnRate > 0.0 && !scans_.empty()) {
+    const ScanRecord& previous = scans_.back();
+    const double dt = t - previous.t;
+    const double turn = std::abs(wrapAngle(odometry_.theta - previous.odometry.theta));
+    if (dt > 0.0 && turn > rbpf_.maxTurnRate * dt) return true;
+  }
+  return false;
 }
 
 Pose2 RbpfEngine::motionSinceUpdate() const {

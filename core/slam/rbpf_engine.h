@@ -5,7 +5,8 @@
 //  - every particle carries its own map (mapping/tiled_grid.h, copy-on-write tiles) and
 //    path (rbpf_particle.h);
 //  - odometry is accumulated noise-free; the filter updates only after linearUpdate
-//    metres or angularUpdate radians of odometry; then, for every particle in parallel
+//    metres or angularUpdate radians of odometry (or temporalUpdate seconds, or at a
+//    turn faster than maxTurnRate); then, for every particle in parallel
 //    (TBB, random stream per (seed, step, particle)), the improved proposal
 //    (rbpf_proposal.h) draws its pose and its weight is multiplied by η^weightGain, and
 //    the scan is integrated into its map at that pose;
@@ -54,6 +55,9 @@ class RbpfEngine : public SlamEngine {
     Pose2 sinceUpdate;       // motion from the pose at that update (its frame)
   };
   void scanStep(const Event& event, StepStats& stats);
+  // Whether the scan at time t triggers a filter update (rbpf_options.h: distance, angle,
+  // time since the last update, turn rate since the previous scan).
+  bool updateDue(double t) const;
   void firstScan();
   // The motion since the last update for the current scan (odometry, or refined).
   Pose2 motionSinceUpdate() const;
@@ -74,6 +78,7 @@ class RbpfEngine : public SlamEngine {
   std::vector<Pose2> updateOdometry_;      // accumulated odometry at each filter update
   Pose2 odometry_;                         // accumulated odometry now
   double travelled_ = 0.0, turned_ = 0.0;  // since the last update (metres, radians)
+  double lastUpdateT_ = 0.0;               // time of the last update (seconds)
   std::size_t steps_ = 0;
   std::size_t best_ = 0;
   StepStats last_;

@@ -31,6 +31,24 @@ void parseMatch(JsonFields& f, ScanRefinerOptions& m) {
     f.fail("minMatchedFraction", "expected a number in [0, 1]");
 }
 
+void parseWide(JsonFields& f, RbpfOptions& o) {
+  f.read("wideMatch", o.wideMatch);
+  f.read("wideMatchBelow", o.wideMatchBelow);
+  f.read("wideMinScore", o.wideMinScore);
+  f.read("wideLinearWindow", o.wide.linearWindow);
+  f.read("wideAngularWindow", o.wide.angularWindow);
+  f.read("wideAngularStep", o.wide.angularStep);
+  if (!(o.wideMatchBelow >= 0.0 && o.wideMatchBelow <= 1.0))
+    f.fail("wideMatchBelow", "expected a number in [0, 1]");
+  if (!(o.wideMinScore >= 0.0 && o.wideMinScore <= 1.0))
+    f.fail("wideMinScore", "expected a number in [0, 1]");
+  if (!(o.wide.linearWindow > 0.0 && o.wide.linearWindow <= 5.0))
+    f.fail("wideLinearWindow", "expected metres in (0, 5]");
+  if (!(o.wide.angularWindow > 0.0 && o.wide.angularWindow <= 3.1416))
+    f.fail("wideAngularWindow", "expected radians in (0, pi]");
+  f.requireNonNegative("wideAngularStep", o.wide.angularStep);
+}
+
 }  // namespace
 
 TiledGridParams RbpfOptions::gridParams() const {
@@ -49,6 +67,10 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   f.read("particles", o.particles);
   f.read("linearUpdate", o.linearUpdate);
   f.read("angularUpdate", o.angularUpdate);
+  f.read("temporalUpdate", o.temporalUpdate);
+  f.read("maxTurnRate", o.maxTurnRate);
+  f.requireNonNegative("temporalUpdate", o.temporalUpdate);
+  f.requireNonNegative("maxTurnRate", o.maxTurnRate);
   f.read("resampleThreshold", o.resampleThreshold);
   f.read("refineIntermediate", o.refineIntermediate);
   f.read("resolution", o.resolution);
@@ -64,11 +86,13 @@ void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
   parseMatch(f, o.match);
   f.read("matchPriorGain", o.matchPriorGain);
   f.requireNonNegative("matchPriorGain", o.matchPriorGain);
+  parseWide(f, o);
   f.read("sampleHalfSteps", o.sampleHalfSteps);
   f.read("sampleStepXY", o.sampleStepXY);
   f.read("sampleStepTheta", o.sampleStepTheta);
   f.read("minSigmaXY", o.minSigmaXY);
   f.read("minSigmaTheta", o.minSigmaTheta);
+  f.read("hessianCovariance", o.hessianCovariance);
   for (auto [key, value] : {std::pair{"srr", &o.srr},
                             {"srt", &o.srt},
                             {"str", &o.str},
@@ -112,6 +136,8 @@ nlohmann::json toJson(const RbpfOptions& o) {
   return {{"particles", o.particles},
           {"linearUpdate", o.linearUpdate},
           {"angularUpdate", o.angularUpdate},
+          {"temporalUpdate", o.temporalUpdate},
+          {"maxTurnRate", o.maxTurnRate},
           {"resampleThreshold", o.resampleThreshold},
           {"refineIntermediate", o.refineIntermediate},
           {"resolution", o.resolution},
@@ -132,11 +158,18 @@ nlohmann::json toJson(const RbpfOptions& o) {
           {"matchBeamStride", m.beamStride},
           {"minMatchedFraction", m.minMatchedFraction},
           {"matchPriorGain", o.matchPriorGain},
+          {"wideMatch", o.wideMatch},
+          {"wideMatchBelow", o.wideMatchBelow},
+          {"wideMinScore", o.wideMinScore},
+          {"wideLinearWindow", o.wide.linearWindow},
+          {"wideAngularWindow", o.wide.angularWindow},
+          {"wideAngularStep", o.wide.angularStep},
           {"sampleHalfSteps", o.sampleHalfSteps},
           {"sampleStepXY", o.sampleStepXY},
           {"sampleStepTheta", o.sampleStepTheta},
           {"minSigmaXY", o.minSigmaXY},
           {"minSigmaTheta", o.minSigmaTheta},
+          {"hessianCovariance", o.hessianCovariance},
           {"srr", o.srr},
           {"srt", o.srt},
           {"str", o.str},

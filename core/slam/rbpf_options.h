@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "mapping/tiled_grid.h"
+#include "observation/branch_bound_matcher.h"
 #include "observation/scan_refiner.h"
 
 namespace pfslam {
@@ -19,6 +20,13 @@ struct RbpfOptions {
   // between are placed by odometry from the last update.
   double linearUpdate = 0.5;
   double angularUpdate = 0.25;
+  // Adaptive updates: also update once temporalUpdate seconds have passed since the last
+  // update [temporalUpdate] (0 = off), and at every scan whose odometry turn rate since
+  // the previous scan exceeds maxTurnRate radians per second (0 = off), so that during
+  // fast turns, where odometry heading is least reliable, the scan corrects it at once
+  // instead of after angularUpdate radians of unchecked odometry.
+  double temporalUpdate = 0.0;
+  double maxTurnRate = 0.0;
   double resampleThreshold = 0.5;  // resample when N_eff < resampleThreshold · N
   // Scans between updates: refine their odometry pose against the best particle's map.
   bool refineIntermediate = true;
@@ -42,6 +50,17 @@ struct RbpfOptions {
   // Weight of the odometry prior in scan matching (scan_refiner.h), 1 = the odometry
   // model below against independent endpoints of standard deviation sigma; 0 = none.
   double matchPriorGain = 1.0;
+  // Wide-window recovery (observation/branch_bound_matcher.h): when the local match leaves
+  // fewer than wideMatchBelow of the endpoints near occupied cells, a branch-and-bound
+  // search over ±wide.linearWindow metres × ±wide.angularWindow radians around the
+  // odometry prediction looks for the scan; if its mean likelihood score (exp(−d²/2σ²),
+  // in [0, 1]) reaches wideMinScore and the refined match explains more endpoints than the
+  // local one, the odometry increment is taken as an outlier: the match and the proposal's
+  // motion prior are centred on the recovered pose. false = the local match only.
+  bool wideMatch = false;
+  double wideMatchBelow = 0.5;
+  double wideMinScore = 0.5;
+  WideMatchOptions wide;
 
   // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
   // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the
@@ -51,6 +70,13 @@ struct RbpfOptions {
   double sampleStepTheta = 0.005;
   double minSigmaXY = 0.002;
   double minSigmaTheta = 0.001;
+  // Degeneracy awareness: the drawn pose's covariance is the Laplace approximation of
+  // τ at the match, (H + Σ_odo⁻¹)⁻¹, H the scan's information matrix
+  // (scan_refiner.h: scanInformation) and Σ_odo the odometry model's covariance, instead
+  // of the lattice's weighted spread; along a featureless corridor H is ~0 there and the
+  // particles spread along it as far as the odometry allows, while across it they stay
+  // tight. false = the lattice covariance (GMapping).
+  bool hessianCovariance = false;
 
   // Odometry noise, standard deviations growing linearly with the motion since the last
   // update [srr, srt, str, stt]: σ_xy = srr·|Δt| + srt·|Δθ| + sigmaXY0 (metres),

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "geometry/angle.h"
 
@@ -31,6 +32,32 @@ Pose2 sampleGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covaria
   return {x.x(), x.y(), wrapAngle(x.z())};
 }
 
+// (H + Σ_odo⁻¹)⁻¹ at `pose`: H the scan's information, Σ_odo = diag(σ_xy², σ_xy², σ_θ²).
+Eigen::Matrix3d laplaceCovariance(const LikelihoodField& field,
+                                  const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,
+                                  int stride, const Eigen::Vector2d& sigmas) {
+  Eigen::Matrix3d information = scanInformation(field, endpoints, pose, stride);
+  information(0, 0) += 1.0 / (sigmas.x() * sigmas.x());
+  information(1, 1) += 1.0 / (sigmas.x() * sigmas.x());
+  information(2, 2) += 1.0 / (sigmas.y() * sigmas.y());
+  return information.inverse();
+}
+
+// The wide-window recovery of rbpf_options.h: replaces `match` (and the motion prior's
+// centre `priorCentre`) when the branch-and-bound match explains the scan better.
+void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
+                 const Pose2& predicted, const Eigen::Vector3d& prior, const RbpfOptions& o,
+                 RefinedMatch& match, Pose2& priorCentre) {
+  WideMatchOptions wide = o.wide;
+  wide.beamStride = o.match.beamStride;
+  const WideMatchResult w = wideMatch(field.grid(), o.sigma, endpoints, predicted, wide);
+  if (w.meanScore < o.wideMinScore) return;
+  const RefinedMatch r = refineScan(field, endpoints, w.pose, o.match, prior);
+  if (!r.ok || r.matchedFraction <= match.matchedFraction) return;
+  match = r;
+  priorCentre = r.pose;
+}
+
 }  // namespace
 
 Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
@@ -47,7 +74,12 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const int stride = o.match.beamStride;
   ProposalResult result;
   const Eigen::Vector3d prior = o.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
-  const RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
+  RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
+  Pose2 priorCentre = predicted;  // of the motion prior in τ
+  if (o.wideMatch && match.matchedFraction < o.wideMatchBelow) {
+    wideRecover(field, endpoints, predicted, prior, o, match, priorCentre);
+    result.recovered = !(priorCentre == predicted);
+  }
   if (!match.ok) {
     result.pose = sampleOdometry(predicted, sigmas, random);
     result.logEta = field.logLikelihood(endpoints, result.pose, stride);
@@ -65,7 +97,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
         const Pose2 x{match.pose.x + offset.x(), match.pose.y + offset.y(),
                       match.pose.theta + offset.z()};
         const double logTau =
-            field.logLikelihood(endpoints, x, stride) + logPrior(x, predicted, sigmas);
+            field.logLikelihood(endpoints, x, stride) + logPrior(x, priorCentre, sigmas);
         samples.emplace_back(offset, logTau);
         maxLog = std::max(maxLog, logTau);
       }
@@ -85,6 +117,8 @@ ProposalResult improvedProposal(const LikelihoodField& field,
     covariance += tau * d * d.transpose();
   }
   covariance /= eta;
+  if (o.hessianCovariance)
+    covariance = laplaceCovariance(field, endpoints, match.pose, stride, sigmas);
   covariance(0, 0) += o.minSigmaXY * o.minSigmaXY;
   covariance(1, 1) += o.minSigmaXY * o.minSigmaXY;
   covariance(2, 2) += o.minSigmaTheta * o.minSigmaTheta;

@@ -7,6 +7,11 @@
 //     poses x_j around x̂ (likelihood field × odometry Gaussian);
 //  3. fit μ = Σ x_j τ_j / η, Σ = Σ (x_j − μ)(x_j − μ)ᵀ τ_j / η with η = Σ τ_j, draw
 //     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η;
+//  1b. when the local match is poor and RbpfOptions::wideMatch is on, a branch-and-bound
+//     search over a wide window (observation/branch_bound_matcher.h) may replace x̂ and
+//     re-centre the motion prior on it (the odometry increment taken as an outlier);
+//  3b. with RbpfOptions::hessianCovariance, Σ is instead the Laplace approximation
+//     (H + Σ_odo⁻¹)⁻¹ of τ at x̂ (degeneracy awareness: wide along unconstrained axes);
 //  4. when the match fails (too few endpoints near occupied cells), draw x_t from the
 //     odometry model instead and return log p(z | m, x_t) (the standard proposal).
 #include <vector>
@@ -21,9 +26,10 @@
 namespace pfslam {
 
 struct ProposalResult {
-  Pose2 pose;                                            // x_t, world
-  double logEta = 0.0;                                   // log of the weight factor
-  bool matched = false;                                  // the improved proposal was used
+  Pose2 pose;              // x_t, world
+  double logEta = 0.0;     // log of the weight factor
+  bool matched = false;    // the improved proposal was used
+  bool recovered = false;  // the wide-window match replaced the local one (rbpf_options.h)
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of the fitted Gaussian (m, rad)
 };
 

@@ -30,3 +30,5 @@ pfslam_add_test(test_e2e_rbpf_sim SOURCES test_e2e_rbpf_sim.cpp
   LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 120)
 pfslam_add_test(test_e2e_rbpf_intel SOURCES test_e2e_rbpf_intel.cpp
   LIBS pfslam_slam pfslam_io LABELS slam e2e TIMEOUT 120)
+pfslam_add_test(test_wide_matcher SOURCES test_wide_matcher.cpp
+  LIBS pfslam_observation LABELS slam TIMEOUT 60)

@@ -105,6 +105,33 @@ class TestRbpfEngine : public QObject {
     QCOMPARE(b.logOdds(3, 4), before);
     QCOMPARE(particles[1].map.logOdds(3, 4), before);
   }
+  void adaptiveUpdatesFollowTimeAndTurnRate() {
+    // Distance and angle thresholds out of reach: only the first scan updates, unless the
+    // time since the last update or the turn rate between scans forces one.
+    SlamOptions o = demoOptions();
+    o.rbpf.particles = 4;
+    o.rbpf.linearUpdate = o.rbpf.angularUpdate = 1e9;
+    const auto updates = [&](const SlamOptions& options) {
+      RbpfEngine engine(options);
+      engine.reset(dataset_);
+      for (const Event& e : buildEventStream(*dataset_)) engine.step(e);
+      return engine.updates();
+    };
+    QCOMPARE(updates(o), std::size_t{1});
+    SlamOptions timed = o;
+    timed.rbpf.temporalUpdate = 2.0;  // 25 s of scans: the first + one every 2 s
+    const double span = dataset_->scans.back().t - dataset_->scans.front().t;
+    const auto expected = static_cast<std::size_t>(span / 2.0) + 1;
+    QVERIFY2(updates(timed) >= expected - 1 && updates(timed) <= expected + 1,
+             qPrintable(QString("%1 updates, %2 expected").arg(updates(timed)).arg(expected)));
+    SlamOptions turning = o;
+    turning.rbpf.maxTurnRate = 0.2;  // rad/s: the demo's turns exceed it
+    const std::size_t turnUpdates = updates(turning);
+    qInfo("updates: %zu timed, %zu at turns", updates(timed), turnUpdates);
+    QVERIFY(turnUpdates > 5);
+    turning.rbpf.maxTurnRate = 100.0;  // no turn that fast
+    QCOMPARE(updates(turning), std::size_t{1});
+  }
   void snapshotHoldsTheBestParticle() {
     RbpfEngine engine(demoOptions());
     engine.reset(dataset_);

@@ -110,6 +110,60 @@ class TestRbpfProposal : public QObject {
     QVERIFY(r.covariance(0, 0) > 4.0 * r.covariance(1, 1));  // along: from odometry only
     QVERIFY(std::abs(r.pose.x - (previous.x + increment.x)) < 0.1);
   }
+  void wideMatchRecoversAWrongIncrement() {
+    // Odometry 20° and 0.5 m off (a fast in-place turn with slip): the local match stays
+    // in a wrong optimum; with wideMatch the branch-and-bound search finds the scan and
+    // the proposal draws at the truth.
+    const auto world = test::room();
+    const Pose2 previous{0.0, 0.0, 0.0}, truth{0.5, 0.1, 0.1};
+    RbpfOptions o;
+    const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}}, o.gridParams());
+    const LikelihoodField field(map, o.sigma);
+    const auto scan = test::castScan(world, truth);
+    const Pose2 increment{1.1, -0.4, 0.1 + 0.4};
+    RandomStream off(1, 2, 3);
+    const ProposalResult local = improvedProposal(field, scan, previous, increment, o, off);
+    o.wideMatch = true;
+    RandomStream on(1, 2, 3);
+    const ProposalResult wide = improvedProposal(field, scan, previous, increment, o, on);
+    qInfo("local %.3f m %.3f rad; wide %.4f m %.4f rad",
+          std::hypot(local.pose.x - truth.x, local.pose.y - truth.y),
+          angleError(local.pose.theta, truth.theta),
+          std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y),
+          angleError(wide.pose.theta, truth.theta));
+    QVERIFY(!local.recovered);
+    QVERIFY(std::hypot(local.pose.x - truth.x, local.pose.y - truth.y) > 0.2);
+    QVERIFY(wide.recovered && wide.matched);
+    QVERIFY(std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y) < 0.02);
+    QVERIFY(angleError(wide.pose.theta, truth.theta) < 0.01);
+  }
+  void hessianCovarianceSpreadsAlongTheCorridor() {
+    // The default lattice (±1 cm) cannot see that the corridor's axis is unconstrained;
+    // the Laplace covariance (H + Σ_odo⁻¹)⁻¹ spreads along it as far as the odometry's
+    // σ_xy and stays within a few millimetres across.
+    const auto world = test::corridor();
+    std::vector<Pose2> poses;
+    for (double x = -12.0; x <= 8.0; x += 1.0) poses.push_back({x, 0.0, 0.0});
+    const TiledGrid map = test::mapOf(world, poses);
+    const LikelihoodField field(map, 0.05);
+    const Pose2 previous{-3.0, 0.0, 0.0}, truth{-2.5, 0.2, 0.0};
+    const auto scan = test::castScan(world, truth, 181, M_PI, 8.0);
+    const Pose2 increment{0.45, 0.25, 0.0};
+    RbpfOptions o;
+    RandomStream a(3, 4, 5), b(3, 4, 5);
+    const ProposalResult lattice = improvedProposal(field, scan, previous, increment, o, a);
+    o.hessianCovariance = true;
+    const ProposalResult laplace = improvedProposal(field, scan, previous, increment, o, b);
+    const double sigmaXY = odometrySigmas(increment, o).x();
+    qInfo("sd along/across: lattice %.4f / %.4f, Laplace %.4f / %.4f m (odometry %.4f m)",
+          std::sqrt(lattice.covariance(0, 0)), std::sqrt(lattice.covariance(1, 1)),
+          std::sqrt(laplace.covariance(0, 0)), std::sqrt(laplace.covariance(1, 1)), sigmaXY);
+    QVERIFY(laplace.matched);
+    QVERIFY(std::sqrt(lattice.covariance(0, 0)) < 0.3 * sigmaXY);
+    QVERIFY(std::sqrt(laplace.covariance(0, 0)) > 0.7 * sigmaXY);
+    QVERIFY(std::sqrt(laplace.covariance(1, 1)) < 0.01);
+    QVERIFY(std::abs(laplace.pose.y - truth.y) < 0.015);
+  }
   void emptyMapFallsBackToOdometry() {
     const TiledGrid map;
     const LikelihoodField field(map, 0.05);

@@ -1,0 +1,189 @@
+#include "observation/branch_bound_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/angle.h"
+
+namespace pfslam {
+namespace {
+
+struct Node {
+  int yaw = 0;         // index into lattice.yaws
+  int dx = 0, dy = 0;  // first translation of the block, cells
+  int height = 0;      // block side 2^height
+  float bound = 0.0F;
+};
+
+float sumAt(const ScoreRaster& r, const std::vector<Eigen::Vector2i>& cells, int dx, int dy) {
+  float sum = 0.0F;
+  for (const Eigen::Vector2i& c : cells) sum += r.at(c.x() + dx, c.y() + dy);
+  return sum;
+}
+
+class Search {
+ public:
+  Search(const MaxPyramid& p, const WideMatchLattice& l) : pyramid_(p), lattice_(l) {}
+
+  void run(std::vector<Node> roots) {
+    std::sort(roots.begin(), roots.end(),
+              [](const Node& a, const Node& b) { return a.bound > b.bound; });
+    for (const Node& n : roots) expand(n);
+  }
+  bool found() const { return found_; }
+  const Node& best() const { return best_; }
+  long scored() const { return scored_; }
+  long& scoredRef() { return scored_; }
+
+ private:
+  void expand(const Node& n) {
+    if (found_ && n.bound <= best_.bound) return;
+    if (n.height == 0) {
+      best_ = n;
+      found_ = true;
+      return;
+    }
+    const int h = n.height - 1, s = 1 << h, w = lattice_.window;
+    Node children[4];
+    int count = 0;
+    for (int oy = 0; oy < 2; ++oy) {
+      for (int ox = 0; ox < 2; ++ox) {
+        const int dx = n.dx + ox * s, dy = n.dy + oy * s;
+        if (dx > w || dy > w) continue;  // the block starts outside the window
+        const auto& cells = lattice_.cells[static_cast<std::size_t>(n.yaw)];
+        children[count++] = {n.yaw, dx, dy, h, sumAt(pyramid_.level(h), cells, dx, dy)};
+        ++scored_;
+      }
+    }
+    std::sort(children, children + count,
+              [](const Node& a, const Node& b) { return a.bound > b.bound; });
+    for (int i = 0; i < count; ++i) expand(children[i]);
+  }
+
+  const MaxPyramid& pyramid_;
+  const WideMatchLattice& lattice_;
+  Node best_;
+  bool found_ = false;
+  long scored_ = 0;
+};
+
+WideMatchResult resultOf(const WideMatchLattice& l, const Pose2& guess, int yaw, int dx, int dy,
+                         double score) {
+  WideMatchResult r;
+  r.pose = {guess.x + dx * l.resolution, guess.y + dy * l.resolution,
+            wrapAngle(l.yaws[static_cast<std::size_t>(yaw)])};
+  r.score = score;
+  const std::size_t n = l.cells.empty() ? 0 : l.cells.front().size();
+  r.meanScore = n > 0 ? score / static_cast<double>(n) : 0.0;
+  return r;
+}
+
+}  // namespace
+
+WideMatchLattice wideMatchLattice(const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                                  double resolution, const WideMatchOptions& o) {
+  WideMatchLattice l;
+  l.resolution = resolution;
+  l.window = static_cast<int>(std::ceil(o.linearWindow / resolution - 1e-9));
+  const std::size_t stride = static_cast<std::size_t>(std::max(1, o.beamStride));
+  double range = resolution;
+  for (std::size_t i = 0; i < body.size(); i += stride)
+    range = std::max(range, static_cast<double>(body[i].norm()));
+  double step = o.angularStep;
+  if (step <= 0.0) step = std::acos(1.0 - resolution * resolution / (2.0 * range * range));
+  const int half = static_cast<int>(std::ceil(o.angularWindow / step - 1e-9));
+  const double inverse = 1.0 / resolution;
+  l.minCell = Eigen::Vector2i::Constant(1 << 30);
+  l.maxCell = Eigen::Vector2i::Constant(-(1 << 30));
+  for (int j = -half; j <= half; ++j) {
+    const double theta = guess.theta + j * step;
+    const double c = std::cos(theta), s = std::sin(theta);
+    l.yaws.push_back(theta);
+    auto& cells = l.cells.emplace_back();
+    for (std::size_t i = 0; i < body.size(); i += stride) {
+      const auto& p = body[i];
+      const Eigen::Vector2i cell(
+          static_cast<int>(std::floor((guess.x + c * p.x() - s * p.y()) * inverse)),
+          static_cast<int>(std::floor((guess.y + s * p.x() + c * p.y()) * inverse)));
+      cells.push_back(cell);
+      l.minCell = l.minCell.cwiseMin(cell);
+      l.maxCell = l.maxCell.cwiseMax(cell);
+    }
+  }
+  if (body.empty()) l.minCell = l.maxCell = Eigen::Vector2i::Zero();
+  return l;
+}
+
+int wideMatchLevels(const WideMatchLattice& l) {
+  int h = 0;
+  while ((1 << h) < 2 * l.window + 1) ++h;
+  return h + 1;
+}
+
+void wideMatchRegion(const WideMatchLattice& l, int& cx0, int& cy0, int& width, int& height) {
+  cx0 = l.minCell.x() - l.window;
+  cy0 = l.minCell.y() - l.window;
+  width = l.maxCell.x() - l.minCell.x() + 2 * l.window + 1;
+  height = l.maxCell.y() - l.minCell.y() + 2 * l.window + 1;
+}
+
+WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLattice& l,
+                                    const Pose2& guess) {
+  const int top = std::min(pyramid.levels(), wideMatchLevels(l)) - 1;
+  const int side = 1 << top, w = l.window;
+  Search search(pyramid, l);
+  std::vector<Node> roots;
+  for (int j = 0; j < static_cast<int>(l.yaws.size()); ++j) {
+    const auto& cells = l.cells[static_cast<std::size_t>(j)];
+    for (int dy = -w; dy <= w; dy += side) {
+      for (int dx = -w; dx <= w; dx += side) {
+        roots.push_back({j, dx, dy, top, sumAt(pyramid.level(top), cells, dx, dy)});
+        ++search.scoredRef();
+      }
+    }
+  }
+  search.run(std::move(roots));
+  if (!search.found()) return resultOf(l, guess, static_cast<int>(l.yaws.size()) / 2, 0, 0, 0.0);
+  const Node& b = search.best();
+  WideMatchResult r = resultOf(l, guess, b.yaw, b.dx, b.dy, b.bound);
+  r.nodesScored = search.scored();
+  return r;
+}
+
+WideMatchResult bruteForceMatch(const ScoreRaster& raster, const WideMatchLattice& l,
+                                const Pose2& guess) {
+  const int w = l.window;
+  int by = static_cast<int>(l.yaws.size()) / 2, bx = 0, bdy = 0;
+  float best = -1.0F;
+  long scored = 0;
+  for (int j = 0; j < static_cast<int>(l.yaws.size()); ++j) {
+    for (int dy = -w; dy <= w; ++dy) {
+      for (int dx = -w; dx <= w; ++dx) {
+        const float s = sumAt(raster, l.cells[static_cast<std::size_t>(j)], dx, dy);
+        ++scored;
+        if (s > best) {
+          best = s;
+          by = j;
+          bx = dx;
+          bdy = dy;
+        }
+      }
+    }
+  }
+  WideMatchResult r = resultOf(l, guess, by, bx, bdy, std::max(0.0F, best));
+  r.nodesScored = scored;
+  return r;
+}
+
+WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
+                          const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                          const WideMatchOptions& options) {
+  const WideMatchLattice lattice = wideMatchLattice(body, guess, grid.resolution(), options);
+  int cx0 = 0, cy0 = 0, width = 0, height = 0;
+  wideMatchRegion(lattice, cx0, cy0, width, height);
+  const MaxPyramid pyramid(likelihoodScores(grid, sigma, cx0, cy0, width, height),
+                           wideMatchLevels(lattice));
+  return branchAndBoundMatch(pyramid, lattice, guess);
+}
+
+}  // namespace pfslam

@@ -1,0 +1,77 @@
+#pragma once
+// Wide-window correlative scan matching by branch and bound over a max-pyramid (Olson,
+// "Real-time correlative scan matching", ICRA 2009; Hess, Kohler, Rapp, Andor,
+// "Real-time loop closure in 2D LIDAR SLAM", ICRA 2016, §V).
+//
+// The search space is the lattice of poses (x₀ + dx·r, y₀ + dy·r, θ₀ + j·δθ) around a
+// guess (x₀, y₀, θ₀), r the map's cell size, |dx|, |dy| ≤ w = ⌈linearWindow / r⌉ and
+// |j| ≤ ⌈angularWindow / δθ⌉; δθ defaults to Hess's acos(1 − r²/(2·d²)), d the farthest
+// endpoint, so that no endpoint moves more than one cell between yaw steps. The score of
+// a pose is Σ over endpoints of the raster's value in the endpoint's cell (endpoint cells
+// computed once per yaw, translations are whole-cell shifts of them). Branch and bound:
+// a node of height h stands for the 2^h × 2^h translations starting at its offset; its
+// bound is the sum of pyramid level h under the shifted endpoints, ≥ every leaf's score
+// below it. Nodes are expanded depth first, best bound first, and pruned when their bound
+// cannot beat the best leaf found; the result is the exact maximum over the lattice (ties
+// between equal scores: the first found).
+//
+// Frames: endpoints in the body frame (metres), poses body → world.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/pose2.h"
+#include "observation/score_pyramid.h"
+
+namespace pfslam {
+
+struct WideMatchOptions {
+  double linearWindow = 1.0;      // metres, half-width of the translation window
+  double angularWindow = 0.5236;  // radians, half-width of the yaw window (30°)
+  double angularStep = 0.0;       // radians between yaws; 0 = Hess's rule above
+  int beamStride = 1;             // use every n-th endpoint
+};
+
+struct WideMatchResult {
+  Pose2 pose;              // the best lattice pose
+  double score = 0.0;      // its score, Σ raster values
+  double meanScore = 0.0;  // score / endpoints used, in [0, 1]
+  long nodesScored = 0;    // bounds and leaves evaluated (for benchmarks)
+};
+
+// The lattice of one search: yaws and each yaw's endpoint cells (world cells at the
+// guess translation) and the translation window.
+struct WideMatchLattice {
+  int window = 0;                                   // w, cells
+  std::vector<double> yaws;                         // absolute headings θ₀ + j·δθ (radians)
+  std::vector<std::vector<Eigen::Vector2i>> cells;  // per yaw: endpoint cells
+  Eigen::Vector2i minCell{0, 0}, maxCell{0, 0};     // bounding box of all cells
+  double resolution = 0.05;
+};
+
+WideMatchLattice wideMatchLattice(const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                                  double resolution, const WideMatchOptions& options);
+
+// Pyramid levels needed so that one root node covers the window: ⌈log2(2w + 1)⌉ + 1.
+int wideMatchLevels(const WideMatchLattice& lattice);
+
+// The raster cells the search reads: [minCell − w, maxCell + w] (the origin of every
+// block the bounds read lies in it).
+void wideMatchRegion(const WideMatchLattice& lattice, int& cx0, int& cy0, int& width, int& height);
+
+// The exact lattice maximum by branch and bound over `pyramid` (built over at least
+// wideMatchRegion(), with at least wideMatchLevels() levels).
+WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLattice& lattice,
+                                    const Pose2& guess);
+
+// Every lattice pose scored at full resolution (for tests and benchmarks).
+WideMatchResult bruteForceMatch(const ScoreRaster& raster, const WideMatchLattice& lattice,
+                                const Pose2& guess);
+
+// Convenience for a TiledGrid: likelihood scores (σ metres) over the region, the pyramid,
+// and the branch-and-bound search from `guess`.
+WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
+                          const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                          const WideMatchOptions& options);
+
+}  // namespace pfslam

@@ -1,0 +1,50 @@
+#pragma once
+// ScoreRaster and MaxPyramid: the precomputed grids of the branch-and-bound correlative
+// scan matcher (Olson, "Real-time correlative scan matching", ICRA 2009; Hess, Kohler,
+// Rapp, Andor, "Real-time loop closure in 2D LIDAR SLAM", ICRA 2016, §V.B).
+//
+// ScoreRaster: a dense rectangle of per-cell scores in [0, 1] (cells of the source map,
+// world cell (cx, cy) covers [cx·res, (cx+1)·res) × [cy·res, (cy+1)·res)), 0 outside.
+// MaxPyramid level h holds, at cell (cx, cy), the maximum of level 0 over the
+// 2^h × 2^h block of cells [cx, cx + 2^h) × [cy, cy + 2^h), so that the sum of level h
+// under a scan's endpoints bounds the score of every translation of that block.
+#include <cstdint>
+#include <vector>
+
+#include "mapping/tiled_grid.h"
+
+namespace pfslam {
+
+struct ScoreRaster {
+  int cx0 = 0, cy0 = 0;       // world cell of values[0]
+  int width = 0, height = 0;  // cells
+  double resolution = 0.05;   // metres per cell
+  std::vector<float> values;  // row-major, width × height
+
+  float at(int cx, int cy) const {
+    const int u = cx - cx0, v = cy - cy0;
+    if (u < 0 || v < 0 || u >= width || v >= height) return 0.0F;
+    return values[static_cast<std::size_t>(v) * width + u];
+  }
+};
+
+// The likelihood field of `grid` as scores: exp(−d²/(2σ²)) for a cell whose centre is d
+// metres from the nearest occupied cell centre (d below the field's truncation), 0 beyond
+// it and in unknown space (Thrun et al., Probabilistic Robotics §6.4). Covers the cells
+// [cx0, cx0 + width) × [cy0, cy0 + height).
+ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int cy0, int width,
+                             int height);
+
+class MaxPyramid {
+ public:
+  // Levels 0 … levels−1 of `base` (level 0 is `base` itself).
+  MaxPyramid(ScoreRaster base, int levels);
+
+  int levels() const { return static_cast<int>(levels_.size()); }
+  const ScoreRaster& level(int h) const { return levels_[static_cast<std::size_t>(h)]; }
+
+ private:
+  std::vector<ScoreRaster> levels_;
+};
+
+}  // namespace pfslam

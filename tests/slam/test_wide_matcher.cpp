@@ -1,0 +1,138 @@
+// The branch-and-bound wide-window scan matcher (observation/branch_bound_matcher.h):
+// it returns the exact lattice maximum (the same score as scoring every lattice pose at
+// full resolution), its pyramid bounds every block it stands for, and in a mapped room it
+// finds a pose 0.8 m and 23° away from the guess, where the local correlative search and
+// Gauss–Newton (scan_refiner.h) stay in a wrong local optimum.
+#include <QtTest>
+
+#include <cmath>
+#include <random>
+
+#include "observation/branch_bound_matcher.h"
+#include "observation/likelihood_field.h"
+#include "observation/scan_refiner.h"
+#include "rbpf_synthetic_world.h"
+
+using namespace pfslam;
+
+namespace {
+
+double angleError(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * M_PI));
+}
+
+// A random raster of scores in [0, 1] with a few exact ties (0 and 1 values).
+ScoreRaster randomRaster(int cx0, int cy0, int w, int h, std::mt19937& rng) {
+  ScoreRaster r;
+  r.cx0 = cx0, r.cy0 = cy0, r.width = w, r.height = h;
+  std::uniform_real_distribution<float> u(0.0F, 1.0F);
+  r.values.resize(static_cast<std::size_t>(w) * h);
+  for (float& v : r.values) {
+    const float x = u(rng);
+    v = x < 0.3F ? 0.0F : x;
+  }
+  return r;
+}
+
+}  // namespace
+
+class TestWideMatcher : public QObject {
+  Q_OBJECT
+ private slots:
+  void pyramidBoundsItsBlocks() {
+    std::mt19937 rng(7);
+    const ScoreRaster base = randomRaster(-5, 3, 23, 17, rng);
+    const MaxPyramid pyramid(base, 4);
+    for (int h = 1; h < 4; ++h) {
+      for (int cy = 3; cy < 20; ++cy) {
+        for (int cx = -5; cx < 18; ++cx) {
+          float m = 0.0F;
+          for (int y = cy; y < cy + (1 << h); ++y)
+            for (int x = cx; x < cx + (1 << h); ++x) m = std::max(m, base.at(x, y));
+          QCOMPARE(pyramid.level(h).at(cx, cy), m);
+        }
+      }
+    }
+  }
+  void equalsBruteForceOnSmallCases() {
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<float> u(-1.5F, 1.5F);
+      std::vector<Eigen::Vector2f> body(25);
+      for (auto& p : body) p = {u(rng), u(rng)};
+      const Pose2 guess{0.3, -0.2, 0.4};
+      WideMatchOptions o;
+      o.linearWindow = 0.3;  // ±6 cells
+      o.angularWindow = 0.1;
+      o.angularStep = 0.02;  // 11 yaws
+      const WideMatchLattice lattice = wideMatchLattice(body, guess, 0.05, o);
+      int cx0, cy0, w, h;
+      wideMatchRegion(lattice, cx0, cy0, w, h);
+      const ScoreRaster raster = randomRaster(cx0, cy0, w, h, rng);
+      const MaxPyramid pyramid(raster, wideMatchLevels(lattice));
+      const WideMatchResult bb = branchAndBoundMatch(pyramid, lattice, guess);
+      const WideMatchResult bf = bruteForceMatch(raster, lattice, guess);
+      QCOMPARE(lattice.yaws.size(), std::size_t{11});
+      QCOMPARE(bb.score, bf.score);
+      // Random scores: the maximum is unique, so the poses agree too.
+      QCOMPARE(bb.pose.x, bf.pose.x);
+      QCOMPARE(bb.pose.y, bf.pose.y);
+      QCOMPARE(bb.pose.theta, bf.pose.theta);
+    }
+  }
+  void equalsBruteForceOnAMappedRoom() {
+    const auto world = test::room();
+    const TiledGrid map = test::mapOf(world, {{0.0, 0.0, 0.0}, {-1.5, 1.0, 2.0}});
+    const Pose2 truth{0.4, 0.3, 0.2};
+    const auto scan = test::castScan(world, truth, 181);
+    WideMatchOptions o;
+    o.linearWindow = 0.4;
+    o.angularWindow = 0.06;
+    const Pose2 guess{truth.x + 0.2, truth.y - 0.15, truth.theta + 0.04};
+    const WideMatchLattice lattice = wideMatchLattice(scan, guess, map.resolution(), o);
+    int cx0, cy0, w, h;
+    wideMatchRegion(lattice, cx0, cy0, w, h);
+    const ScoreRaster raster = likelihoodScores(map, 0.05, cx0, cy0, w, h);
+    const WideMatchResult bb = wideMatch(map, 0.05, scan, guess, o);
+    const WideMatchResult bf = bruteForceMatch(raster, lattice, guess);
+    QCOMPARE(bb.score, bf.score);
+    QVERIFY(bf.meanScore > 0.8);
+    // A map prunes: far fewer bounds and leaves scored than lattice poses.
+    QVERIFY(bb.nodesScored * 4 < bf.nodesScored);
+  }
+  void findsTheTruePoseWhereTheLocalMatcherCannot() {
+    const auto world = test::room();
+    // The rbpf presets' map: likelihood field truncated at 0.15 m.
+    TiledGridParams params;
+    params.maxDistance = 0.15;
+    const TiledGrid map =
+        test::mapOf(world, {{0.0, 0.0, 0.0}, {-1.5, 1.0, 2.0}, {2.0, 1.5, -1.0}}, params);
+    const LikelihoodField field(map, 0.05);
+    const Pose2 truth{0.4, 0.3, 0.2};
+    const auto scan = test::castScan(world, truth);
+    // Odometry 0.9 m and 26° off (a fast turn with wheel slip).
+    const Pose2 guess{truth.x + 0.7, truth.y - 0.55, truth.theta + 0.45};
+    const RefinedMatch local = refineScan(field, scan, guess, ScanRefinerOptions{});
+    const WideMatchOptions o;  // ±1 m × ±30° at full resolution
+    QVERIFY(o.linearWindow >= 1.0 && o.angularWindow >= 0.5235);
+    const WideMatchResult wide = wideMatch(map, 0.05, scan, guess, o);
+    const RefinedMatch refined = refineScan(field, scan, wide.pose, ScanRefinerOptions{});
+    qInfo(
+        "local error %.3f m %.3f rad (matched %.2f); wide %.3f m %.4f rad (mean score %.2f, "
+        "%ld nodes); refined %.4f m",
+        std::hypot(local.pose.x - truth.x, local.pose.y - truth.y),
+        angleError(local.pose.theta, truth.theta), local.matchedFraction,
+        std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y),
+        angleError(wide.pose.theta, truth.theta), wide.meanScore, wide.nodesScored,
+        std::hypot(refined.pose.x - truth.x, refined.pose.y - truth.y));
+    QVERIFY(std::hypot(local.pose.x - truth.x, local.pose.y - truth.y) > 0.3);
+    QVERIFY(std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y) < 0.075);
+    QVERIFY(angleError(wide.pose.theta, truth.theta) < 0.01);
+    QVERIFY(wide.meanScore > 0.7);
+    QVERIFY(std::hypot(refined.pose.x - truth.x, refined.pose.y - truth.y) < 0.015);
+    QVERIFY(angleError(refined.pose.theta, truth.theta) < 0.005);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestWideMatcher)
+#include "test_wide_matcher.moc"

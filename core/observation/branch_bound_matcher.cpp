@@ -186,4 +186,14 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
   return branchAndBoundMatch(pyramid, lattice, guess);
 }
 
+WideMatchResult wideMatch(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                          const Pose2& guess, const WideMatchOptions& options) {
+  const WideMatchLattice lattice = wideMatchLattice(body, guess, grid.resolution(), options);
+  int cx0 = 0, cy0 = 0, width = 0, height = 0;
+  wideMatchRegion(lattice, cx0, cy0, width, height);
+  const MaxPyramid pyramid(occupancyScores(grid, cx0, cy0, width, height),
+                           wideMatchLevels(lattice));
+  return branchAndBoundMatch(pyramid, lattice, guess);
+}
+
 }  // namespace pfslam

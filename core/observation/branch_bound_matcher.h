@@ -74,4 +74,8 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
                           const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
                           const WideMatchOptions& options);
 
+// The same over the pf engine's map (occupancyScores()).
+WideMatchResult wideMatch(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                          const Pose2& guess, const WideMatchOptions& options);
+
 }  // namespace pfslam

@@ -16,6 +16,21 @@ void parseCorrelationOptions(JsonFields& f, CorrelationOptions& o) {
   f.read("shiftPenalty", o.shiftPenalty);
   f.read("yawPenalty", o.yawPenalty);
   f.read("subCellRefine", o.subCellRefine);
+  f.read("wideMatch", o.wideMatch);
+  f.read("wideMatchBelow", o.wideMatchBelow);
+  f.read("wideMinScore", o.wideMinScore);
+  f.read("wideLinearWindow", o.wide.linearWindow);
+  f.read("wideAngularWindow", o.wide.angularWindow);
+  f.read("wideAngularStep", o.wide.angularStep);
+  if (!(o.wideMatchBelow >= 0.0 && o.wideMatchBelow <= 1.0))
+    f.fail("wideMatchBelow", "expected a number in [0, 1]");
+  if (!(o.wideMinScore >= 0.0 && o.wideMinScore <= 1.0))
+    f.fail("wideMinScore", "expected a number in [0, 1]");
+  if (!(o.wide.linearWindow > 0.0 && o.wide.linearWindow <= 5.0))
+    f.fail("wideLinearWindow", "expected metres in (0, 5]");
+  if (!(o.wide.angularWindow > 0.0 && o.wide.angularWindow <= 3.1416))
+    f.fail("wideAngularWindow", "expected radians in (0, pi]");
+  f.requireNonNegative("wideAngularStep", o.wide.angularStep);
   if (o.windowHalfCells < 0 || o.windowHalfCells > 24)
     f.fail("windowHalfCells", "expected an integer in [0, 24]");
   if (o.yawOffsets < 1) f.fail("yawOffsets", "expected an integer >= 1");
@@ -35,7 +50,13 @@ nlohmann::json toJson(const CorrelationOptions& o) {
           {"temperature", o.temperature},
           {"shiftPenalty", o.shiftPenalty},
           {"yawPenalty", o.yawPenalty},
-          {"subCellRefine", o.subCellRefine}};
+          {"subCellRefine", o.subCellRefine},
+          {"wideMatch", o.wideMatch},
+          {"wideMatchBelow", o.wideMatchBelow},
+          {"wideMinScore", o.wideMinScore},
+          {"wideLinearWindow", o.wide.linearWindow},
+          {"wideAngularWindow", o.wide.angularWindow},
+          {"wideAngularStep", o.wide.angularStep}};
 }
 
 }  // namespace pfslam

@@ -4,6 +4,8 @@
 // offsets; the particle moves to the best one; weights by softmax of the scores).
 #include <nlohmann/json_fwd.hpp>
 
+#include "observation/branch_bound_matcher.h"
+
 namespace pfslam {
 
 enum class CorrelationScore {
@@ -34,6 +36,17 @@ struct CorrelationOptions {
   // fitted peak (up to ±½ cell, ±½ yaw step) instead of the lattice point. false = the
   // reports' whole-cell shift.
   bool subCellRefine = false;
+  // Wide-window recovery of the cloud (branch_bound_matcher.h): when, after the local
+  // match, fewer than wideMatchBelow of the best particle's endpoints lie on or next to
+  // an occupied cell, a branch-and-bound search over ±wide.linearWindow metres ×
+  // ±wide.angularWindow radians around its pose looks for the scan; if its mean score
+  // (occupancyScores(), in [0, 1]) reaches wideMinScore and it explains more endpoints,
+  // every particle is moved rigidly with the best one onto the recovered pose (the
+  // odometry since the last scan taken as an outlier). false = the local window only.
+  bool wideMatch = false;
+  double wideMatchBelow = 0.5;
+  double wideMinScore = 0.5;
+  WideMatchOptions wide;
 };
 
 class JsonFields;

@@ -44,6 +44,46 @@ ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int c
   return r;
 }
 
+namespace {
+
+// Smoothed raster value at world point (x, y), 0 outside the grid.
+std::uint8_t smoothedAt(const OccupancyGrid& grid, double x, double y) {
+  const Eigen::Vector2i c = grid.cellOf(x, y);
+  if (!grid.contains(c.x(), c.y())) return 0;
+  return grid.smoothedRaster()[grid.rasterCell(c.x(), c.y())];
+}
+
+}  // namespace
+
+ScoreRaster occupancyScores(const OccupancyGrid& grid, int cx0, int cy0, int width, int height) {
+  ScoreRaster r;
+  r.cx0 = cx0;
+  r.cy0 = cy0;
+  r.width = std::max(0, width);
+  r.height = std::max(0, height);
+  const double res = grid.resolution();
+  r.resolution = res;
+  r.values.assign(static_cast<std::size_t>(r.width) * r.height, 0.0F);
+  for (int v = 0; v < r.height; ++v) {
+    float* row = r.values.data() + static_cast<std::size_t>(v) * r.width;
+    const double y = (cy0 + v + 0.5) * res;
+    for (int u = 0; u < r.width; ++u) row[u] = 0.5F * smoothedAt(grid, (cx0 + u + 0.5) * res, y);
+  }
+  return r;
+}
+
+double nearOccupiedFraction(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                            const Pose2& pose) {
+  if (body.empty()) return 0.0;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::size_t near = 0;
+  for (const auto& p : body) {
+    if (smoothedAt(grid, pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y()) > 0)
+      ++near;
+  }
+  return static_cast<double>(near) / static_cast<double>(body.size());
+}
+
 MaxPyramid::MaxPyramid(ScoreRaster base, int levels) {
   levels_.reserve(static_cast<std::size_t>(std::max(1, levels)));
   levels_.push_back(std::move(base));

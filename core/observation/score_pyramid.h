@@ -11,6 +11,11 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "geometry/pose2.h"
+
+#include "mapping/occupancy_grid.h"
 #include "mapping/tiled_grid.h"
 
 namespace pfslam {
@@ -34,6 +39,16 @@ struct ScoreRaster {
 // [cx0, cx0 + width) × [cy0, cy0 + height).
 ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int cy0, int width,
                              int height);
+
+// The pf engine's map as scores: its smoothed binarised raster / 2 (1 on an occupied
+// cell, ½ next to one, 0 elsewhere; OccupancyGrid::smoothedRaster), read at each world
+// cell's centre, over the same kind of rectangle.
+ScoreRaster occupancyScores(const OccupancyGrid& grid, int cx0, int cy0, int width, int height);
+
+// Fraction of `body`'s endpoints (seen from `pose`) on or next to an occupied cell of
+// `grid` (smoothed raster > 0): how well the scan is explained at `pose`.
+double nearOccupiedFraction(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
+                            const Pose2& pose);
 
 class MaxPyramid {
  public:

@@ -39,6 +39,7 @@ void ParticleSlamEngine::reset(DatasetPtr dataset) {
   particles_ = ParticleSet(options_.filter.particles, Pose2{});
   matches_.assign(options_.filter.particles, MatchResult{});
   steps_ = 0;
+  wideRecoveries_ = 0;
   best_ = 0;
   last_ = StepStats{};
   texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
@@ -116,7 +117,23 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   }
   particles_.normalise();
   best_ = particles_.bestIndex();
+  if (options_.correlation.wideMatch) wideRecover();
   stats.updateMs = msSince(start);
+}
+
+void ParticleSlamEngine::wideRecover() {
+  const CorrelationOptions& o = options_.correlation;
+  const auto& hits = map_.preparedScan().hits;
+  const OccupancyGrid& grid = map_.grid();
+  auto& poses = particles_.poses();
+  const Pose2 best = poses[best_];
+  const double before = nearOccupiedFraction(grid, hits, best);
+  if (before >= o.wideMatchBelow) return;
+  const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
+  if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, w.pose) <= before) return;
+  // x_i ← x_wide ⊕ (x_best⁻¹ ⊕ x_i): the cloud keeps its shape around the recovered pose.
+  for (Pose2& p : poses) p = w.pose * Pose2::between(best, p);
+  ++wideRecoveries_;
 }
 
 void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {

@@ -35,11 +35,16 @@ class ParticleSlamEngine : public SlamEngine {
   const ParticleSet& particles() const { return particles_; }
   const EngineMap& map() const { return map_; }
   const SlamOptions& options() const { return options_; }
+  // Scans at which the wide-window match moved the cloud (CorrelationOptions::wideMatch).
+  std::size_t wideRecoveries() const { return wideRecoveries_; }
 
  private:
   void predict(const MotionInput& motion, std::size_t step, StepStats& stats);
   void update(const Event& event, StepStats& stats);
   void correlate(StepStats& stats);
+  // CorrelationOptions::wideMatch: moves the cloud onto the wide match of the best
+  // particle when its local match explains too few endpoints.
+  void wideRecover();
   void resampleIfNeeded(std::size_t step, StepStats& stats);
   // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
   // texture-mapped at the best particle's pose at its time: interpolated between the
@@ -59,6 +64,7 @@ class ParticleSlamEngine : public SlamEngine {
   std::vector<std::size_t> drawn_;
   std::unique_ptr<Workspaces> workspaces_;
   std::size_t steps_ = 0;
+  std::size_t wideRecoveries_ = 0;
   std::size_t best_ = 0;
   StepStats last_;
   TextureFeed texture_;

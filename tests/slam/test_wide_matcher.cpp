@@ -9,6 +9,7 @@
 #include <random>
 
 #include "observation/branch_bound_matcher.h"
+#include "observation/correlation_matcher.h"
 #include "observation/likelihood_field.h"
 #include "observation/scan_refiner.h"
 #include "rbpf_synthetic_world.h"
@@ -131,6 +132,36 @@ class TestWideMatcher : public QObject {
     QVERIFY(wide.meanScore > 0.7);
     QVERIFY(std::hypot(refined.pose.x - truth.x, refined.pose.y - truth.y) < 0.015);
     QVERIFY(angleError(refined.pose.theta, truth.theta) < 0.005);
+  }
+  void findsThePoseOnThePfMap() {
+    // The pf engine's dense occupancy grid (smoothed raster scores): the reports' 9×9-cell,
+    // ±1° correlation window cannot reach a pose 0.9 m and 26° off; the wide search does.
+    const auto world = test::room();
+    OccupancyGrid grid;
+    for (const Pose2& p : {Pose2{0.0, 0.0, 0.0}, Pose2{-1.5, 1.0, 2.0}, Pose2{2.0, 1.5, -1.0}}) {
+      PreparedScan scan;
+      scan.hits = test::castScan(world, p);
+      grid.integrate(scan, p);
+    }
+    const Pose2 truth{0.4, 0.3, 0.2};
+    const auto scan = test::castScan(world, truth);
+    const Pose2 guess{truth.x + 0.7, truth.y - 0.55, truth.theta + 0.45};
+    CorrelationWorkspace work;
+    const MatchResult local =
+        CorrelationMatcher(CorrelationOptions{}).match(grid, scan, guess, work);
+    const WideMatchResult wide = wideMatch(grid, scan, guess, WideMatchOptions{});
+    qInfo(
+        "pf map: local error %.3f m, wide %.3f m %.4f rad (mean score %.2f); near occupied "
+        "%.2f at the guess, %.2f at the wide pose",
+        std::hypot(local.pose.x - truth.x, local.pose.y - truth.y),
+        std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y),
+        angleError(wide.pose.theta, truth.theta), wide.meanScore,
+        nearOccupiedFraction(grid, scan, guess), nearOccupiedFraction(grid, scan, wide.pose));
+    QVERIFY(std::hypot(local.pose.x - truth.x, local.pose.y - truth.y) > 0.5);
+    QVERIFY(std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y) < 0.075);
+    QVERIFY(angleError(wide.pose.theta, truth.theta) < 0.01);
+    QVERIFY(nearOccupiedFraction(grid, scan, guess) < 0.3);
+    QVERIFY(nearOccupiedFraction(grid, scan, wide.pose) > 0.9);
   }
 };
 

@@ -39,6 +39,32 @@ class TestE2eSim : public QObject {
     // truth raster, so occupied recall is low, 0.19, and not asserted).
     QVERIFY(m.accuracy > 0.9);
   }
+  void ece276aPresetHalvesTheDeadReckoningError() {
+    // The README's example: the whole simulated route with the ece276a preset. Measured
+    // (pf / dr ATE mean) before the preset's logOddsMiss went from 1.386 (= logOddsHit)
+    // to 0.4: seed 1 0.306 / 0.275 m, the filter worse than no filter: one grazing or
+    // noisy ray erased a pillar or a wall cell, and the map lost the features the
+    // correlation holds on to. Measured with 0.4 (ATE rmse, pf / dr): seed 1 0.021 /
+    // 0.312 m, seed 2 0.015 / 0.246 m, seed 3 0.017 / 0.366 m.
+    const SlamOptions o = loadSlamOptions(findPreset("ece276a"));
+    for (std::uint64_t seed : {1, 2, 3}) {
+      sim::SimOptions so = sim::demoOptions(seed);
+      so.renderImages = false;
+      Dataset data = sim::simulate(so);
+      data.rgbd.clear();
+      const auto d = std::make_shared<const Dataset>(std::move(data));
+      const auto session = test::runEngines(d, o, {"pf", "dr"});
+      QVERIFY(session->finished());
+      const TrajectoryError pf =
+          compareTrajectories(session->engine(0).snapshot()->trajectory, d->groundTruth->poses);
+      const TrajectoryError dr =
+          compareTrajectories(session->engine(1).snapshot()->trajectory, d->groundTruth->poses);
+      qInfo("seed %llu: ATE rmse pf %.3f m, dr %.3f m", static_cast<unsigned long long>(seed),
+            pf.ateRmse, dr.ateRmse);
+      // Old preset, in memory: seed 1 pf 0.293 m, dr 0.312 m. Now: see the line above.
+      QVERIFY2(pf.ateRmse < 0.5 * dr.ateRmse, "pf at most half the dead-reckoning error");
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestE2eSim)

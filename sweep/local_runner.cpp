@@ -55,6 +55,12 @@ bool recordOutcome(const SweepRun& run, const SweepLayout& layout, const Process
   return false;
 }
 
+void recordSpawnFailure(const SweepRun& run, const SweepLayout& layout, const std::string& why) {
+  const nlohmann::json failure = {
+      {"id", run.id}, {"exitStatus", -1}, {"signal", 0}, {"stderrTail", why}};
+  writeFileAtomically(layout.failure(run.id), failure.dump(2) + "\n");
+}
+
 std::string duration(double s) {
   char buf[32];
   const long t = std::lround(s);
@@ -120,8 +126,16 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
       const SweepRun& run = *todo[next++];
       std::error_code ec;
       std::filesystem::remove_all(layout.runDir(run.id), ec);  // a partial folder of a killed run
-      const pid_t pid = spawnProcess(options.pfslam, runArguments(run, spec, layout.runDir(run.id)),
-                                     layout.stderrLog(run.id));
+      pid_t pid = -1;
+      try {
+        pid = spawnProcess(options.pfslam, runArguments(run, spec, layout.runDir(run.id)),
+                           layout.stderrLog(run.id));
+      } catch (const Error& e) {  // e.g. the executable replaced mid-sweep: this run fails
+        recordSpawnFailure(run, layout, e.what());
+        ++p.failed;
+        notify();
+        continue;
+      }
       active[pid] = {&run, std::chrono::steady_clock::now()};
       p.running = active.size();
       notify();

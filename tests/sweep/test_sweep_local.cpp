@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -25,12 +26,27 @@ std::filesystem::path pfslamBinary() {
   return std::filesystem::path(dir ? dir : ".") / "app" / "pfslam";
 }
 
+// 6 s of the demo robot written once by `pfslam sim` (no RGB-D): loading it costs far
+// less than building the in-memory demo in every run process.
+const std::filesystem::path& simFolder() {
+  static test::TempDir dir;
+  static const std::filesystem::path folder = [] {
+    const auto out = dir / "sim-1";
+    const std::string cmd = "'" + pfslamBinary().string() + "' sim --out '" + out.string() +
+                            "' --seed 1 --duration 6 --rgbd-rate 0 --quiet";
+    if (std::system(cmd.c_str()) != 0) qFatal("pfslam sim failed");
+    return out;
+  }();
+  return folder;
+}
+
 SweepSpec fourRuns() {
-  return parseSweepSpec(nlohmann::json::parse(R"({
-    "datasets": ["demo:1"], "engines": ["pf"],
+  nlohmann::json spec = nlohmann::json::parse(R"({
+    "engines": ["pf"], "preset": "demo",
     "axes": [{"key": "filter.particles", "values": [4, 8]}],
-    "seeds": [1, 2], "run": {"end": 4}})"),
-                        ".");
+    "seeds": [1, 2]})");
+  spec["datasets"] = {simFolder().string()};
+  return parseSweepSpec(spec, ".");
 }
 
 std::vector<std::string> lines(const std::filesystem::path& file) {
@@ -141,6 +157,12 @@ class TestSweepLocal : public QObject {
         QVERIFY(std::filesystem::exists(layout.runDir(r.run.id) / "trajectory_pf.tum"));  // kept
       }
     }
+    // An executable that cannot start fails every run, and the sweep still completes.
+    const auto none =
+        runLocally(runs, spec, SweepLayout{dir / "nobin"}, {dir / "no-such-pfslam", 2, false}, {});
+    QCOMPARE(none.failed, std::size_t(4));
+    QVERIFY(readResults(runs, SweepLayout{dir / "nobin"})[0].stderrTail.find("cannot start") !=
+            std::string::npos);
     // Re-running with a working pfslam runs only the failed ones and clears their records.
     const auto retry = runLocally(runs, spec, layout, {pfslamBinary(), 2, false}, {});
     QCOMPARE(retry.skipped, std::size_t(2));

@@ -17,12 +17,14 @@ mkdir "$tmp/cluster"
 cleanup() { "$here/slurm_cluster.sh" stop "$tmp/cluster" || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 
-# 6 runs: particles 4, 8, 150 x seeds 1, 2 on the first 6 s of the demo; task i runs run i,
-# tasks 4 and 5 (150 particles) are the slow ones, so task 4 is killed while it runs.
-cat >"$tmp/spec.json" <<'SPEC'
-{"datasets": ["demo:1"], "engines": ["pf"],
- "axes": [{"key": "filter.particles", "values": [4, 8, 150]}],
- "seeds": [1, 2], "run": {"end": 6}}
+# 6 runs: particles 4, 8, 400 x seeds 1, 2 on 8 s of the demo robot (written once by
+# `pfslam sim`, no RGB-D); task i runs run i, tasks 4 and 5 (400 particles) are the slow
+# ones, so task 4 is killed while it runs.
+"$pfslam" sim --out "$tmp/sim-1" --seed 1 --duration 8 --rgbd-rate 0 --quiet
+cat >"$tmp/spec.json" <<SPEC
+{"datasets": ["$tmp/sim-1"], "engines": ["pf"], "preset": "demo",
+ "axes": [{"key": "filter.particles", "values": [4, 8, 400]}],
+ "seeds": [1, 2]}
 SPEC
 
 "$pfslam" sweep "$tmp/spec.json" --out "$tmp/local" --jobs 2 --quiet
@@ -46,7 +48,7 @@ grep -q -- "--array=0-5%2" "$tmp/slurm/sweep.sbatch" || fail "sbatch script lack
 killed=""
 for _ in $(seq 2400); do
   if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
-    sleep 1
+    sleep 0.5
     scancel "${job}_4"
     killed=yes
     break

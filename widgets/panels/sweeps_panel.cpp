@@ -15,6 +15,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -97,6 +98,8 @@ SweepsPanel::SweepsPanel(QWidget* parent)
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(table_);
   split->addWidget(scroll);
+  split->setStretchFactor(0, 1);  // the figure gets two thirds of the height
+  split->setStretchFactor(1, 2);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(title_);
   layout->addLayout(top);
@@ -198,7 +201,10 @@ void SweepsPanel::showFigure(int index) {
     figure_->setText(tr("No figure: no finished run has an error to plot."));
     return;
   }
-  figure_->setPixmap(QPixmap(figures_->itemData(index).toString()));
+  // Fitted to the panel's width (the figures are 800 px wide), never enlarged.
+  const QPixmap pixmap(figures_->itemData(index).toString());
+  const int width = std::min(pixmap.width(), std::max(320, table_->width() - 8));
+  figure_->setPixmap(pixmap.scaledToWidth(width, Qt::SmoothTransformation));
 }
 
 int SweepsPanel::selectedSummary() const {

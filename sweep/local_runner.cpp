@@ -140,6 +140,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
       p.running = active.size();
       notify();
     }
+    if (active.empty()) continue;  // every remaining run failed to start
     ProcessResult result;
     const pid_t pid = waitAnyChild(result);
     if (pid < 0) throw Error("sweep: lost track of the run processes");

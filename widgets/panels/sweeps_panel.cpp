@@ -98,8 +98,7 @@ SweepsPanel::SweepsPanel(QWidget* parent)
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(table_);
   split->addWidget(scroll);
-  split->setStretchFactor(0, 1);  // the figure gets two thirds of the height
-  split->setStretchFactor(1, 2);
+  split->setSizes({200, 400});  // proportions: the figure gets two thirds of the height
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(title_);
   layout->addLayout(top);

@@ -12,6 +12,7 @@
 #include "io/text_tokens.h"
 #include "io/thor_loader.h"
 #include "sim/demo_dataset.h"
+#include "sim/scenario.h"
 
 namespace pfslam {
 
@@ -66,6 +67,19 @@ std::optional<std::uint64_t> demoSeed(const std::string& name) {
   return seed;
 }
 
+// "sim:NAME" → (NAME, 1), "sim:NAME:SEED" → (NAME, SEED); nullopt for anything else.
+std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::string& name) {
+  if (!name.starts_with("sim:")) return std::nullopt;
+  const std::string rest = name.substr(4);
+  const auto colon = rest.find(':');
+  std::uint64_t seed = 1;
+  if (colon != std::string::npos && !parseInteger(std::string_view(rest).substr(colon + 1), seed)) {
+    throw DataError("dataset '" + name + "': expected sim:SCENARIO[:SEED] with SEED an " +
+                    "unsigned integer");
+  }
+  return std::pair{rest.substr(0, colon), seed};
+}
+
 }  // namespace
 
 Dataset openDataset(const std::string& pathOrName, const LoadOptions& options, ProgressFn progress,
@@ -79,9 +93,23 @@ Dataset openDataset(const std::string& pathOrName, const LoadOptions& options, P
     reportProgress(progress, stop, 1, 1);
     return d;
   }
+  if (const auto scenario = scenarioOf(pathOrName);
+      scenario && !std::filesystem::exists(pathOrName, ec)) {
+    validateLoadOptions(options);
+    if (!reportProgress(progress, stop, 0, 1)) throw Cancelled();
+    Dataset d;
+    try {
+      d = sim::makeScenarioDataset(scenario->first, scenario->second);
+    } catch (const ConfigError& e) {
+      throw DataError("dataset '" + pathOrName + "': " + e.what());
+    }
+    applyLoadOptions(d, options);
+    reportProgress(progress, stop, 1, 1);
+    return d;
+  }
   if (!std::filesystem::exists(pathOrName, ec)) {
     throw DataError("dataset '" + pathOrName +
-                    "' not found (expected a file, a folder or demo[:SEED])");
+                    "' not found (expected a file, a folder, demo[:SEED] or sim:SCENARIO[:SEED])");
   }
   const Loader* loader = builtinLoaders().find(pathOrName);
   if (loader == nullptr) {

@@ -29,9 +29,12 @@ class LoaderRegistry {
 // The registry of built-in loaders (created once, thread-safe).
 const LoaderRegistry& builtinLoaders();
 
-// Opens a dataset file or folder with the best built-in loader, or the simulated demo
-// for "demo" / "demo:SEED" (seed an unsigned integer, default 1). Throws DataError
-// naming the path when it does not exist or no loader can read it.
+// Opens a dataset file or folder with the best built-in loader, the simulated demo
+// for "demo" / "demo:SEED" (seed an unsigned integer, default 1), or a stress scenario
+// for "sim:SCENARIO" / "sim:SCENARIO:SEED" (sim/scenario.h: the records the CARMEN log
+// of `pfslam sim --scenario` holds, in memory, scored by its ground truth; relations
+// come with the written log). Throws DataError naming the path when it does not exist,
+// no loader can read it, or the scenario is unknown (listing the known ones).
 Dataset openDataset(const std::string& pathOrName, const LoadOptions& options = {},
                     ProgressFn progress = {}, std::stop_token stop = {});
 

@@ -14,6 +14,7 @@
 #include "eval/relations.h"
 #include "geometry/angle.h"
 #include "io/carmen_loader.h"
+#include "io/io_test_util.h"
 #include "io/laser_usability.h"
 #include "io/loader_registry.h"
 #include "sim/carmen_writer.h"
@@ -243,6 +244,20 @@ class TestScenarioExport : public QObject {
     QVERIFY2(errors.contains("field of view is 50.0 deg") && errors.contains("at least 60"),
              qPrintable(errors));
     QVERIFY(!std::filesystem::exists(tmp / "o2" / "report.json"));
+  }
+
+  // openDataset("sim:NAME:SEED") holds the scenario in memory; an unknown name lists them.
+  void openScenarioByName() {
+    const Dataset d = openDataset("sim:laser-variants:2");
+    const ScenarioRun run = makeScenarioRun("laser-variants", 2);
+    QCOMPARE(d.format, std::string("carmen"));
+    QCOMPARE(d.name, std::string("laser-variants-2"));
+    QCOMPARE(d.scans.size(), run.dataset.scans.size());
+    QVERIFY(d.scans.back().ranges == run.dataset.scans.back().ranges);
+    QVERIFY(d.groundTruth.has_value());
+    PFSLAM_EXPECT_DATA_ERROR(openDataset("sim:corridor:1"), "sim:corridor:1", "unknown scenario",
+                             "long-corridor", "big-loop");
+    PFSLAM_EXPECT_DATA_ERROR(openDataset("sim:big-loop:x"), "SEED");
   }
 
   // The ECE276A flavour loads as a sim folder with the scenario's beam count and truth.

@@ -115,10 +115,13 @@ class TestSimScenarios : public QObject {
       const ScenarioRun run = makeScenarioRun("long-corridor", seed, false);
       const Layout& l = run.world.layout();
       const double length = l.route[1].x() - l.route[4].x();
+      QCOMPARE(l.solids.size(), std::size_t{5});  // outer band + inner block: no pillars
       QVERIFY2(length >= 60.0 && length <= 150.0, qPrintable(QString::number(length)));
       for (bool upper : {false, true}) {
         const std::vector<double> xs = featureCentres(l, upper);
-        QVERIFY(xs.size() + 1 >= static_cast<std::size_t>(length / 20.0) - 1);
+        // At least one feature per 20 m of wall clear of the corners.
+        QVERIFY(static_cast<double>(xs.size()) >=
+                (length - 2.0 * (l.corridorWidth + 1.0)) / 20.0 - 1.0);
         for (std::size_t k = 1; k < xs.size(); ++k) {
           const double gap = xs[k] - xs[k - 1];
           QVERIFY2(gap >= 10.0 - 1e-9 && gap <= 20.0 + 1e-9,

@@ -58,9 +58,12 @@ int runScenario(const SimArgs& a) {
   const sim::ScenarioRun run = sim::makeScenarioRun(a.scenario, a.seed);
   const sim::ScenarioFiles files = sim::writeScenario(run, a.out, format);
   if (!a.quiet) {
+    const char* laser = format == sim::ScenarioFormat::Ece276a ? "Hokuyo npz"
+                        : run.laser.robotLaser                 ? "ROBOTLASER1"
+                                                               : "FLASER";
     std::cout << "wrote " << files.log.string() << ": " << run.dataset.scans.size() << " scans ("
-              << run.laser.beams << " beams, " << (run.laser.robotLaser ? "ROBOTLASER1" : "FLASER")
-              << "), " << run.path.duration() << " s, " << run.path.length() << " m path";
+              << run.laser.beams << " beams, " << laser << "), " << run.path.duration() << " s, "
+              << run.path.length() << " m path";
     if (!files.relations.empty()) {
       std::cout << "; " << files.relations.string() << ": " << files.sampled.sequential
                 << " relations along the path, " << files.sampled.revisits << " between revisits";

@@ -13,4 +13,4 @@ add_library(pfslam_sweep STATIC
   sweep_figures.cpp)
 target_include_directories(pfslam_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pfslam_sweep PUBLIC pfslam_slam nlohmann_json::nlohmann_json
-  PRIVATE pfslam_common opencv_core opencv_imgproc opencv_imgcodecs pfslam_warnings)
+  PRIVATE pfslam_common pfslam_io pfslam_sim opencv_core opencv_imgproc opencv_imgcodecs pfslam_warnings)

@@ -6,12 +6,24 @@
 #include <set>
 
 #include "common/error.h"
+#include "io/loader_registry.h"
+#include "sim/scenario.h"
 #include "slam/engine_factory.h"
 #include "slam/slam_options.h"
 #include "sweep/spec_sampling.h"
 
 namespace pfslam::sweep {
 namespace {
+
+// "sim:SCENARIO[:SEED]": the scenario must exist and SEED be an unsigned integer.
+void checkSimDataset(const std::string& path, const std::string& name) {
+  try {
+    const auto scenario = scenarioOf(name);
+    sim::checkScenarioName(scenario->first);
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": \"" + name + "\": " + e.what());
+  }
+}
 
 // Rejects keys of `object` (at `path`) not in `allowed`; `object` must be an object.
 void checkKeys(const nlohmann::json& object, const std::string& path,
@@ -83,11 +95,11 @@ SweepDataset parseDataset(const nlohmann::json& entry, const std::string& path,
     d.preset = preset.empty() ? "demo" : preset;
     return d;
   }
-  if (d.name.starts_with("sim:")) {
-    throw ConfigError(path + ": \"" + d.name +
-                      "\": sim:SCENARIO:SEED datasets need `pfslam sim --scenario`, which this "
-                      "build does not have; write the scenario with `pfslam sim --out DIR` and "
-                      "list DIR, or use demo:SEED");
+  if (d.name.starts_with("sim:")) {  // sim:SCENARIO[:SEED], a stress scenario in memory
+    checkSimDataset(path, d.name);
+    d.source = d.name;
+    d.preset = preset.empty() ? "carmen" : preset;
+    return d;
   }
   const std::filesystem::path p(d.name);
   d.source = (p.is_absolute() ? p : baseDir / p).lexically_normal().string();

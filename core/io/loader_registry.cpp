@@ -67,7 +67,7 @@ std::optional<std::uint64_t> demoSeed(const std::string& name) {
   return seed;
 }
 
-// "sim:NAME" → (NAME, 1), "sim:NAME:SEED" → (NAME, SEED); nullopt for anything else.
+
 std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::string& name) {
   if (!name.starts_with("sim:")) return std::nullopt;
   const std::string rest = name.substr(4);
@@ -79,8 +79,6 @@ std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::strin
   }
   return std::pair{rest.substr(0, colon), seed};
 }
-
-}  // namespace
 
 Dataset openDataset(const std::string& pathOrName, const LoadOptions& options, ProgressFn progress,
                     std::stop_token stop) {

@@ -1,9 +1,12 @@
 #pragma once
 // LoaderRegistry: the available dataset loaders; picks the one that scores a path
 // highest (DESIGN.md, Loaders). openDataset() is the single entry point for apps.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <stop_token>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/loader.h"
@@ -37,5 +40,10 @@ const LoaderRegistry& builtinLoaders();
 // no loader can read it, or the scenario is unknown (listing the known ones).
 Dataset openDataset(const std::string& pathOrName, const LoadOptions& options = {},
                     ProgressFn progress = {}, std::stop_token stop = {});
+
+// "sim:NAME" → (NAME, 1), "sim:NAME:SEED" → (NAME, SEED); nullopt for a name that does
+// not start with "sim:". Throws DataError when SEED is not an unsigned integer. The
+// scenario name itself is not checked (sim::checkScenarioName does).
+std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::string& name);
 
 }  // namespace pfslam

@@ -100,6 +100,11 @@ class TestSweepSpec : public QObject {
     spec = smallSpec();
     spec["datasets"] = {"sim:corridor:3"};
     QVERIFY(contains(specError(spec), "datasets[0]: \"sim:corridor:3\""));
+    QVERIFY(contains(specError(spec), "unknown scenario"));
+    spec["datasets"] = {"sim:fast-turns:x"};
+    QVERIFY(contains(specError(spec), "SEED an unsigned integer"));
+    spec["datasets"] = {"sim:fast-turns:2"};
+    QVERIFY(specError(spec).empty());
     spec = smallSpec();
     spec["datasets"] = {"no/such/log.clf"};
     QVERIFY(contains(specError(spec), "no such file or folder"));

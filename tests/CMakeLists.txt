@@ -1,7 +1,8 @@
 # Qt Test suites registered with CTest. pfslam_add_test(name SOURCES ... LIBS ...
 # LABELS ... TIMEOUT s [GL]) builds one test executable; GL tests need an X server
 # (scripts/test runs ctest under xvfb-run).
-add_library(pfslam_test_support STATIC support/test_data.cpp support/temp_dir.cpp)
+add_library(pfslam_test_support STATIC support/test_data.cpp support/temp_dir.cpp
+  support/room_log.cpp)
 target_include_directories(pfslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_test_support PUBLIC pfslam_common Qt6::Test PRIVATE pfslam_warnings)
 

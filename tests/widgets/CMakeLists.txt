@@ -10,3 +10,7 @@ pfslam_add_test(test_panels SOURCES test_panels.cpp
 # suite run under ASan: see tests/widgets/lsan.supp).
 pfslam_add_test(test_main_window SOURCES test_main_window.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+# Issue 15 defect 1: export → restart → run → export, five times, on the main window;
+# the map view keeps its pixels (also run under ASan).
+pfslam_add_test(test_export_restart SOURCES test_export_restart.cpp
+  LIBS pfslam_widgets opencv_imgcodecs opencv_imgproc LABELS widgets TIMEOUT 600 GL)

@@ -1,0 +1,117 @@
+// Issue 15, defect 1, as a user meets it (GL: runs under xvfb-run; also under ASan): a
+// finished run → File → Export figure "Map view (as shown)" → Restart → Run → export,
+// five times. Each export renders its own scene in its own offscreen window; the map
+// view must keep rendering the same pixels (the run is seeded: every run ends in the
+// same state) and each exported figure must show the map.
+#include <QtTest>
+
+#include <QAction>
+#include <QSettings>
+#include <QSignalSpy>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "bridge/vtk_view_widget.h"
+#include "support/room_log.h"
+#include "support/temp_dir.h"
+#include "workbench/main_window.h"
+#include "workbench/map_view.h"
+#include "workbench/session_controller.h"
+
+using namespace pfslam;
+
+namespace {
+
+constexpr int kWaitMs = 120000;  // generous: the suite also runs under ASan
+
+// Mean absolute grey-level difference of two frames (255 when the sizes differ).
+double meanDifference(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return 255.0;
+  double sum = 0.0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      sum += std::abs(qGray(a.pixel(x, y)) - qGray(b.pixel(x, y)));
+  return sum / (static_cast<double>(a.width()) * a.height());
+}
+
+// Fraction of pixels darker than mid-grey (walls, trajectories) of an RGB image.
+double darkFraction(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::countNonZero(grey < 90) / static_cast<double>(grey.total());
+}
+
+}  // namespace
+
+class TestExportRestart : public QObject {
+  Q_OBJECT
+ public:
+  static void initMain() { VtkViewWidget::setDefaultSurfaceFormat(); }
+
+ private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("pfslam-tests");
+    QCoreApplication::setApplicationName("export-restart-test");
+    QSettings().clear();
+  }
+
+  void exportRestartRunExportFiveTimes() {
+    test::TempDir dir;
+    const auto log = test::writeRoomLog(dir.path(), "room", 80);
+    StartupOptions startup;
+    startup.path = QString::fromStdString(log.string());
+    MainWindow window(startup);
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(QTest::qWaitFor([&] { return window.session().latestFrame() != nullptr; }, kWaitMs));
+    window.session().setSpeed(0.0);  // as fast as possible
+    QSignalSpy finished(&window.session(), &SessionController::runFinished);
+    auto runToEnd = [&] {
+      const int before = finished.count();
+      window.actions().runPause->trigger();
+      return QTest::qWaitFor([&] { return finished.count() > before; }, kWaitMs) &&
+             QTest::qWaitFor(
+                 [&] {
+                   const RunFramePtr f = window.mapView()->frame();
+                   return f && f->done == f->total;
+                 },
+                 kWaitMs);
+    };
+    auto shown = [&] {
+      QTest::qWait(4 * SessionController::kRepaintMs);
+      return window.mapView()->viewWidget()->grabImage();
+    };
+    QVERIFY(runToEnd());
+    const QImage reference = shown();
+    QVERIFY(!reference.isNull());
+    for (int cycle = 0; cycle < 5; ++cycle) {
+      FigureRequest request;
+      request.source = FigureSource::MapView;
+      request.width = 800;
+      request.height = 600;
+      request.target = dir / ("map_" + std::to_string(cycle) + ".png");
+      window.writeFigure(request);
+      const cv::Mat figure = cv::imread(request.target.string());
+      QCOMPARE(figure.cols, 800);
+      QVERIFY2(darkFraction(figure) > 0.002, "the exported figure shows the walls");
+      // The view right after the export, then after restart → run to the end.
+      QVERIFY2(meanDifference(shown(), reference) < 1.0,
+               qPrintable(QString("cycle %1: view after the export").arg(cycle)));
+      window.actions().restart->trigger();
+      QVERIFY(QTest::qWaitFor(
+          [&] {
+            const RunFramePtr f = window.session().latestFrame();
+            return f && f->done < f->total;
+          },
+          kWaitMs));
+      QVERIFY(runToEnd());
+      QVERIFY2(meanDifference(shown(), reference) < 1.0,
+               qPrintable(QString("cycle %1: view after restart and run").arg(cycle)));
+    }
+  }
+};
+
+QTEST_MAIN(TestExportRestart)
+#include "test_export_restart.moc"

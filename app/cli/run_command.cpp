@@ -148,6 +148,22 @@ void printSummary(const nlohmann::json& report) {
             << report["timesRealTime"].get<double>() << "x real time\n";
 }
 
+// The engines of `names` that can run on `dataset` (no pf/rbpf without LiDAR), saying
+// on stderr (also with --quiet: a warning) which were left out and why; throws
+// ConfigError when none is left.
+std::vector<std::string> enginesFor(const std::vector<std::string>& names, const Dataset& dataset) {
+  std::vector<std::string> skipped;
+  std::vector<std::string> runnable = runnableEngines(names, dataset, skipped);
+  std::string list;
+  for (const auto& s : skipped) {
+    std::cerr << "pfslam run: " << s << " (skipped)\n";
+    list += (list.empty() ? "" : "; ") + s;
+  }
+  if (runnable.empty())
+    throw ConfigError(dataset.sourcePath + ": no engine can run (" + list + ")");
+  return runnable;
+}
+
 int runCommand(const RunArgs& a) {
   const std::vector<std::string> engineNamesToRun = engineList(a.engine);  // before loading
   LoadOptions load;
@@ -157,7 +173,8 @@ int runCommand(const RunArgs& a) {
   std::string presetName;
   const SlamOptions options = resolveOptions(a, *dataset, presetName);
   std::vector<std::unique_ptr<SlamEngine>> engines;
-  for (const auto& name : engineNamesToRun) engines.push_back(makeEngine(name, options));
+  for (const auto& name : enginesFor(engineNamesToRun, *dataset))
+    engines.push_back(makeEngine(name, options));
   std::vector<Relation> relations;
   const std::filesystem::path relationsFile = a.relations.empty()
                                                   ? defaultRelations(dataset->sourcePath)

@@ -22,6 +22,7 @@ void DeadReckoningEngine::reset(DatasetPtr dataset) {
   map_.reset();
   pose_ = Pose2{};
   steps_ = 0;
+  lastPoseT_ = -1e300;
   last_ = StepStats{};
 }
 
@@ -33,6 +34,10 @@ StepStats DeadReckoningEngine::step(const Event& event) {
   const auto start = std::chrono::steady_clock::now();
   if (event.kind == EventKind::Motion) {
     pose_ = predictPose(pose_, motionIncrement(event.motion));
+    if (dataset_ && dataset_->scans.empty() && event.t - lastPoseT_ >= kPoseIntervalS) {
+      map_.addPose(event.t, pose_);
+      lastPoseT_ = event.t;
+    }
     stats.predictMs = msSince(start);
   } else if (event.kind == EventKind::Scan && dataset_) {
     map_.prepare(*dataset_, event.index);

@@ -18,4 +18,24 @@ std::vector<std::string> engineNames() {
   return {"pf", "dr", "rbpf"};
 }
 
+std::string engineUnavailableReason(const std::string& name, const Dataset& dataset) {
+  if (name.empty() || name == "dr") return {};
+  if (dataset.scans.empty()) return "no LiDAR stream in this dataset";
+  return {};
+}
+
+std::vector<std::string> runnableEngines(const std::vector<std::string>& names,
+                                         const Dataset& dataset,
+                                         std::vector<std::string>& skipped) {
+  std::vector<std::string> runnable;
+  for (const std::string& name : names) {
+    const std::string reason = engineUnavailableReason(name, dataset);
+    if (reason.empty())
+      runnable.push_back(name);
+    else
+      skipped.push_back(name + ": " + reason);
+  }
+  return runnable;
+}
+
 }  // namespace pfslam

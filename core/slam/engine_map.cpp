@@ -12,6 +12,7 @@ void EngineMap::reset() {
   grid_ = OccupancyGrid(options_.mapping);
   scan_.clear();
   trajectory_.clear();
+  scans_ = 0;
   lastIntegrated_.reset();
   image_.reset();
   imageRevision_ = ~std::uint64_t{0};
@@ -22,8 +23,13 @@ const PreparedScan& EngineMap::prepare(const Dataset& dataset, std::size_t index
   return scan_;
 }
 
+void EngineMap::addPose(double t, const Pose2& bodyPose) {
+  trajectory_.push_back({t, bodyPose});
+}
+
 bool EngineMap::integrate(double t, const Pose2& bodyPose) {
   trajectory_.push_back({t, bodyPose});
+  ++scans_;
   const MappingOptions& m = options_.mapping;
   if (lastIntegrated_ && (m.updateDistance > 0.0 || m.updateAngle > 0.0)) {
     const Pose2& last = *lastIntegrated_;
@@ -45,7 +51,7 @@ void EngineMap::fillSnapshot(Snapshot& s, const Pose2& bodyPose) const {
   }
   s.grid = image_;
   s.trajectory = trajectory_;
-  s.scansProcessed = trajectory_.size();
+  s.scansProcessed = scans_;
   const double c = std::cos(bodyPose.theta), sn = std::sin(bodyPose.theta);
   s.scanWorld.clear();
   s.scanWorld.reserve(scan_.hits.size());

@@ -27,6 +27,9 @@ class EngineMap {
   // `bodyPose` — every scan, or with MappingOptions::updateDistance/updateAngle only
   // after that much motion since the last integrated scan. Returns whether it integrated.
   bool integrate(double t, const Pose2& bodyPose);
+  // Appends (t, bodyPose) to the trajectory without a scan (a dataset without LiDAR:
+  // dead reckoning's path is still drawn and written).
+  void addPose(double t, const Pose2& bodyPose);
 
   const OccupancyGrid& grid() const { return grid_; }
   const std::vector<TimedPose>& trajectory() const { return trajectory_; }
@@ -38,6 +41,7 @@ class EngineMap {
   OccupancyGrid grid_;
   PreparedScan scan_;
   std::vector<TimedPose> trajectory_;
+  std::size_t scans_ = 0;                // scans prepared and passed to integrate()
   std::optional<Pose2> lastIntegrated_;  // pose of the last scan put into the grid
   mutable std::shared_ptr<const GridImage> image_;
   mutable std::uint64_t imageRevision_ = ~std::uint64_t{0};

@@ -1,6 +1,7 @@
 // Engines and RunSession: determinism across thread counts, first-scan map, dead
 // reckoning equals the integrated motion, snapshots share unchanged grids, image
-// events are no updates, cancellation.
+// events are no updates, cancellation; a dataset without LiDAR runs dead reckoning
+// (a pose every 0.1 s) and refuses the particle filters with the reason (issue 15, 3).
 #include <QtTest>
 
 #include "common/error.h"
@@ -131,6 +132,33 @@ class TestSlamEngines : public QObject {
     QVERIFY(session.find("dr") != nullptr);
     QVERIFY(session.stats(0).neffMin > 0.0 && session.stats(0).neffMax <= 40.0 + 1e-9);
     QVERIFY_THROWS_EXCEPTION(ConfigError, makeEngine("ekf", SlamOptions{}));
+  }
+  void datasetWithoutLidarRunsDeadReckoningOnly() {
+    auto noLidar = std::make_shared<Dataset>(*dataset_);
+    noLidar->scans.clear();  // wheels + gyro (and images) only, like ucsd_pr2's folder
+    std::vector<std::string> skipped;
+    const auto runnable = runnableEngines(engineNames(), *noLidar, skipped);
+    QCOMPARE(runnable, std::vector<std::string>{"dr"});
+    QCOMPARE(skipped, (std::vector<std::string>{"pf: no LiDAR stream in this dataset",
+                                                "rbpf: no LiDAR stream in this dataset"}));
+    QVERIFY(engineUnavailableReason("dr", *noLidar).empty());
+    QVERIFY(engineUnavailableReason("pf", *dataset_).empty());  // with scans: all run
+    std::vector<std::unique_ptr<SlamEngine>> engines;
+    engines.push_back(makeEngine("dr", simOptions()));
+    RunSession session(noLidar, std::move(engines));
+    QVERIFY(session.run());
+    const SnapshotPtr snap = session.engine(0).snapshot();
+    QCOMPARE(snap->scansProcessed, std::size_t(0));
+    // One pose per 0.1 s of motion, ending where the motion integrates to.
+    const double span = noLidar->endTime() - noLidar->startTime();
+    QVERIFY(snap->trajectory.size() >= static_cast<std::size_t>(0.8 * span / 0.1));
+    for (std::size_t i = 1; i < snap->trajectory.size(); ++i)
+      QVERIFY(snap->trajectory[i].t - snap->trajectory[i - 1].t >= 0.1 - 1e-9);
+    Pose2 expected;
+    for (const Event& e : buildEventStream(*noLidar))
+      if (e.kind == EventKind::Motion) expected = expected * motionIncrement(e.motion);
+    const Pose2& last = snap->trajectory.back().pose;
+    QVERIFY(std::hypot(last.x - expected.x, last.y - expected.y) < 0.5);
   }
 };
 

@@ -1,7 +1,11 @@
 // Run charts rendered offscreen: the N_eff line and resampling marks, histogram bars,
-// timing lines and error lines appear in their colours where the data puts them.
+// timing lines and error lines appear in their colours where the data puts them; long
+// series are decimated to the pixel columns (envelope kept); the log error axis lifts a
+// centimetre error off the axis beside metres of drift; the time cursor cuts the series
+// and maps pixels back to times; the legend lists only series drawn (issue 15, 5 and 6).
 #include <QtTest>
 
+#include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkPlot.h>
 #include <vtkTable.h>
@@ -41,8 +45,13 @@ class TestCharts : public QObject {
     const cv::Mat image = renderToImage(chart, 600, 400);
     // The line covers most of the plot width; the red marks appear at the resamplings.
     QVERIFY(columnsWith(image, {0.12, 0.47, 0.71}) > 300);
-    const int marks = columnsWith(image, ScenePalette{}.pfTrajectory);
-    QVERIFY(marks > 30);
+    // One thin tick of the rug per resampling step (the steps are > 1 pixel apart here).
+    const int marks = columnsWith(image, ScenePalette{}.pfTrajectory, 80);  // 1 px, smoothed
+    const auto resamplings =
+        std::count_if(run.pfHistory.entries.begin(), run.pfHistory.entries.end(),
+                      [](const auto& e) { return e.stats.resampled; });
+    QVERIFY2(marks >= 0.8 * resamplings,
+             qPrintable(QString("%1 tick columns for %2 resamplings").arg(marks).arg(resamplings)));
     ChartFigure none;  // a history without resampling: no red marks
     RunHistory flat = run.pfHistory;
     for (auto& e : flat.entries) e.stats.resampled = false;
@@ -109,6 +118,121 @@ class TestCharts : public QObject {
     QCOMPARE(series.t.size(), std::size_t{1});
     QVERIFY(std::abs(series.t[0] - (t2 - kEpoch - first)) < 1e-6);
     QVERIFY(series.translation[0] < 1e-6);
+  }
+  void decimationKeepsTheEnvelope() {
+    std::vector<double> t, y;
+    for (int i = 0; i < 9000; ++i) {
+      t.push_back(0.1 * i);
+      y.push_back(50.0 + 40.0 * std::sin(0.01 * i) + (i == 4321 ? 500.0 : 0.0));
+    }
+    const double lo = *std::min_element(y.begin(), y.end());
+    decimateMinMax(t, y, 300);
+    QVERIFY(t.size() <= 600 && t.size() >= 300);
+    QCOMPARE(t.size(), y.size());
+    QVERIFY(std::is_sorted(t.begin(), t.end()));
+    QCOMPARE(*std::max_element(y.begin(), y.end()), 50.0 + 40.0 * std::sin(43.21) + 500.0);
+    QCOMPARE(*std::min_element(y.begin(), y.end()), lo);
+    std::vector<double> shortT{0, 1, 2}, shortY{3, 1, 2};
+    decimateMinMax(shortT, shortY, 300);  // short series: unchanged
+    QCOMPARE(shortY, (std::vector<double>{3, 1, 2}));
+  }
+
+  void longNeffSeriesIsDecimatedWithARug() {
+    RunHistory history{"pf", 100, {}};
+    for (int i = 0; i < 9000; ++i) {
+      StepStats s;
+      s.step = static_cast<std::size_t>(i);
+      s.t = 0.1 * i;
+      s.updated = true;
+      s.neff = 20.0 + (i % 7) * 10.0;
+      s.resampled = i % 3 == 0;  // 3,000 resampling steps
+      history.add(s, std::nan(""), std::nan(""));
+    }
+    ChartFigure chart;
+    chart.setPlotColumns(500);
+    buildNeffChart(chart, history);
+    QCOMPARE(chart.chart()->GetNumberOfPlots(), vtkIdType{2});
+    QVERIFY(chart.chart()->GetPlot(0)->GetInput()->GetNumberOfRows() <= 1000);
+    // The rug: one tick (two points) per pixel column at most.
+    QVERIFY(chart.chart()->GetPlot(1)->GetInput()->GetNumberOfRows() <= 2 * 501);
+    const cv::Mat image = renderToImage(chart, 600, 400);
+    QVERIFY(columnsWith(image, {0.12, 0.47, 0.71}) > 300);  // the curve is visible
+  }
+
+  void logErrorAxisLiftsTheFilterOffTheAxis() {
+    // Intel-like: the filter within 2.5 cm, dead reckoning drifting to 75 m.
+    RunHistory pf{"rbpf", 30, {}}, dr{"dr", 1, {}};
+    for (int i = 0; i < 400; ++i) {
+      StepStats s;
+      s.t = 1.0 * i;
+      s.updated = true;
+      pf.add(s, 0.02 + 0.005 * std::sin(0.1 * i), 0.0);
+      dr.add(s, 75.0 * i / 399.0, 0.0);
+    }
+    // Pixels of the filter's line in the plot body (below the legend, above the axis).
+    auto pfPixelsInPlotBody = [&](bool log) {
+      ChartFigure chart;
+      chart.setLogScaleY(log);
+      buildErrorChart(chart, {&pf, &dr});
+      const cv::Mat image = renderToImage(chart, 600, 400);
+      int n = 0;
+      for (int r = 80; r < 300; ++r)
+        for (int c = 0; c < image.cols; ++c)
+          n += colourDistance(image.at<cv::Vec3b>(r, c), ScenePalette{}.pfTrajectory) <= 40;
+      return n;
+    };
+    auto logActive = [&](bool log) {
+      ChartFigure chart;
+      chart.setLogScaleY(log);
+      buildErrorChart(chart, {&pf, &dr});
+      renderToImage(chart, 600, 400);  // the axes are laid out as the chart draws
+      return chart.chart()->GetAxis(vtkAxis::LEFT)->GetLogScaleActive();
+    };
+    QVERIFY(!logActive(false));
+    QVERIFY(logActive(true));
+    // Linear: 2.5 cm of 75 m lies on the axis; log: about 30 % of the way up the plot.
+    const int linear = pfPixelsInPlotBody(false), logarithmic = pfPixelsInPlotBody(true);
+    QVERIFY2(linear < 20 && logarithmic > 300,
+             qPrintable(QString("pf line pixels: linear %1, log %2").arg(linear).arg(logarithmic)));
+  }
+
+  void timeCursorCutsTheSeriesAndMapsPixelsToTimes() {
+    const RoomRun run = makeRoomRun();
+    const double t0 = run.pfHistory.entries.front().stats.t;
+    const double cursor = t0 + 40.0;  // seconds into the run
+    ChartFigure chart;
+    chart.setTimeCursor(cursor);
+    buildNeffChart(chart, run.pfHistory);
+    QCOMPARE(chart.timeOrigin(), t0);
+    vtkTable* line = chart.chart()->GetPlot(0)->GetInput();
+    QVERIFY(line->GetValue(line->GetNumberOfRows() - 1, 0).ToDouble() <= 40.0 + 1e-9);
+    // The cursor: the last plot, a vertical line at 40 s, not in the legend.
+    vtkPlot* marker = chart.chart()->GetPlot(chart.chart()->GetNumberOfPlots() - 1);
+    QCOMPARE(marker->GetInput()->GetValue(0, 0).ToDouble(), 40.0);
+    QVERIFY(!marker->GetLegendVisibility());
+    renderToImage(chart, 600, 400);  // lays the axes out
+    vtkAxis* axis = chart.chart()->GetAxis(vtkAxis::BOTTOM);
+    QVERIFY(std::abs(chart.timeAt(axis->GetPoint1()[0]) - (t0 + axis->GetMinimum())) < 1e-6);
+    QVERIFY(std::abs(chart.timeAt(axis->GetPoint2()[0]) - (t0 + axis->GetMaximum())) < 1e-6);
+    const double mid = 0.5 * (axis->GetPoint1()[0] + axis->GetPoint2()[0]);
+    QVERIFY(std::abs(chart.timeAt(mid) - (t0 + 0.5 * (axis->GetMinimum() + axis->GetMaximum()))) <
+            1e-6);
+  }
+
+  void legendListsOnlySeriesDrawn() {
+    const RoomRun run = makeRoomRun();  // no images: the texture phase never takes time
+    ChartFigure timing;
+    buildTimingChart(timing, run.pfHistory);
+    QStringList labels;
+    for (vtkIdType i = 0; i < timing.chart()->GetNumberOfPlots(); ++i)
+      labels << QString::fromStdString(timing.chart()->GetPlot(i)->GetLabel());
+    QVERIFY(!labels.contains("texture"));
+    QVERIFY(labels.contains("total"));
+    // Titles start with their tab's name in the Plots panel.
+    QVERIFY(QString::fromStdString(timing.chart()->GetTitle()).startsWith("Time per step"));
+    ChartFigure neff;
+    buildNeffChart(neff, run.pfHistory);
+    QVERIFY(QString::fromStdString(neff.chart()->GetTitle()).startsWith("N_eff"));
   }
 };
 

@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
@@ -28,6 +29,10 @@ struct ChartFigure::Impl {
   vtkNew<vtkContextActor> actor;
   vtkNew<vtkChartXY> chart;
   int fontSize = 16;
+  bool logY = false;
+  int columns = 0;
+  double cursor = std::numeric_limits<double>::quiet_NaN();
+  double origin = std::numeric_limits<double>::quiet_NaN();  // NaN: not a time chart
 };
 
 namespace {
@@ -73,6 +78,7 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
   const int fontSize = figure.fontSize();
   vtkChartXY* chart = figure.chart();
   chart->ClearPlots();
+  figure.setTimeOrigin(std::numeric_limits<double>::quiet_NaN());
   chart->SetTitle(title);
   styleText(chart->GetTitleProperties(), static_cast<int>(1.2 * fontSize), true);
   for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
@@ -81,6 +87,7 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
     styleText(a->GetTitleProperties(), fontSize);
     styleText(a->GetLabelProperties(), static_cast<int>(0.85 * fontSize));
     a->SetBehavior(vtkAxis::AUTO);
+    a->SetLogScale(false);
     a->GetGridPen()->SetColorF(0.85, 0.85, 0.85);
   }
   chart->SetShowLegend(false);
@@ -103,6 +110,33 @@ void fixAxis(vtkChartXY* chart, int axis, double lo, double hi) {
   vtkAxis* a = chart->GetAxis(axis);
   a->SetBehavior(vtkAxis::FIXED);
   a->SetRange(lo, hi);
+}
+
+// Whether a sample at time t (the dataset's clock, seconds) is drawn: up to the cursor.
+bool beforeCursor(const ChartFigure& figure, double t) {
+  const double c = figure.timeCursor();
+  return !std::isfinite(c) || t <= c + 1e-9;
+}
+
+// The time cursor from y = lo to y = hi (data units), kept out of the legend; the
+// chart's time axis counts from t0 (seconds).
+void addTimeCursor(ChartFigure& figure, double t0, double lo, double hi) {
+  const double c = figure.timeCursor() - t0;
+  if (!std::isfinite(c) || !(hi > lo)) return;
+  vtkSmartPointer<vtkTable> table = makeTable({{"t", {c, c}}, {"cursor", {lo, hi}}});
+  vtkPlot* line = figure.chart()->AddPlot(vtkChart::LINE);
+  line->SetInputData(table, 0, 1);
+  line->SetColor(0.35, 0.35, 0.35);
+  line->SetWidth(1.5f);
+  line->SetLegendVisibility(false);
+}
+
+// Error charts: the y axis in metres, logarithmic when the figure asks for it (values
+// floored at kLogFloor so that a zero error stays on the axis).
+void applyErrorAxis(ChartFigure& figure, std::vector<double>& values) {
+  if (!figure.logScaleY()) return;
+  for (double& v : values) v = std::max(v, ChartFigure::kLogFloor);
+  figure.chart()->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
 }
 
 Rgb engineColour(const std::string& engine, std::size_t index) {
@@ -135,36 +169,109 @@ void ChartFigure::setFontSize(int pixels) {
 int ChartFigure::fontSize() const {
   return impl_->fontSize;
 }
+void ChartFigure::setLogScaleY(bool on) {
+  impl_->logY = on;
+}
+bool ChartFigure::logScaleY() const {
+  return impl_->logY;
+}
+void ChartFigure::setPlotColumns(int columns) {
+  impl_->columns = std::max(columns, 0);
+}
+int ChartFigure::plotColumns() const {
+  return impl_->columns;
+}
+void ChartFigure::setTimeCursor(double t) {
+  impl_->cursor = t;
+}
+double ChartFigure::timeCursor() const {
+  return impl_->cursor;
+}
+double ChartFigure::timeOrigin() const {
+  return impl_->origin;
+}
+void ChartFigure::setTimeOrigin(double t0) {
+  impl_->origin = t0;
+}
+double ChartFigure::timeAt(double x) const {
+  vtkAxis* axis = impl_->chart->GetAxis(vtkAxis::BOTTOM);
+  const float x1 = axis->GetPoint1()[0], x2 = axis->GetPoint2()[0];
+  if (!std::isfinite(impl_->origin) || !(x2 > x1)) return std::numeric_limits<double>::quiet_NaN();
+  const double u = std::clamp((x - x1) / (x2 - x1), 0.0, 1.0);
+  return impl_->origin + axis->GetMinimum() + u * (axis->GetMaximum() - axis->GetMinimum());
+}
+
+void decimateMinMax(std::vector<double>& t, std::vector<double>& y, int columns) {
+  if (columns <= 0 || t.size() != y.size() || t.size() <= 2 * static_cast<std::size_t>(columns))
+    return;
+  const double t0 = t.front(), span = t.back() - t.front();
+  if (!(span > 0.0)) return;
+  std::vector<double> outT, outY;
+  outT.reserve(2 * static_cast<std::size_t>(columns) + 2);
+  outY.reserve(outT.capacity());
+  std::size_t i = 0;
+  while (i < t.size()) {
+    const int column = std::min(columns - 1, static_cast<int>((t[i] - t0) / span * columns));
+    std::size_t lo = i, hi = i, j = i;
+    for (; j < t.size(); ++j) {
+      if (std::min(columns - 1, static_cast<int>((t[j] - t0) / span * columns)) != column) break;
+      if (y[j] < y[lo]) lo = j;
+      if (y[j] > y[hi]) hi = j;
+    }
+    for (std::size_t k : {std::min(lo, hi), std::max(lo, hi)}) {
+      if (!outT.empty() && outT.back() == t[k] && outY.back() == y[k]) continue;
+      outT.push_back(t[k]);
+      outY.push_back(y[k]);
+    }
+    i = j;
+  }
+  t = std::move(outT);
+  y = std::move(outY);
+}
 
 void buildNeffChart(ChartFigure& figure, const RunHistory& history) {
-  std::vector<double> t, neff, tResampled, neffResampled;
+  std::vector<double> t, neff, tResampled, tRug, yRug;
   double n = static_cast<double>(history.particleCount);
   const double t0 = runStart({&history});
   for (const RunHistoryEntry& e : history.entries) {
-    if (!e.stats.updated) continue;
+    if (!e.stats.updated || !beforeCursor(figure, e.stats.t)) continue;
     t.push_back(e.stats.t - t0);
     neff.push_back(e.stats.neff);
     n = std::max(n, e.stats.neff);
-    if (e.stats.resampled) {
-      tResampled.push_back(e.stats.t - t0);
-      neffResampled.push_back(e.stats.neff);
-    }
+    if (e.stats.resampled) tResampled.push_back(e.stats.t - t0);
   }
-  prepare(figure, "Effective sample size", kTimeAxis, "N_eff (particles)");
+  // Thousands of samples and resampling steps: the curve as its per-pixel-column
+  // envelope, the resampling steps as a rug of short ticks at the bottom (one per column).
+  const int columns = figure.plotColumns();
+  const double tFirst = t.empty() ? 0.0 : t.front(), tSpan = t.empty() ? 0.0 : t.back() - tFirst;
+  decimateMinMax(t, neff, columns);
+  const double rugTop = 0.04 * n;
+  int lastColumn = -1;
+  for (double tr : tResampled) {
+    const int column =
+        columns > 0 && tSpan > 0.0 ? static_cast<int>((tr - tFirst) / tSpan * columns) : -2;
+    if (column >= 0 && column == lastColumn) continue;
+    lastColumn = column;
+    tRug.insert(tRug.end(), {tr, tr});
+    yRug.insert(yRug.end(), {0.0, rugTop});
+  }
+  prepare(figure, "N_eff \xE2\x80\x94 effective sample size", kTimeAxis, "N_eff (particles)");
+  figure.setTimeOrigin(t0);
   vtkChartXY* chart = figure.chart();
   const Rgb pf = ScenePalette{}.pfTrajectory;
   vtkSmartPointer<vtkTable> line = makeTable({{"t", t}, {"N_eff", neff}});
   addLine(chart, line, 1, {0.12, 0.47, 0.71});
-  if (!tResampled.empty()) {
-    vtkSmartPointer<vtkTable> marks = makeTable({{"t", tResampled}, {"resampled", neffResampled}});
-    vtkPlot* points = chart->AddPlot(vtkChart::POINTS);
-    points->SetInputData(marks, 0, 1);
-    points->SetColor(pf[0], pf[1], pf[2]);
-    vtkPlotPoints::SafeDownCast(points)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    vtkPlotPoints::SafeDownCast(points)->SetMarkerSize(7.0f);
+  if (!tRug.empty()) {
+    vtkSmartPointer<vtkTable> marks = makeTable({{"t", tRug}, {"resampled", yRug}});
+    auto* rug = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+    rug->SetInputData(marks, 0, 1);
+    rug->SetPolyLine(false);  // pairs of points: one tick per resampling step
+    rug->SetColor(pf[0], pf[1], pf[2]);
+    rug->SetWidth(1.0f);
   }
-  chart->SetShowLegend(true);
+  chart->SetShowLegend(!t.empty());
   if (n > 0.0) fixAxis(chart, vtkAxis::LEFT, 0.0, 1.05 * n);
+  if (!t.empty()) addTimeCursor(figure, t0, 0.0, 1.05 * n);  // no data: no time axis
 }
 
 void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bins) {
@@ -181,7 +288,8 @@ void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bin
     const int b = std::min(bins - 1, static_cast<int>(w * n / width));
     count[static_cast<std::size_t>(b)] += 1.0;
   }
-  prepare(figure, "Particle weights", "weight \xC3\x97 N (1 = mean)", "particles");
+  prepare(figure, "Weights \xE2\x80\x94 particle weights of the step shown",
+          "weight \xC3\x97 N (1 = mean)", "particles");
   vtkSmartPointer<vtkTable> table = makeTable({{"weight", centre}, {"particles", count}});
   vtkPlot* bars = figure.chart()->AddPlot(vtkChart::BAR);
   bars->SetInputData(table, 0, 1);
@@ -202,6 +310,7 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
     const double phase[5] = {s.predictMs, s.updateMs, s.mapMs, s.resampleMs, s.textureMs};
     for (int i = 0; i < 5; ++i) sums[i] += phase[i];
     if (anyUpdate && !s.updated) continue;
+    if (!beforeCursor(figure, s.t)) break;
     t.push_back(s.t - t0);
     predict.push_back(sums[0]);
     update.push_back(sums[1]);
@@ -211,7 +320,8 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
     total.push_back(sums[0] + sums[1] + sums[2] + sums[3] + sums[4]);
     std::fill(std::begin(sums), std::end(sums), 0.0);
   }
-  prepare(figure, "Time per scan", kTimeAxis, "wall time (ms)");
+  prepare(figure, "Time per step \xE2\x80\x94 wall time by phase", kTimeAxis, "wall time (ms)");
+  figure.setTimeOrigin(t0);
   vtkSmartPointer<vtkTable> table = makeTable({{"t", t},
                                                {"predict", predict},
                                                {"scan match", update},
@@ -224,28 +334,44 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
                                      {0.17, 0.63, 0.17},
                                      {0.84, 0.15, 0.16},
                                      {0.58, 0.40, 0.74}};
-  for (int c = 0; c < 5; ++c) addLine(figure.chart(), table, c + 1, kColours[c], 1.5f);
+  // Only the phases that took time are drawn (and listed in the legend): no texture
+  // line for a run without images.
+  const std::vector<double>* phases[5] = {&predict, &update, &map, &resample, &texture};
+  for (int c = 0; c < 5; ++c)
+    if (std::any_of(phases[c]->begin(), phases[c]->end(), [](double v) { return v > 0.0; }))
+      addLine(figure.chart(), table, c + 1, kColours[c], 1.5f);
   addLine(figure.chart(), table, 6, {0.1, 0.1, 0.1}, 2.5f);
-  figure.chart()->SetShowLegend(true);
+  figure.chart()->SetShowLegend(!t.empty());
+  const double top = total.empty() ? 0.0 : *std::max_element(total.begin(), total.end());
+  if (!t.empty()) addTimeCursor(figure, t0, 0.0, top);
 }
 
 void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories) {
-  prepare(figure, "Position error against ground truth", kTimeAxis, "position error (m)");
+  prepare(figure, "Error \xE2\x80\x94 position against ground truth", kTimeAxis,
+          "position error (m)");
   std::size_t index = 0;
   const double t0 = runStart(histories);
+  figure.setTimeOrigin(t0);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const RunHistory* h : histories) {
     if (!h || !h->hasErrors()) continue;
     std::vector<double> t, err;
     for (const RunHistoryEntry& e : h->entries) {
-      if (!std::isfinite(e.positionError)) continue;
+      if (!std::isfinite(e.positionError) || !beforeCursor(figure, e.stats.t)) continue;
       t.push_back(e.stats.t - t0);
       err.push_back(e.positionError);
     }
+    if (t.empty()) continue;
+    decimateMinMax(t, err, figure.plotColumns());
+    applyErrorAxis(figure, err);
+    lo = std::min(lo, *std::min_element(err.begin(), err.end()));
+    hi = std::max(hi, *std::max_element(err.begin(), err.end()));
     const std::string label = engineLabel(h->engine);
     vtkSmartPointer<vtkTable> table = makeTable({{"t", t}, {label.c_str(), err}});
     addLine(figure.chart(), table, 1, engineColour(h->engine, index++));
   }
   figure.chart()->SetShowLegend(index > 0);
+  if (index > 0) addTimeCursor(figure, t0, figure.logScaleY() ? lo : 0.0, hi);
 }
 
 RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
@@ -253,6 +379,7 @@ RelationSeries relationSeries(const std::string& engine, const std::vector<Timed
   RelationSeries series;
   series.engine = engine;
   series.summary = evaluateRelations(trajectory, relations);
+  series.origin = timeOrigin;
   if (trajectory.empty()) return series;
   const double last = trajectory.back().t;
   for (const Relation& r : relations) {
@@ -267,12 +394,25 @@ RelationSeries relationSeries(const std::string& engine, const std::vector<Timed
 }
 
 void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series) {
-  prepare(figure, "Relations error (K\xC3\xBCmmerle 2009)", kTimeAxis, "translational error (m)");
+  prepare(figure, "Error \xE2\x80\x94 relations (K\xC3\xBCmmerle 2009)", kTimeAxis,
+          "translational error (m)");
   std::size_t index = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const double origin = series.empty() ? 0.0 : series.front().origin;
+  figure.setTimeOrigin(origin);
   for (const RelationSeries& s : series) {
-    if (s.t.empty()) continue;
+    std::vector<double> t, err;
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+      if (!beforeCursor(figure, s.t[i] + s.origin)) continue;
+      t.push_back(s.t[i]);
+      err.push_back(s.translation[i]);
+    }
+    if (t.empty()) continue;
+    applyErrorAxis(figure, err);
+    lo = std::min(lo, *std::min_element(err.begin(), err.end()));
+    hi = std::max(hi, *std::max_element(err.begin(), err.end()));
     const std::string label = engineLabel(s.engine);
-    vtkSmartPointer<vtkTable> table = makeTable({{"t", s.t}, {label.c_str(), s.translation}});
+    vtkSmartPointer<vtkTable> table = makeTable({{"t", t}, {label.c_str(), err}});
     vtkPlot* points = figure.chart()->AddPlot(vtkChart::POINTS);
     points->SetInputData(table, 0, 1);
     const Rgb colour = engineColour(s.engine, index++);
@@ -281,6 +421,7 @@ void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>&
     vtkPlotPoints::SafeDownCast(points)->SetMarkerSize(4.0f);
   }
   figure.chart()->SetShowLegend(index > 0);
+  if (index > 0) addTimeCursor(figure, origin, figure.logScaleY() ? lo : 0.0, hi);
 }
 
 }  // namespace pfslam

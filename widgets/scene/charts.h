@@ -31,11 +31,38 @@ class ChartFigure {
   // Font size of titles, axis labels and legend, pixels (applied by the build* calls).
   void setFontSize(int pixels);
   int fontSize() const;
+  // Error charts: logarithmic y axis (errors of metres and of centimetres both readable;
+  // values are floored at kLogFloor). Applied by the next build* call.
+  void setLogScaleY(bool on);
+  bool logScaleY() const;
+  // Long series are reduced to the min and max of each of this many time columns (the
+  // chart's width in pixels; 0 = every sample drawn). Applied by the next build* call.
+  void setPlotColumns(int columns);
+  int plotColumns() const;
+  // The shared time cursor: a vertical line at this time (the dataset's clock, seconds,
+  // as in StepStats::t; NaN = none) on the time charts, their data drawn up to it.
+  void setTimeCursor(double t);
+  double timeCursor() const;
+
+  // The time the chart's time axis counts from (dataset clock, s), set by the build*
+  // calls; timeAt() maps a point in renderer pixels (x from the left) to the dataset
+  // time under it, NaN when the chart has no time axis drawn yet.
+  double timeOrigin() const;
+  void setTimeOrigin(double t0);
+  double timeAt(double x) const;
+
+  static constexpr double kLogFloor = 1e-3;  // metres, the log axis' lowest value
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Reduces (t, y) in place to at most 2 × `columns` samples: for each of `columns`
+// equal time spans, the minimum and the maximum in their time order (M4-style
+// decimation: the drawn envelope is the same as with every sample). columns ≤ 0 or a
+// short series: unchanged.
+void decimateMinMax(std::vector<double>& t, std::vector<double>& y, int columns);
 
 // Each function clears `figure`'s chart and fills it from the data. Rebuilding is
 // cheap (tables of a few thousand rows); call again when the history grows.
@@ -55,6 +82,7 @@ struct RelationSeries {
   std::vector<double> t;
   std::vector<double> translation;  // m
   RelationsError summary;           // over the relations scored
+  double origin = 0.0;              // s: the timeOrigin the times count from
 };
 RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
                               const std::vector<Relation>& relations, double timeOrigin);

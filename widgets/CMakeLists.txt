@@ -53,9 +53,11 @@ add_library(pfslam_widgets STATIC
   workbench/main_window.cpp
   workbench/main_window_exports.cpp
   workbench/opened_dataset.cpp
+  workbench/map_tools.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
   workbench/session_controller.cpp
+  workbench/shortcut_guard.cpp
   workbench/slam_worker.cpp
   workbench/snapshot_history.cpp
   workbench/workbench_actions.cpp)

@@ -189,8 +189,9 @@ class TestWorkbenchWindow : public QObject {
     QVERIFY(yaml.find("occupied_thresh: 0.65") != std::string::npos);
 
     window.writeTrajectories(QString::fromStdString(dir.path().string()));
-    QCOMPARE(readTumTrajectory(dir / "pf.tum").size(), frame->pf->trajectory.size());
-    QCOMPARE(readTumTrajectory(dir / "dr.tum").size(), frame->dr->trajectory.size());
+    // The names `pfslam run` writes (issue 15, defect 10).
+    QCOMPARE(readTumTrajectory(dir / "trajectory_pf.tum").size(), frame->pf->trajectory.size());
+    QCOMPARE(readTumTrajectory(dir / "trajectory_dr.tum").size(), frame->dr->trajectory.size());
     QVERIFY(!readTumTrajectory(dir / "truth.tum").empty());
 
     // Texture map: the demo's Kinect sees the floor every 2 s; step until the PF has a

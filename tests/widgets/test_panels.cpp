@@ -185,6 +185,37 @@ class TestPanels : public QObject {
   }
 
   // Scrolling the form over a field that has no focus leaves its value (and the run) alone.
+  void editsAreMarkedResetPerFieldAndKeptAcrossPresets() {
+    // Issue 15, defect 7: a new dataset's preset does not silently replace tuned values.
+    ParametersPanel panel;
+    const SlamOptions demo = loadSlamOptions(findPreset("demo"));
+    const SlamOptions carmen = loadSlamOptions(findPreset("carmen"));
+    panel.setOptions(demo, "demo.json");
+    QVERIFY(panel.editedKeys().isEmpty());
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("filter.particles"));
+    auto* reset = panel.findChild<QWidget*>("filter.particles/reset");
+    QVERIFY(particles && reset);
+    QVERIFY(reset->isHidden());
+    const int tuned = static_cast<int>(demo.filter.particles) + 7;
+    particles->setValue(tuned);
+    QCOMPARE(panel.editedKeys(), QStringList{"filter.particles"});
+    QVERIFY(!reset->isHidden());  // the changed field is marked with its reset button
+    // A new dataset's preset: the edit stays, everything else is the new preset's.
+    const QStringList kept = panel.setPresetKeepingEdits(carmen, "carmen.json");
+    QCOMPARE(kept, QStringList{"filter.particles"});
+    QCOMPARE(panel.options().filter.particles, std::size_t(tuned));
+    QCOMPARE(panel.options().mapping.resolution, carmen.mapping.resolution);
+    QCOMPARE(panel.presetOptions().filter.particles, carmen.filter.particles);
+    // Reset that one field: the preset's value, no edits left, one restart asked for.
+    QSignalSpy changed(&panel, &ParametersPanel::optionsChanged);
+    QTest::mouseClick(reset, Qt::LeftButton);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(panel.options().filter.particles, carmen.filter.particles);
+    QCOMPARE(particles->value(), static_cast<int>(carmen.filter.particles));
+    QVERIFY(panel.editedKeys().isEmpty());
+    QVERIFY(reset->isHidden());
+  }
+
   void wheelOverUnfocusedFieldDoesNotEdit() {
     ParametersPanel panel;
     panel.show();

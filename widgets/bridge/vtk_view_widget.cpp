@@ -185,6 +185,37 @@ void VtkViewWidget::fitView() {
   emit cameraChanged();
 }
 
+bool VtkViewWidget::worldAt(const QPointF& position, double& x, double& y) const {
+  const qreal dpr = devicePixelRatioF();
+  double vx = 0, vy = 0;
+  int vw = 0, vh = 0;
+  vtkRenderer* r = rendererAt(position.x() * dpr, (height() - position.y()) * dpr, vx, vy, vw, vh);
+  if (!r || vh <= 0) return false;
+  vtkCamera* camera = r->GetActiveCamera();
+  double f[3];
+  camera->GetFocalPoint(f);
+  const double metresPerPixel = 2.0 * camera->GetParallelScale() / vh;
+  x = f[0] + (vx - 0.5 * vw) * metresPerPixel;
+  y = f[1] + (vy - 0.5 * vh) * metresPerPixel;
+  return true;
+}
+
+QPointF VtkViewWidget::widgetAt(const QPointF& near, double x, double y) const {
+  const qreal dpr = devicePixelRatioF();
+  double vx = 0, vy = 0;
+  int vw = 0, vh = 0;
+  vtkRenderer* r = rendererAt(near.x() * dpr, (height() - near.y()) * dpr, vx, vy, vw, vh);
+  if (!r || vh <= 0) return near;
+  vtkCamera* camera = r->GetActiveCamera();
+  double f[3];
+  camera->GetFocalPoint(f);
+  const double pixelsPerMetre = vh / (2.0 * camera->GetParallelScale());
+  // Device pixels from the viewport's lower-left corner, then the widget's frame.
+  const double px = 0.5 * vw + (x - f[0]) * pixelsPerMetre + (near.x() * dpr - vx);
+  const double py = 0.5 * vh + (y - f[1]) * pixelsPerMetre + ((height() - near.y()) * dpr - vy);
+  return QPointF(px / dpr, height() - py / dpr);
+}
+
 void VtkViewWidget::updateWindowSize() {
   const qreal dpr = devicePixelRatioF();
   const int w = std::max(1, static_cast<int>(std::lround(width() * dpr)));

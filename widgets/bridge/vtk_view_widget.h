@@ -17,6 +17,7 @@
 // the cursor and a double click (or fitView()) fits the view; navigation acts on the
 // renderer under the cursor. Call update() (QWidget) to repaint after changing a scene.
 #include <QImage>
+#include <QPointF>
 #include <QWidget>
 #include <functional>
 #include <memory>
@@ -58,6 +59,13 @@ class VtkViewWidget : public QWidget {
   void setNavigation2d(bool enabled) { navigation2d_ = enabled; }
 
   vtkGenericOpenGLRenderWindow* renderWindow() const;
+
+  // The world point (x, y in metres, the renderer's parallel 2D camera) under a point
+  // of the widget (logical pixels, y down); false when no renderer is there.
+  bool worldAt(const QPointF& position, double& x, double& y) const;
+  // The widget point (logical pixels) where world point (x, y) of the renderer under
+  // `near` is drawn (the same renderer, for side-by-side views).
+  QPointF widgetAt(const QPointF& near, double x, double y) const;
 
   // Renders now and returns the widget's frame (device pixels). For tests and snapshots.
   // Works on a hidden widget too (the context draws on an offscreen surface).

@@ -49,7 +49,9 @@ DatasetPanel::DatasetPanel(QWidget* parent)
 
   summary_->setReadOnly(true);
   summary_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  summary_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  // Long paths and stream lines wrap at the panel's width instead of being cut off.
+  summary_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+  summary_->setWordWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
   summary_->setToolTip(tr("Streams of the loaded dataset (as printed by `pfslam info`)"));
   summary_->setPlaceholderText(tr("No dataset loaded"));
 

@@ -5,8 +5,12 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QSignalBlocker>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include "panels/form_fields.h"
 #include "scene/engine_labels.h"
@@ -102,7 +106,32 @@ QWidget* DisplayPanel::buildComparisonGroup() {
   form->addRow(tr("Main engine"), primary_);
   form->addRow(tr("Compare with"), comparison_);
   form->addRow(tr("Layout"), layout_);
+  engineNote_ = new QLabel(box);
+  engineNote_->setObjectName("engineNote");
+  engineNote_->setWordWrap(true);
+  engineNote_->hide();
+  form->addRow(engineNote_);
   return box;
+}
+
+void DisplayPanel::setUnavailableEngines(const std::vector<std::pair<QString, QString>>& reasons) {
+  QStringList lines;
+  for (QComboBox* box : {primary_, comparison_}) {
+    auto* model = qobject_cast<QStandardItemModel*>(box->model());
+    for (int i = 0; i < box->count(); ++i) {
+      QStandardItem* item = model ? model->item(i) : nullptr;
+      if (!item) continue;
+      const QString id = box->itemData(i).toString();
+      const auto it = std::find_if(reasons.begin(), reasons.end(),
+                                   [&](const auto& r) { return r.first == id; });
+      item->setEnabled(it == reasons.end());
+      item->setToolTip(it == reasons.end() ? QString() : it->second);
+    }
+  }
+  for (const auto& [id, reason] : reasons) lines << tr("%1: %2").arg(id, reason);
+  engineNote_->setText(lines.isEmpty() ? QString()
+                                       : tr("Not available — %1").arg(lines.join("; ")));
+  engineNote_->setVisible(!lines.isEmpty());
 }
 
 void DisplayPanel::showEngines(const QString& primary, const QString& comparison) {

@@ -12,6 +12,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QLabel;
 class QDoubleSpinBox;
 class QVBoxLayout;
 
@@ -33,6 +34,11 @@ class DisplayPanel : public QWidget {
   QString primaryEngine() const;
   QString comparisonEngine() const;  // empty: none
   void showSideBySide(bool sideBySide);
+  // Engines that cannot run on the open dataset (name → reason, e.g. pf → "no LiDAR
+  // stream in this dataset"): their entries are greyed out with the reason as tooltip
+  // and a line under the boxes says it; an empty map enables them all.
+  void setUnavailableEngines(const std::vector<std::pair<QString, QString>>& reasons);
+  QLabel* engineNote() const { return engineNote_; }
   QComboBox* primaryEngineBox() const { return primary_; }
   QComboBox* comparisonEngineBox() const { return comparison_; }
   QComboBox* layoutBox() const { return layout_; }
@@ -52,6 +58,7 @@ class DisplayPanel : public QWidget {
   QComboBox* primary_ = nullptr;
   QComboBox* comparison_ = nullptr;
   QComboBox* layout_ = nullptr;
+  QLabel* engineNote_ = nullptr;
   QComboBox* gridStyle_;
   QDoubleSpinBox* textureOpacity_;
   QVBoxLayout* layersLayout_;

@@ -14,7 +14,10 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include "common/error.h"
 #include "panels/form_fields.h"
@@ -314,7 +317,15 @@ void ParametersPanel::addDouble(QFormLayout* form, const QString& key, const QSt
                                 double displayScale) {
   auto* box = makeDoubleField(spec, ref(options_) * displayScale, this);
   box->setObjectName(key);
-  form->addRow(label, box);
+  addTracked(form, label,
+             {key, box, nullptr, nullptr, restart,
+              [ref](const SlamOptions& a, const SlamOptions& b) {
+                // ref() only names the member; reading through it does not modify.
+                return ref(const_cast<SlamOptions&>(a)) == ref(const_cast<SlamOptions&>(b));
+              },
+              [ref](SlamOptions& to, const SlamOptions& from) {
+                ref(to) = ref(const_cast<SlamOptions&>(from));
+              }});
   connect(box, &QDoubleSpinBox::valueChanged, this, [this, ref, restart, displayScale](double v) {
     ref(options_) = v / displayScale;
     changed(restart);
@@ -327,7 +338,10 @@ void ParametersPanel::addInt(QFormLayout* form, const QString& key, const QStrin
                              const IntFieldSpec& spec, IntGet get, IntSet set) {
   auto* box = makeIntField(spec, static_cast<int>(get(options_)), this);
   box->setObjectName(key);
-  form->addRow(label, box);
+  addTracked(form, label,
+             {key, box, nullptr, nullptr, true,
+              [get](const SlamOptions& a, const SlamOptions& b) { return get(a) == get(b); },
+              [get, set](SlamOptions& to, const SlamOptions& from) { set(to, get(from)); }});
   connect(box, &QSpinBox::valueChanged, this, [this, set](int v) {
     set(options_, v);
     changed(true);
@@ -344,7 +358,10 @@ void ParametersPanel::addChoice(QFormLayout* form, const QString& key, const QSt
   box->setObjectName(key);
   box->setToolTip(tooltip);
   guardWheel(box);
-  form->addRow(label, box);
+  addTracked(form, label,
+             {key, box, nullptr, nullptr, true,
+              [get](const SlamOptions& a, const SlamOptions& b) { return get(a) == get(b); },
+              [get, set](SlamOptions& to, const SlamOptions& from) { set(to, get(from)); }});
   connect(box, &QComboBox::currentIndexChanged, this, [this, set](int i) {
     set(options_, i);
     changed(true);
@@ -352,18 +369,94 @@ void ParametersPanel::addChoice(QFormLayout* form, const QString& key, const QSt
   loaders_.push_back([this, box, get] { setSilently(box, get(options_)); });
 }
 
+void ParametersPanel::addTracked(QFormLayout* form, const QString& label, TrackedField tracked) {
+  auto* row = new QWidget(this);
+  auto* line = new QHBoxLayout(row);
+  line->setContentsMargins(0, 0, 0, 0);
+  line->addWidget(tracked.field, 1);
+  auto* reset = new QToolButton(row);
+  reset->setObjectName(tracked.key + "/reset");
+  reset->setText(QString::fromUtf8("\u21BA"));  // ↺
+  reset->setAutoRaise(true);
+  reset->setToolTip(tr("Changed from the preset: click to restore the preset's value"));
+  reset->setVisible(false);
+  // Keeps the row height when hidden: the form does not jump as fields are edited.
+  QSizePolicy policy = reset->sizePolicy();
+  policy.setRetainSizeWhenHidden(true);
+  reset->setSizePolicy(policy);
+  line->addWidget(reset);
+  auto* text = new QLabel(label, this);
+  form->addRow(text, row);
+  tracked.label = text;
+  tracked.reset = reset;
+  const QString key = tracked.key;
+  connect(reset, &QToolButton::clicked, this, [this, key] { resetField(key); });
+  tracked_.push_back(std::move(tracked));
+}
+
+void ParametersPanel::updateMarks() {
+  for (const TrackedField& t : tracked_) {
+    const bool edited = !t.same(options_, preset_);
+    QFont font = t.label->font();
+    font.setBold(edited);
+    t.label->setFont(font);
+    t.reset->setVisible(edited);
+  }
+  showSource();
+}
+
+void ParametersPanel::showSource() {
+  const QString name =
+      presetName_.isEmpty() ? tr("Built-in defaults") : tr("Preset: %1").arg(presetName_);
+  source_->setText(editedKeys().isEmpty() ? name : tr("%1 (modified)").arg(name));
+}
+
+QStringList ParametersPanel::editedKeys() const {
+  QStringList keys;
+  for (const TrackedField& t : tracked_)
+    if (!t.same(options_, preset_)) keys << t.key;
+  return keys;
+}
+
+void ParametersPanel::resetField(const QString& key) {
+  const auto it = std::find_if(tracked_.begin(), tracked_.end(),
+                               [&](const TrackedField& t) { return t.key == key; });
+  if (it == tracked_.end() || it->same(options_, preset_)) return;
+  it->copy(options_, preset_);
+  refreshForm();
+  changed(it->restart);
+}
+
+QStringList ParametersPanel::setPresetKeepingEdits(const SlamOptions& preset,
+                                                   const QString& source) {
+  SlamOptions merged = preset;
+  QStringList kept;
+  for (const TrackedField& t : tracked_) {
+    if (t.same(options_, preset_)) continue;
+    t.copy(merged, options_);
+    kept << t.key;
+  }
+  preset_ = preset;
+  options_ = merged;
+  presetName_ = source;
+  refreshForm();
+  return kept;
+}
+
 void ParametersPanel::refreshForm() {
   for (const auto& load : loaders_) load();
+  updateMarks();
 }
 
 void ParametersPanel::changed(bool restart) {
+  updateMarks();
   emit optionsChanged(options_, restart);
 }
 
 void ParametersPanel::setOptions(const SlamOptions& options, const QString& source) {
   options_ = options;
+  preset_ = options;
   presetName_ = source;
-  source_->setText(source.isEmpty() ? tr("Built-in defaults") : tr("Preset: %1").arg(source));
   refreshForm();
 }
 

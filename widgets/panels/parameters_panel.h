@@ -6,6 +6,10 @@
 // slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
 // (the run restarts); the occupied/free thresholds only change the thresholded view
 // and the exported map and emit optionsChanged(…, false).
+// Fields whose value differs from the preset shown are marked (bold label, a reset
+// button beside the field that restores the preset's value); a new dataset's preset
+// keeps the user's edits on top of it (setPresetKeepingEdits), shown as
+// "Preset: carmen.json (modified)".
 #include <functional>
 #include <vector>
 
@@ -35,6 +39,17 @@ class ParametersPanel : public QWidget {
   const QString& presetName() const { return presetName_; }
   // Shows `options` (no signal); `source` names the preset shown ("demo.json").
   void setOptions(const SlamOptions& options, const QString& source);
+  // Shows `preset` as the new base (no signal) with the fields the user edited against
+  // the previous preset kept at their edited values; returns the keys kept (empty: the
+  // form shows `preset` as it is).
+  QStringList setPresetKeepingEdits(const SlamOptions& preset, const QString& source);
+  // Keys (JSON paths) of the fields that differ from the preset shown.
+  QStringList editedKeys() const;
+  // Puts field `key` back to the preset's value (emits optionsChanged when it changed).
+  void resetField(const QString& key);
+  // The preset's options the form started from (edits excluded).
+  const SlamOptions& presetOptions() const { return preset_; }
+
   // Loads a preset file into the form and emits optionsChanged; throws ConfigError.
   void loadPreset(const QString& file);
   // Writes the form as a preset file (atomically); throws on failure.
@@ -75,10 +90,26 @@ class ParametersPanel : public QWidget {
   QWidget* buildMapGroup();
   QWidget* buildTextureGroup();
   QWidget* buildRbpfGroup();  // parameters_panel_rbpf.cpp
+  // One field of the form: how to compare it with the preset and copy it back.
+  struct TrackedField {
+    QString key;
+    QWidget* field = nullptr;
+    QWidget* label = nullptr;
+    QWidget* reset = nullptr;
+    bool restart = true;
+    std::function<bool(const SlamOptions&, const SlamOptions&)> same;
+    std::function<void(SlamOptions&, const SlamOptions&)> copy;
+  };
+  // Adds the row (label, field, reset button) and remembers the field.
+  void addTracked(QFormLayout* form, const QString& label, TrackedField tracked);
+  void updateMarks();
+  void showSource();
   void refreshForm();
   void changed(bool restart);
 
   SlamOptions options_;
+  SlamOptions preset_;  // the preset shown, without the user's edits
+  std::vector<TrackedField> tracked_;
   QString defaultPreset_ = "default";
   QString presetName_;
   QLabel* source_ = nullptr;

@@ -10,6 +10,8 @@
 #include <QSlider>
 #include <QToolButton>
 
+#include <algorithm>
+
 #include "workbench/run_frame.h"
 
 namespace pfslam {
@@ -66,7 +68,9 @@ PlaybackPanel::PlaybackPanel(const PlaybackActions& actions, QWidget* parent)
   progress_->setValue(0);
   progress_->setToolTip(tr("Events processed in the selected time range"));
   time_->setToolTip(tr("Dataset time of the current step, from the start of the run"));
-  step_->setToolTip(tr("Events processed / events in the run"));
+  step_->setToolTip(
+      tr("Scan updates done of the scans in the dataset, and events "
+         "(odometry, IMU, scans, images) processed of the events in the run"));
   eta_->setToolTip(tr("Estimated wall-clock time to the end of the run"));
 
   auto* grid = new QGridLayout(this);
@@ -91,7 +95,15 @@ void PlaybackPanel::showProgress(const RunFrame& frame, double etaSeconds) {
   const double span = frame.tEnd - frame.tBegin;
   time_->setText(
       tr("Time %1 s / %2 s").arg(frame.t - frame.tBegin, 0, 'f', 2).arg(span, 0, 'f', 2));
-  step_->setText(tr("Step %1 / %2").arg(frame.done).arg(frame.total));
+  // Scans are what the filter updates on; events (odometry, IMU, images) are what the
+  // run steps through: both counts, named.
+  const std::size_t scan = frame.pf ? frame.pf->scansProcessed : 0;
+  step_->setText(scans_ > 0 ? tr("Scan %1 of %2 \u00b7 event %3 of %4")
+                                  .arg(scan)
+                                  .arg(scans_)
+                                  .arg(frame.done)
+                                  .arg(frame.total)
+                            : tr("Event %1 of %2 (no scans)").arg(frame.done).arg(frame.total));
   progress_->setValue(frame.total > 0 ? static_cast<int>(1000.0 * frame.done / frame.total) : 0);
   progress_->setFormat(frame.total > 0 ? QString("%p%") : tr("no events"));
   if (frame.total > 0 && frame.done >= frame.total)
@@ -107,6 +119,14 @@ void PlaybackPanel::setRecordedCount(int count) {
   if (live) timeline_->setValue(timeline_->maximum());
 }
 
+void PlaybackPanel::showRecorded(int index) {
+  const int value = std::clamp(index, 0, timeline_->maximum());
+  if (timeline_->value() != value)
+    timeline_->setValue(value);  // valueChanged → scrubbed
+  else
+    emit scrubbed(value, followsLive());
+}
+
 bool PlaybackPanel::followsLive() const {
   return timeline_->value() == timeline_->maximum();
 }
@@ -116,7 +136,7 @@ void PlaybackPanel::resetTimeline() {
   timeline_->setRange(0, 0);
   timeline_->setValue(0);
   time_->setText(tr("Time —"));
-  step_->setText(tr("Step 0"));
+  step_->setText(tr("Scan 0"));
   eta_->setText(tr("ETA —"));
   progress_->setValue(0);
 }

@@ -35,6 +35,10 @@ class PlaybackPanel : public QWidget {
   // True while the slider is at the newest recorded frame (the view follows the run).
   bool followsLive() const;
   void resetTimeline();
+  // Scans in the dataset: the step label says "scan k of N" beside the event count.
+  void setScanCount(std::size_t scans) { scans_ = scans; }
+  // Moves the timeline to recorded frame `index` (as a user's drag does: scrubbed()).
+  void showRecorded(int index);
 
   QSlider* timeline() const { return timeline_; }
   QComboBox* speedBox() const { return speed_; }
@@ -51,6 +55,7 @@ class PlaybackPanel : public QWidget {
   QLabel* step_;
   QLabel* eta_;
   QProgressBar* progress_;
+  std::size_t scans_ = 0;
 };
 
 }  // namespace pfslam

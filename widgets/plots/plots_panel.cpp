@@ -1,10 +1,16 @@
 #include "plots/plots_panel.h"
 
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "bridge/vtk_view_widget.h"
 #include "scene/charts.h"
@@ -13,7 +19,10 @@
 namespace pfslam {
 
 PlotsPanel::PlotsPanel(QWidget* parent)
-    : QWidget(parent), tabs_(new QTabWidget(this)), relationsLabel_(new QLabel(this)) {
+    : QWidget(parent),
+      tabs_(new QTabWidget(this)),
+      relationsLabel_(new QLabel(this)),
+      logScale_(new QCheckBox(tr("Log scale"), this)) {
   const QString names[] = {tr("N_eff"), tr("Weights"), tr("Time per step"), tr("Error")};
   const QString tips[] = {
       tr("Effective sample size 1/Σw² after each scan update; resampling steps marked"),
@@ -27,13 +36,27 @@ PlotsPanel::PlotsPanel(QWidget* parent)
     view->setNavigation2d(false);
     view->setRenderer(figures_.back()->renderer());
     view->setMinimumHeight(160);
+    view->installEventFilter(this);  // a click on a time chart seeks the run
+    if (i != static_cast<int>(PlotKind::Weights))
+      view->setToolTip(tr("Click to show the run at that time"));
     views_.push_back(view);
     tabs_->addTab(view, names[i]);
     tabs_->setTabToolTip(i, tips[i]);
   }
+  // Every tab stays reachable in a narrow dock: the labels elide instead of the bar
+  // growing scroll arrows.
+  tabs_->setUsesScrollButtons(false);
+  tabs_->setElideMode(Qt::ElideRight);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
+  logScale_->setObjectName("logScale");
+  logScale_->setChecked(true);
+  logScale_->setToolTip(
+      tr("Logarithmic error axis: errors of metres (dead reckoning) and of "
+         "centimetres (the filter) both readable"));
+  connect(logScale_, &QCheckBox::toggled, this, [this] { rebuild(PlotKind::Error); });
+  layout->addWidget(logScale_);
   relationsLabel_->setObjectName("relationsLabel");
   relationsLabel_->setWordWrap(true);
   relationsLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -70,8 +93,24 @@ void PlotsPanel::setSnapshot(SnapshotPtr snapshot) {
 
 void PlotsPanel::setFrame(const RunFramePtr& frame) {
   frame_ = frame;
+  // The time cursor: every time chart draws up to the step the map shows.
+  const double cursor =
+      frame && frame->done > 0 ? frame->t : std::numeric_limits<double>::quiet_NaN();
+  for (const auto& figure : figures_) figure->setTimeCursor(cursor);
   setSnapshot(frame ? frame->pf : nullptr);
-  if (relations_ || currentKind() == PlotKind::Error) scheduleRefresh();
+  scheduleRefresh();
+}
+
+bool PlotsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::MouseButtonPress) return QWidget::eventFilter(watched, event);
+  const auto* press = static_cast<QMouseEvent*>(event);
+  const auto it = std::find(views_.begin(), views_.end(), watched);
+  if (it == views_.end() || press->button() != Qt::LeftButton) return false;
+  const ChartFigure& figure = *figures_[static_cast<std::size_t>(it - views_.begin())];
+  const double t = figure.timeAt(press->position().x() * (*it)->devicePixelRatioF());
+  if (!std::isfinite(t)) return false;
+  emit seekRequested(t);
+  return true;
 }
 
 void PlotsPanel::setRelations(std::shared_ptr<const std::vector<Relation>> relations,
@@ -124,6 +163,9 @@ void PlotsPanel::rebuild(PlotKind kind) {
   QElapsedTimer clock;
   clock.start();
   ChartFigure& figure = *figures_[static_cast<int>(kind)];
+  VtkViewWidget* view = views_[static_cast<int>(kind)];
+  figure.setPlotColumns(static_cast<int>(view->width() * view->devicePixelRatioF()));
+  figure.setLogScaleY(logScale_->isChecked());
   const RunHistory empty;
   switch (kind) {
     case PlotKind::Neff:

@@ -5,6 +5,10 @@
 // engines, simulated runs) or, when the dataset has a relations file (CARMEN logs), the
 // relations error per relation with its mean ± std shown under the tabs. Only the
 // visible chart is rebuilt, at most every kRefreshMs; the time spent is counted.
+// The time charts share one time cursor with the map: they draw up to the step the map
+// shows, with a vertical line there; a click on a time chart asks to seek there
+// (seekRequested). Long series are drawn as their per-pixel-column envelope; the Error
+// tab's y axis is logarithmic unless the "Log scale" box is cleared.
 #include <memory>
 #include <vector>
 
@@ -17,6 +21,7 @@
 #include "slam/snapshot.h"
 #include "workbench/run_frame.h"
 
+class QCheckBox;
 class QLabel;
 class QTabWidget;
 
@@ -30,7 +35,7 @@ enum class PlotKind { Neff = 0, Weights = 1, Timing = 2, Error = 3 };
 class PlotsPanel : public QWidget {
   Q_OBJECT
  public:
-  static constexpr int kRefreshMs = 250;
+  static constexpr int kRefreshMs = 100;
 
   explicit PlotsPanel(QWidget* parent = nullptr);
   ~PlotsPanel() override;
@@ -53,9 +58,17 @@ class PlotsPanel : public QWidget {
   ChartFigure& figure(PlotKind kind) { return *figures_[static_cast<int>(kind)]; }
   VtkViewWidget* viewWidget(PlotKind kind) const { return views_[static_cast<int>(kind)]; }
   QTabWidget* tabs() const { return tabs_; }
+  QCheckBox* logScaleBox() const { return logScale_; }
   PlotKind currentKind() const;
   // Rebuilds `kind`'s chart now from the current data.
   void rebuild(PlotKind kind);
+
+ signals:
+  // The user clicked a time chart at this time (the dataset's clock, seconds).
+  void seekRequested(double t);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void scheduleRefresh();
@@ -72,6 +85,7 @@ class PlotsPanel : public QWidget {
   std::shared_ptr<const std::vector<Relation>> relations_;
   QString relationsFile_;
   QLabel* relationsLabel_;
+  QCheckBox* logScale_;
   QTimer refresh_;
   double rebuildMs_ = 0.0;
 };

@@ -1,5 +1,7 @@
 #include "workbench/figure_exporter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <vtkCamera.h>
@@ -16,6 +18,15 @@
 namespace pfslam {
 
 namespace {
+
+// Figure text in points, scaled to the figure's DPI (10 pt at 150 dpi = 21 px), so a
+// 1600 × 1200 figure printed at its DPI reads like a paper figure.
+constexpr double kFigureFontPt = 10.0;
+
+int figureFontPixels(const FigureRequest& request) {
+  const double dpi = request.format == FigureFormat::Png ? request.dpi : 96.0;
+  return std::max(8, static_cast<int>(std::lround(kFigureFontPt * dpi / 72.0)));
+}
 
 void writeRenderers(const std::vector<vtkRenderer*>& renderers, const FigureRequest& request) {
   if (request.width < 16 || request.height < 16)
@@ -44,8 +55,10 @@ void exportMapFigure(const MapView& view, const FigureRequest& request) {
   MapScene dr;
   pf.fitOnFirstData = false;
   dr.fitOnFirstData = false;
-  pf.setOptions(view.sceneOptions());
-  dr.setOptions(view.sceneOptions());
+  SceneOptions options = view.sceneOptions();
+  options.fontSize = figureFontPixels(request);
+  pf.setOptions(options);
+  dr.setOptions(options);
   std::vector<vtkRenderer*> renderers;
   if (view.layout() == MapLayout::SideBySide) {
     dr.update(view.drInput());
@@ -69,6 +82,8 @@ void exportMapFigure(const MapView& view, const FigureRequest& request) {
 void exportChartFigure(const FigureRequest& request, const RunHistory& pf, const RunHistory& dr,
                        const SnapshotPtr& snapshot) {
   ChartFigure figure;
+  figure.setFontSize(figureFontPixels(request));
+  figure.setLogScaleY(true);
   switch (request.source) {
     case FigureSource::Neff:
       buildNeffChart(figure, pf);

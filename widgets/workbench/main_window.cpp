@@ -1,6 +1,8 @@
 #include "workbench/main_window.h"
 
+#include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -20,11 +22,14 @@
 #include "panels/parameters_panel.h"
 #include "panels/playback_panel.h"
 #include "plots/plots_panel.h"
+#include "slam/engine_factory.h"
 #include "slam/slam_options.h"
+#include "workbench/map_tools.h"
 #include "workbench/map_view.h"
 #include "workbench/opened_dataset.h"
 #include "workbench/recent_datasets.h"
 #include "workbench/session_controller.h"
+#include "workbench/shortcut_guard.h"
 #include "workbench/snapshot_history.h"
 
 namespace pfslam {
@@ -51,11 +56,17 @@ MainWindow::MainWindow(const StartupOptions& startup, QWidget* parent)
   setWindowTitle(tr("PF-SLAM Workbench"));
   setWindowIcon(QIcon(":/icons/pfslam.svg"));
   setAcceptDrops(true);
+  // Space, S, R, F act on the run and the view even while a number field has the focus.
+  qApp->installEventFilter(new ShortcutGuard(this));
   setCentralWidget(mapView_);
   buildDocks();
   buildMenus();
   connectPanels();
   connectSession();
+  cursorLabel_ = new QLabel(tr("x — m, y — m"), this);
+  cursorLabel_->setObjectName("cursorReadout");
+  cursorLabel_->setToolTip(tr("World position under the pointer (map frame, metres)"));
+  statusBar()->addPermanentWidget(cursorLabel_);
   fpsLabel_ = new QLabel(tr("View — fps"), this);
   fpsLabel_->setToolTip(tr("Repaints per second of the map view"));
   statusBar()->addPermanentWidget(fpsLabel_);
@@ -97,6 +108,33 @@ void MainWindow::buildDocks() {
   resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
 }
 
+void MainWindow::reflowDocks() {
+  // Below kCompactWidth the right column would leave the map and the plots' tabs too
+  // narrow: playback and plots move under the map (side by side), and back above it.
+  auto* playback = findChild<QDockWidget*>("playbackDock");
+  auto* plots = findChild<QDockWidget*>("plotsDock");
+  if (!playback || !plots || playback->isFloating() || plots->isFloating()) return;
+  const bool compact = width() < kCompactWidth;
+  const Qt::DockWidgetArea wanted = compact ? Qt::BottomDockWidgetArea : Qt::RightDockWidgetArea;
+  if (dockWidgetArea(plots) == wanted && dockWidgetArea(playback) == wanted) return;
+  const Qt::DockWidgetArea from = compact ? Qt::RightDockWidgetArea : Qt::BottomDockWidgetArea;
+  if (dockWidgetArea(plots) != from || dockWidgetArea(playback) != from) return;  // user's own
+  addDockWidget(wanted, playback);
+  splitDockWidget(playback, plots, compact ? Qt::Horizontal : Qt::Vertical);
+  if (compact) {
+    resizeDocks({playback, plots}, {width() / 3, 2 * width() / 3}, Qt::Horizontal);
+    resizeDocks({plots}, {height() * 2 / 5}, Qt::Vertical);
+  } else {
+    resizeDocks({playback, plots}, {height() / 4, 3 * height() / 4}, Qt::Vertical);
+    resizeDocks({plots}, {width() / 4}, Qt::Horizontal);
+  }
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  reflowDocks();
+}
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo});
@@ -108,7 +146,7 @@ void MainWindow::buildMenus() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addActions({actions_.runPause, actions_.step, actions_.restart});
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addActions({actions_.fit, actions_.sideBySide});
+  view->addActions({actions_.fit, actions_.follow, actions_.measure, actions_.sideBySide});
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -121,7 +159,8 @@ void MainWindow::buildMenus() {
   bar->addSeparator();
   bar->addActions({actions_.runPause, actions_.step, actions_.restart});
   bar->addSeparator();
-  bar->addActions({actions_.fit, actions_.sideBySide, actions_.exportFigure});
+  bar->addActions({actions_.fit, actions_.follow, actions_.measure, actions_.sideBySide,
+                   actions_.exportFigure});
 
   connect(actions_.openFolder, &QAction::triggered, this, &MainWindow::chooseFolder);
   connect(actions_.openFile, &QAction::triggered, this, &MainWindow::chooseFile);
@@ -131,6 +170,22 @@ void MainWindow::buildMenus() {
   connect(actions_.step, &QAction::triggered, session_, &SessionController::stepOnce);
   connect(actions_.restart, &QAction::triggered, session_, &SessionController::restart);
   connect(actions_.fit, &QAction::triggered, mapView_, &MapView::fitView);
+  connect(actions_.follow, &QAction::toggled, mapView_, &MapView::setFollow);
+  connect(actions_.measure, &QAction::toggled, mapView_->tools(), &MapTools::setMeasuring);
+  connect(mapView_->tools(), &MapTools::cursorMoved, this, [this](double x, double y, bool in) {
+    cursorLabel_->setText(in ? tr("x %1 m, y %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2)
+                             : tr("x — m, y — m"));
+  });
+  connect(mapView_->tools(), &MapTools::measured, this, [this](const Measurement& m) {
+    statusBar()->showMessage(tr("Measured %1 m at %2\u00b0 (from %3, %4 to %5, %6 m)")
+                                 .arg(m.length(), 0, 'f', 3)
+                                 .arg(m.angleDegrees(), 0, 'f', 1)
+                                 .arg(m.from.x(), 0, 'f', 2)
+                                 .arg(m.from.y(), 0, 'f', 2)
+                                 .arg(m.to.x(), 0, 'f', 2)
+                                 .arg(m.to.y(), 0, 'f', 2),
+                             15000);
+  });
   connect(actions_.sideBySide, &QAction::toggled, this, [this](bool on) {
     mapView_->setLayout(on ? MapLayout::SideBySide : MapLayout::Overlay);
     displayPanel_->showSideBySide(on);
@@ -173,6 +228,8 @@ void MainWindow::connectPanels() {
           });
   connect(playbackPanel_, &PlaybackPanel::speedChanged, session_, &SessionController::setSpeed);
   connect(playbackPanel_, &PlaybackPanel::scrubbed, this, &MainWindow::onScrub);
+  // One time cursor: a click on a plot shows the recorded step at that time.
+  connect(plotsPanel_, &PlotsPanel::seekRequested, this, &MainWindow::seekTo);
 }
 
 void MainWindow::connectSession() {
@@ -214,15 +271,22 @@ void MainWindow::openPath(const QString& path, bool autoRun) {
 }
 
 void MainWindow::chooseFolder() {
-  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"));
+  const QString folder =
+      QFileDialog::getExistingDirectory(this, tr("Open dataset folder"), lastDataFolder());
   if (!folder.isEmpty()) openPath(folder);
 }
 
 void MainWindow::chooseFile() {
   const QString file = QFileDialog::getOpenFileName(
-      this, tr("Open dataset file"), QString(),
+      this, tr("Open dataset file"), lastDataFolder(),
       tr("Datasets (*.clf *.log *.gz *.bz2 *.mat *.npz);;All files (*)"));
   if (!file.isEmpty()) openPath(file);
+}
+
+QString MainWindow::lastDataFolder() const {
+  // The folder of the last dataset opened (a folder dataset: its parent), else home.
+  const QString last = QSettings().value("dialogs/lastDataFolder").toString();
+  return last.isEmpty() || !QFileInfo(last).isDir() ? QDir::homePath() : last;
 }
 
 void MainWindow::setEngines(const QString& primary, const QString& comparison) {
@@ -234,6 +298,10 @@ void MainWindow::setEngines(const QString& primary, const QString& comparison) {
 
 void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   datasetPath_ = path;
+  if (path != "demo") {
+    const QFileInfo opened(path);
+    QSettings().setValue("dialogs/lastDataFolder", opened.absolutePath());
+  }
   const OpenedDataset& opened = session_->opened();
   const DatasetPtr dataset = session_->dataset();
   datasetPanel_->setSummary(path == "demo" ? tr("Built-in demo world") : path, summary);
@@ -242,6 +310,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   if (dataset->groundTruth)
     mapView_->setGroundTruth(std::shared_ptr<const GroundTruth>(dataset, &*dataset->groundTruth));
   playbackPanel_->resetTimeline();
+  playbackPanel_->setScanCount(dataset->scans.size());
   setWindowTitle(tr("%1 — PF-SLAM Workbench").arg(QString::fromStdString(dataset->name)));
   // A first-time user sees the start of the run: say how to start it.
   statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s — press Space (Run) to start, S to "
@@ -254,15 +323,29 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   // carmen.json, …) and the full time range: the forms show those settings without
   // asking for another restart.
   parametersPanel_->setDefaultPreset(QString::fromStdString(presetForFormat(dataset->format)));
-  parametersPanel_->setOptions(opened.settings.slam, opened.preset);
+  // The user's edits against the previous preset stay on top of the new one (and the
+  // run restarts with them); without edits the run the worker built is the one shown.
+  const QStringList kept =
+      parametersPanel_->setPresetKeepingEdits(opened.settings.slam, opened.preset);
   settings_ = opened.settings;
   datasetPanel_->showSettings(settings_);
   displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
                              QString::fromStdString(settings_.comparison()));
+  std::vector<std::pair<QString, QString>> unavailable;
+  for (const std::string& name : engineNames())
+    if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
+      unavailable.emplace_back(QString::fromStdString(name), QString::fromStdString(reason));
+  displayPanel_->setUnavailableEngines(unavailable);
   mapView_->setThresholds(settings_.slam.mapping.occupiedThreshold,
                           settings_.slam.mapping.freeThreshold);
   plotsPanel_->setRelations(opened.relations, opened.relationsFile);
   if (!opened.warning.isEmpty()) statusBar()->showMessage(opened.warning, 10000);
+  if (!kept.isEmpty()) {
+    applySettings();
+    statusBar()->showMessage(
+        tr("Kept your edited parameters (%1) on top of %2").arg(kept.join(", "), opened.preset),
+        10000);
+  }
 }
 
 void MainWindow::onOpenFailed(const QString& path, const QString& message) {
@@ -295,6 +378,11 @@ void MainWindow::onScrub(int index, bool live) {
   mapView_->setFrame(frame);
   playbackPanel_->showProgress(*frame, session_->etaSeconds());
   plotsPanel_->setFrame(frame);
+}
+
+void MainWindow::seekTo(double t) {
+  if (const auto index = session_->history().indexAtOrBeforeTime(t))
+    playbackPanel_->showRecorded(static_cast<int>(*index));
 }
 
 void MainWindow::onParametersChanged(bool restartNeeded) {

@@ -37,6 +37,8 @@ struct StartupOptions {
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  static constexpr int kCompactWidth = 1300;  // logical pixels
+
   explicit MainWindow(const StartupOptions& startup = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
@@ -51,8 +53,9 @@ class MainWindow : public QMainWindow {
   void writeMapFiles(const QString& pgm);
   // The texture map of the shown frame as PNG (map.pgm orientation); throws when none.
   void writeTextureFile(const QString& png);
-  // Writes <engine>.tum for both engines shown (pf.tum, dr.tum by default) and, with
-  // ground truth, truth.tum into `folder`.
+  // Writes trajectory_<engine>.tum for both engines shown (trajectory_pf.tum and
+  // trajectory_dr.tum by default, as `pfslam run` names them) and, with ground truth,
+  // truth.tum into `folder`.
   void writeTrajectories(const QString& folder);
   // Asks the worker for slam's run report (asynchronous: SessionController::reportWritten).
   void writeReport(const QString& file);
@@ -67,14 +70,19 @@ class MainWindow : public QMainWindow {
   const WorkbenchActions& actions() const { return actions_; }
   const RunSettings& settings() const { return settings_; }
   QLabel* fpsLabel() const { return fpsLabel_; }
+  QLabel* cursorLabel() const { return cursorLabel_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
   void buildDocks();
+  // Playback and plots: a column right of the map on wide windows, a row under it
+  // below kCompactWidth (1024 × 700 keeps the map and every plot tab visible).
+  void reflowDocks();
   void buildMenus();
   void connectPanels();
   void connectSession();
@@ -83,9 +91,13 @@ class MainWindow : public QMainWindow {
   void onOpenFailed(const QString& path, const QString& message);
   void onFrame();
   void onScrub(int index, bool live);
+  // Shows the recorded frame at or before dataset time t (s): the plots' time cursor.
+  void seekTo(double t);
   void onParametersChanged(bool restartNeeded);
   void applySettings();
   void showError(const QString& title, const QString& message);
+  // Where the open dialogs start: the folder of the last dataset opened.
+  QString lastDataFolder() const;
   void chooseFolder();
   void chooseFile();
   void exportFigure();
@@ -106,6 +118,7 @@ class MainWindow : public QMainWindow {
   PlaybackPanel* playbackPanel_ = nullptr;
   PlotsPanel* plotsPanel_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
+  QLabel* cursorLabel_ = nullptr;
   QTimer fpsTimer_;
   RunSettings settings_;
   QString datasetPath_;

@@ -50,11 +50,12 @@ void MainWindow::writeTrajectories(const QString& folder) {
   if (!frame || !frame->pf)
     throw Error(folder.toStdString() + ": there is no trajectory yet (run at least one step)");
   const QDir dir(folder);
-  // <engine>.tum: pf.tum and dr.tum with the default engines.
+  // trajectory_<engine>.tum, the names `pfslam run` writes (trajectory_pf.tum, …).
   for (const SnapshotPtr& s : {frame->pf, frame->dr})
     if (s)
-      writeTumTrajectory(dir.filePath(QString::fromStdString(s->engine) + ".tum").toStdString(),
-                         s->trajectory);
+      writeTumTrajectory(
+          dir.filePath("trajectory_" + QString::fromStdString(s->engine) + ".tum").toStdString(),
+          s->trajectory);
   const DatasetPtr dataset = session_->dataset();
   if (dataset && dataset->groundTruth)
     writeTumTrajectory(dir.filePath("truth.tum").toStdString(), dataset->groundTruth->poses);

@@ -3,11 +3,14 @@
 #include <QElapsedTimer>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "bridge/vtk_view_widget.h"
 #include "scene/engine_labels.h"
+#include "workbench/map_tools.h"
 
 namespace pfslam {
 
@@ -35,20 +38,26 @@ class MapView::CountingView : public VtkViewWidget {
 MapView::MapView(QWidget* parent)
     : QWidget(parent),
       view_(new CountingView(this)),
+      tools_(new MapTools(view_)),
       pfScene_(std::make_unique<MapScene>()),
       drScene_(std::make_unique<MapScene>()) {
   auto* box = new QVBoxLayout(this);
   box->setContentsMargins(0, 0, 0, 0);
   box->addWidget(view_);
   view_->setMinimumSize(320, 240);
-  view_->setToolTip(tr("Drag to pan, wheel to zoom, double-click (or F) to fit"));
+  view_->setToolTip(tr("Drag to pan, wheel to zoom, double-click (or F) to fit; M: measure"));
   // One camera for both maps: panning or zooming one pans and zooms the other.
   drScene_->renderer()->SetActiveCamera(pfScene_->renderer()->GetActiveCamera());
+  // Both maps fit to the same bounds: they share one camera and have viewports of the
+  // same size, so each renderer's fit (done as it is about to draw) gives the same view
+  // and the same scale bar; fitting only one left the map drawn first a frame behind.
   view_->setFitFunction([this](vtkRenderer*) {
-    Bounds2 bounds = pfScene_->dataBounds();
-    if (layout_ == MapLayout::SideBySide) bounds.include(drScene_->dataBounds());
+    const Bounds2 bounds = fitBounds();
     pfScene_->fitCamera(bounds);
+    if (layout_ == MapLayout::SideBySide) drScene_->fitCamera(bounds);
   });
+  pfScene_->fitOnFirstData = false;  // MapView fits both maps itself (applyInputs)
+  drScene_->fitOnFirstData = false;
   gridTimer_.setSingleShot(true);
   connect(&gridTimer_, &QTimer::timeout, this, [this] { applyInputs(true); });
   setLayout(MapLayout::Overlay);
@@ -137,6 +146,9 @@ void MapView::clear() {
   pfScene_ = std::make_unique<MapScene>();
   drScene_ = std::make_unique<MapScene>();
   drScene_->renderer()->SetActiveCamera(pfScene_->renderer()->GetActiveCamera());
+  pfScene_->fitOnFirstData = false;
+  drScene_->fitOnFirstData = false;
+  fitOnData_ = true;
   pfScene_->setOptions(options_);
   drScene_->setOptions(options_);
   setLayout(layout_);
@@ -178,7 +190,47 @@ void MapView::applyInputs(bool refreshGrid) {
   } else {
     pfScene_->update(overlayInput(), refreshGrid);
   }
+  if (fitOnData_ && !fitBounds().empty()) {
+    // A new dataset: fitted on every frame until the first scan (or, without LiDAR,
+    // the first motion) has been drawn, then left to the user.
+    const SnapshotPtr& shown = frame_ ? frame_->pf : nullptr;
+    fitOnData_ = !(shown && (shown->scansProcessed > 0 || shown->trajectory.size() > 1));
+    fitView();
+  } else if (follow_) {
+    keepRobotInView();
+  }
   view_->update();
+}
+
+Bounds2 MapView::fitBounds() const {
+  Bounds2 bounds = pfScene_->dataBounds();
+  if (layout_ == MapLayout::SideBySide) bounds.include(drScene_->dataBounds());
+  return bounds;
+}
+
+void MapView::setFollow(bool follow) {
+  follow_ = follow;
+  if (follow_) keepRobotInView();
+  view_->update();
+}
+
+void MapView::keepRobotInView() {
+  // Follow-robot camera: when the primary robot leaves the middle 60 % of the view, the
+  // shared camera is re-centred on it (the zoom stays). Metres, world frame.
+  if (!frame_ || !frame_->pf) return;
+  const Pose2& robot = frame_->pf->bestPose;
+  vtkCamera* camera = this->camera();
+  const int* size = pfScene_->renderer()->GetSize();
+  if (size[1] <= 0) return;
+  const double halfH = camera->GetParallelScale();
+  const double halfW = halfH * size[0] / size[1];
+  double f[3], p[3];
+  camera->GetFocalPoint(f);
+  camera->GetPosition(p);
+  if (std::abs(robot.x - f[0]) <= 0.6 * halfW && std::abs(robot.y - f[1]) <= 0.6 * halfH) return;
+  camera->SetFocalPoint(robot.x, robot.y, f[2]);
+  camera->SetPosition(robot.x, robot.y, p[2]);
+  emit view_->cameraChanged();
 }
 
 void MapView::fitView() {

@@ -24,6 +24,7 @@ class vtkCamera;
 
 namespace pfslam {
 
+class MapTools;
 class VtkViewWidget;
 
 enum class MapLayout { Overlay, SideBySide };
@@ -49,6 +50,10 @@ class MapView : public QWidget {
   MapLayout layout() const { return layout_; }
   // Clears what is shown (a new dataset) and fits the camera on the next data.
   void clear();
+  // Follow-robot camera: the view re-centres on the primary robot when it nears the
+  // edge of the view (pan and zoom by hand still work in between).
+  void setFollow(bool follow);
+  bool follows() const { return follow_; }
 
   // What the views show now (for exports, which render their own scenes from it).
   SceneInput overlayInput() const;
@@ -58,6 +63,8 @@ class MapView : public QWidget {
   RunFramePtr frame() const { return frame_; }
 
   VtkViewWidget* viewWidget() const;
+  // Cursor readout and measure tool over the view.
+  MapTools* tools() const { return tools_; }
   // The camera both maps share.
   vtkCamera* camera() const;
   MapScene& pfScene() { return *pfScene_; }
@@ -75,9 +82,13 @@ class MapView : public QWidget {
   // refreshGrid false: keep the grids shown (see kGridRefreshMs).
   void applyInputs(bool refreshGrid = true);
   void applyTitles();
+  // What a fit shows: the primary map's data, and the comparison map's side by side.
+  Bounds2 fitBounds() const;
+  void keepRobotInView();
 
   class CountingView;
   CountingView* view_;
+  MapTools* tools_;
   std::unique_ptr<MapScene> pfScene_;
   std::unique_ptr<MapScene> drScene_;
   MapLayout layout_ = MapLayout::Overlay;
@@ -88,6 +99,8 @@ class MapView : public QWidget {
   double updateMs_ = 0.0;
   QElapsedTimer sinceGrid_;  // since a grid was last handed to the scenes
   QTimer gridTimer_;         // shows the newest grid when frames stop coming
+  bool fitOnData_ = true;    // fit both maps when the first data arrives
+  bool follow_ = false;
 };
 
 }  // namespace pfslam

@@ -121,11 +121,23 @@ RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
     preset.clear();
     warning = QString::fromUtf8(e.what());
   }
+  // A dataset without LiDAR: dead reckoning alone (the particle filters need scans).
+  if (const std::string reason = engineUnavailableReason(settings.primaryEngine, dataset);
+      !reason.empty()) {
+    warning = QString::fromStdString(settings.primaryEngine + " and the other particle filters " +
+                                     "are off: " + reason + "; dead reckoning runs alone");
+    settings.primaryEngine = "dr";
+  }
+  if (!engineUnavailableReason(settings.comparison(), dataset).empty())
+    settings.comparisonEngine.clear();
   return settings;
 }
 
 SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
                                                const RunSettings& settings) {
+  for (const std::string& name : {settings.primaryEngine, settings.comparison()})
+    if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
+      throw ConfigError(name + ": " + reason);
   PreparedRun prepared;
   prepared.pfTap = std::make_shared<std::vector<StepStats>>();
   prepared.drTap = std::make_shared<std::vector<StepStats>>();

@@ -100,6 +100,14 @@ std::optional<std::size_t> SnapshotHistory::indexAtOrBefore(std::size_t step) co
   return found;
 }
 
+std::optional<std::size_t> SnapshotHistory::indexAtOrBeforeTime(double t) const {
+  std::lock_guard lock(mutex_);
+  if (frames_.empty()) return std::nullopt;
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < frames_.size() && frames_[i]->t <= t; ++i) found = i;
+  return found;
+}
+
 std::size_t SnapshotHistory::snapshotBytes(const Snapshot& s) {
   return sizeof(Snapshot) + s.particles.capacity() * sizeof(Pose2) +
          s.weights.capacity() * sizeof(double) + s.trajectory.capacity() * sizeof(TimedPose) +

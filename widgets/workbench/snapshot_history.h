@@ -38,6 +38,9 @@ class SnapshotHistory {
   RunFramePtr at(std::size_t i) const;
   // The index of the latest frame with done <= step.
   std::optional<std::size_t> indexAtOrBefore(std::size_t step) const;
+  // The index of the latest frame shown at or before dataset time t (s); the first
+  // frame when t precedes them all; empty when nothing is recorded.
+  std::optional<std::size_t> indexAtOrBeforeTime(double t) const;
 
   // Estimated heap bytes of one snapshot without its grid and texture.
   static std::size_t snapshotBytes(const Snapshot& s);

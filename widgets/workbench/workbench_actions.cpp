@@ -45,6 +45,14 @@ WorkbenchActions WorkbenchActions::create(QObject* owner) {
                  QObject::tr("Start the run over from the first event"), QStyle::SP_BrowserReload);
   a.fit = makeAction(owner, QObject::tr("&Fit view"), QKeySequence(Qt::Key_F),
                      QObject::tr("Fit the map view to the data"));
+  a.follow = makeAction(owner, QObject::tr("F&ollow robot"), QKeySequence(QObject::tr("Shift+F")),
+                        QObject::tr("Keep the robot in view: the map re-centres on it when it "
+                                    "nears the edge"));
+  a.follow->setCheckable(true);
+  a.measure = makeAction(owner, QObject::tr("&Measure"), QKeySequence(Qt::Key_M),
+                         QObject::tr("Drag on the map to measure a distance (m) and a "
+                                     "direction (degrees from +x)"));
+  a.measure->setCheckable(true);
   a.sideBySide = makeAction(owner, QObject::tr("&Side by side"), QKeySequence(Qt::Key_C),
                             QObject::tr("Dead reckoning and particle filter side by side "
                                         "(linked cameras) instead of overlaid"));

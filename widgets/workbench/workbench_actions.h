@@ -1,7 +1,7 @@
 #pragma once
 // The main window's actions with their shortcuts (Space run/pause, S step, R restart,
-// Ctrl+O open, F fit, Ctrl+E export, …), created once and shared by menus, toolbar and
-// the playback panel.
+// Ctrl+O open, F fit, Shift+F follow robot, Ctrl+E export, …), created once and shared by menus,
+// toolbar and the playback panel.
 #include <QObject>
 
 class QAction;
@@ -17,6 +17,8 @@ struct WorkbenchActions {
   QAction* step = nullptr;
   QAction* restart = nullptr;
   QAction* fit = nullptr;
+  QAction* follow = nullptr;
+  QAction* measure = nullptr;
   QAction* sideBySide = nullptr;
   QAction* exportFigure = nullptr;
   QAction* exportMap = nullptr;

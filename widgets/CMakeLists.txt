@@ -55,6 +55,7 @@ add_library(pfslam_widgets STATIC
   workbench/opened_dataset.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
+  workbench/run_cost_guard.cpp
   workbench/session_controller.cpp
   workbench/slam_worker.cpp
   workbench/snapshot_history.cpp

@@ -10,6 +10,7 @@
 
 #include <QtTest>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <thread>
@@ -27,13 +28,38 @@ namespace {
 
 constexpr int kKills = 50;
 
-std::vector<std::string> runArgs(const fs::path& out) {
+// Range from (x, 3) along `angle` to the walls of the room [0, 10] × [0, 6] (metres).
+double wallRange(double x, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  double best = 1e9;
+  if (c > 1e-9) best = std::min(best, (10.0 - x) / c);
+  if (c < -1e-9) best = std::min(best, -x / c);
+  if (s > 1e-9) best = std::min(best, 3.0 / s);
+  if (s < -1e-9) best = std::min(best, -3.0 / s);
+  return best;
+}
+
+// A small CARMEN log (a robot driving along a room, 180 beams per scan): loads and runs
+// in well under a second, so 50 kills stay short; its files are those of any run.
+fs::path writeRoomLog(const fs::path& dir) {
+  const fs::path file = dir / "room.clf";
+  std::ofstream log(file);
+  log << "PARAM robot_front_laser_max 50.0 nohost 0\n";
+  for (int i = 0; i < 150; ++i) {
+    const double x = 2.0 + 0.03 * i, t = 1000.0 + 0.1 * i;
+    log << "ODOM " << x << " 3.0 0.0 0.3 0.0 0.0 " << t - 0.01 << " nohost " << t << '\n';
+    log << "FLASER 180";
+    for (int b = 0; b < 180; ++b) log << ' ' << wallRange(x, -M_PI / 2 + b * M_PI / 180.0);
+    log << ' ' << x << " 3.0 0.0 " << x << " 3.0 0.0 " << t << " nohost " << t << '\n';
+  }
+  return file;
+}
+
+std::vector<std::string> runArgs(const fs::path& log, const fs::path& out) {
   return {test::cliPath().toStdString(),
           "run",
-          "demo",
+          log.string(),
           "--quiet",
-          "--end",
-          "15",
           "--engine",
           "pf,dr",
           "--out",
@@ -41,8 +67,8 @@ std::vector<std::string> runArgs(const fs::path& out) {
 }
 
 // fork + exec of the CLI; returns the child's pid.
-pid_t spawn(const fs::path& out) {
-  std::vector<std::string> args = runArgs(out);
+pid_t spawn(const fs::path& log, const fs::path& out) {
+  std::vector<std::string> args = runArgs(log, out);
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -76,9 +102,10 @@ class TestRunKill : public QObject {
  private slots:
   void killedRunsLeaveCompleteFoldersOrNone() {
     test::TempDir tmp;
+    const fs::path log = writeRoomLog(tmp.path());
     // Reference run, timed: the kill points are spread over [0, 1.2 × its duration].
     const auto t0 = std::chrono::steady_clock::now();
-    pid_t pid = spawn(tmp / "reference");
+    pid_t pid = spawn(log, tmp / "reference");
     int status = 0;
     waitpid(pid, &status, 0);
     const double seconds =
@@ -93,7 +120,7 @@ class TestRunKill : public QObject {
     int complete = 0, absent = 0;
     for (int i = 0; i < kKills; ++i) {
       const fs::path out = tmp / ("run" + std::to_string(i));
-      pid = spawn(out);
+      pid = spawn(log, out);
       std::this_thread::sleep_for(std::chrono::duration<double>(when(rng)));
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
@@ -121,6 +148,7 @@ class TestRunKill : public QObject {
     // Whatever the killed runs staged beside their folders is stale and removed.
     for (int i = 0; i < kKills; ++i) RunFolder::removeStale(tmp / ("run" + std::to_string(i)));
     for (const auto& e : fs::directory_iterator(tmp.path())) {
+      if (e.path() == log) continue;
       QVERIFY2(!e.path().filename().string().starts_with("."), e.path().c_str());
     }
   }

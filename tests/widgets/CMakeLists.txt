@@ -10,3 +10,6 @@ pfslam_add_test(test_panels SOURCES test_panels.cpp
 # suite run under ASan: see tests/widgets/lsan.supp).
 pfslam_add_test(test_main_window SOURCES test_main_window.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+# The run-cost estimate and the question before a heavy run (run_cost_guard.h).
+pfslam_add_test(test_run_cost_guard SOURCES test_run_cost_guard.cpp
+  LIBS pfslam_widgets LABELS widgets TIMEOUT 60 GL)

@@ -110,6 +110,9 @@ QWidget* ParametersPanel::buildFilterGroup() {
           "costs proportionally more")},
       [](const SlamOptions& o) { return static_cast<long long>(o.filter.particles); },
       [](SlamOptions& o, long long v) { o.filter.particles = static_cast<std::size_t>(v); });
+  particleCost_ = new QLabel(box);
+  particleCost_->setObjectName("filter.particles.cost");
+  form->addRow(QString(), particleCost_);
   addChoice(
       form, "filter.resampler", tr("Resampling"),
       {tr("Stratified"), tr("Systematic"), tr("Multinomial")},
@@ -230,6 +233,9 @@ QWidget* ParametersPanel::buildMapGroup() {
   addDouble(form, "mapping.resolution", tr("Resolution"),
             {0.005, 1.0, 0.01, 3, tr(" m/cell"), tr("Side of one grid cell, metres")},
             [](SlamOptions& o) -> double& { return o.mapping.resolution; });
+  gridCost_ = new QLabel(box);
+  gridCost_->setObjectName("mapping.resolution.cost");
+  form->addRow(QString(), gridCost_);
   addDouble(form, "mapping.logOddsHit", tr("Log-odds hit"),
             {0.0, 10.0, 0.1, 3, tr(" (log-odds)"),
              tr("Added to the cell at a beam's end point (ln 4 ≈ 1.386: p(hit|occupied) = "
@@ -391,6 +397,13 @@ void ParametersPanel::resetToDefault() {
 
 QWidget* ParametersPanel::field(const QString& key) const {
   return findChild<QWidget*>(key);
+}
+
+void ParametersPanel::setCostText(const QString& text, bool warn) {
+  for (QLabel* label : {particleCost_, gridCost_}) {
+    label->setText(text);
+    label->setStyleSheet(warn ? "color: #b03000; font-weight: bold" : "color: palette(mid)");
+  }
 }
 
 }  // namespace pfslam

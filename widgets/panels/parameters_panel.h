@@ -44,6 +44,10 @@ class ParametersPanel : public QWidget {
   // Resets to the default preset of the dataset (or the built-in defaults).
   void resetToDefault();
 
+  // The run's memory/time estimate (workbench/run_cost_guard.h), shown under the
+  // particle and resolution fields; `warn` colours it.
+  void setCostText(const QString& text, bool warn);
+
   // The field with objectName `key` (the option's JSON path, e.g. "filter.particles").
   QWidget* field(const QString& key) const;
 
@@ -82,6 +86,8 @@ class ParametersPanel : public QWidget {
   QString defaultPreset_ = "default";
   QString presetName_;
   QLabel* source_ = nullptr;
+  QLabel* particleCost_ = nullptr;              // setCostText(), under filter.particles
+  QLabel* gridCost_ = nullptr;                  // setCostText(), under mapping.resolution
   std::vector<std::function<void()>> loaders_;  // push options_ into each field
 };
 

@@ -24,6 +24,7 @@
 #include "workbench/map_view.h"
 #include "workbench/opened_dataset.h"
 #include "workbench/recent_datasets.h"
+#include "workbench/run_cost_guard.h"
 #include "workbench/session_controller.h"
 #include "workbench/snapshot_history.h"
 
@@ -256,6 +257,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   parametersPanel_->setDefaultPreset(QString::fromStdString(presetForFormat(dataset->format)));
   parametersPanel_->setOptions(opened.settings.slam, opened.preset);
   settings_ = opened.settings;
+  showRunCost();
   datasetPanel_->showSettings(settings_);
   displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
                              QString::fromStdString(settings_.comparison()));
@@ -299,6 +301,7 @@ void MainWindow::onScrub(int index, bool live) {
 
 void MainWindow::onParametersChanged(bool restartNeeded) {
   if (restartNeeded) {
+    if (!acceptRunCost()) return;
     applySettings();
     return;
   }
@@ -307,6 +310,30 @@ void MainWindow::onParametersChanged(bool restartNeeded) {
   settings_.slam.mapping.occupiedThreshold = m.occupiedThreshold;
   settings_.slam.mapping.freeThreshold = m.freeThreshold;
   mapView_->setThresholds(m.occupiedThreshold, m.freeThreshold);
+}
+
+bool MainWindow::acceptRunCost() {
+  const DatasetPtr dataset = session_->dataset();
+  if (!dataset) return true;
+  RunSettings next = settings_;
+  next.slam = parametersPanel_->options();
+  const RunCost cost =
+      runCostOf(next, *dataset, settings_, session_->latestFrame(), session_->etaSeconds());
+  if (cost.isHeavy() && !confirmRunCost(this, cost)) {
+    parametersPanel_->setOptions(settings_.slam, parametersPanel_->presetName());  // revert
+    showRunCost();
+    return false;
+  }
+  parametersPanel_->setCostText(costText(cost), cost.isHeavy());
+  return true;
+}
+
+void MainWindow::showRunCost() {
+  const DatasetPtr dataset = session_->dataset();
+  if (!dataset) return;
+  const RunCost cost =
+      runCostOf(settings_, *dataset, settings_, session_->latestFrame(), session_->etaSeconds());
+  parametersPanel_->setCostText(costText(cost), cost.isHeavy());
 }
 
 void MainWindow::applySettings() {

@@ -84,6 +84,10 @@ class MainWindow : public QMainWindow {
   void onFrame();
   void onScrub(int index, bool live);
   void onParametersChanged(bool restartNeeded);
+  // Asks before a run beyond the memory limit or ~10 min (run_cost_guard.h); false =
+  // declined and the form reverted. showRunCost() refreshes the panel's estimate.
+  bool acceptRunCost();
+  void showRunCost();
   void applySettings();
   void showError(const QString& title, const QString& message);
   void chooseFolder();

@@ -60,9 +60,16 @@ SlamWorker::SlamWorker(std::shared_ptr<FrameMailbox> mailbox,
   connect(timer_, &QTimer::timeout, this, &SlamWorker::tick);
 }
 
-SlamWorker::~SlamWorker() = default;
+// requestStop() runs on the main thread; the worker is deleted on its own thread after
+// QThread::quit()/wait(), an ordering inside uninstrumented Qt that ThreadSanitizer
+// cannot see. Both take stopMutex_, so the order is explicit: the last request_stop()
+// happens before stop_ is destroyed (and a real race would still show).
+SlamWorker::~SlamWorker() {
+  const std::lock_guard lock(stopMutex_);
+}
 
 void SlamWorker::requestStop() {
+  const std::lock_guard lock(stopMutex_);
   stop_.request_stop();
 }
 

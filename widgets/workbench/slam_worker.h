@@ -18,6 +18,7 @@
 // thread and the OpenGL rasteriser, and on Linux the worker thread lowers its own
 // scheduling priority (nice +kNice, lowerThreadPriority()).
 #include <memory>
+#include <mutex>
 #include <stop_token>
 #include <vector>
 
@@ -115,6 +116,7 @@ class SlamWorker : public QObject {
 
   std::shared_ptr<FrameMailbox> mailbox_;
   std::shared_ptr<SnapshotHistory> history_;
+  std::mutex stopMutex_;  // orders requestStop() before the destructor (see there)
   std::stop_source stop_;
   struct Arena;  // a tbb::task_arena of engineThreads() threads (TBB stays out of Qt headers)
   std::unique_ptr<Arena> arena_;

@@ -62,6 +62,9 @@ class TestRunCostGuard : public QObject {
     const RunCost heavy = runCostOf(many, d, running, halfwayFrame(), 30.0);
     QVERIFY(heavy.etaSeconds > 100.0 * RunCost::kLongRunSeconds);
     QVERIFY(heavy.longRun() && heavy.isHeavy());
+    // Already long and not made slower: not asked about again.
+    const RunCost again = runCostOf(many, d, many, halfwayFrame(), 30000.0);
+    QVERIFY(again.etaSeconds > RunCost::kLongRunSeconds && !again.longRun());
     QVERIFY(costText(heavy).contains("run \u2248"));
     QVERIFY(costText(heavy).contains(" h"));
     // Not running: no time estimate, memory only.
@@ -91,6 +94,7 @@ class TestRunCostGuard : public QObject {
     cost.memoryLimit = 12e9;
     cost.drivingOption = "mapping.resolution";
     cost.etaSeconds = 3240.0;
+    cost.slowdown = 1000.0;
     QString text;
     answerNextQuestion(QMessageBox::No, &text);
     QVERIFY(!confirmRunCost(nullptr, cost));

@@ -50,7 +50,8 @@ RunCost runCostOf(const RunSettings& next, const Dataset& dataset, const RunSett
     // Whole-run time of the run in progress, scaled by the step cost.
     const double left = static_cast<double>(measured->total - measured->done);
     const double whole = measuredEta * static_cast<double>(measured->total) / left;
-    cost.etaSeconds = whole * stepCost(next) / stepCost(running);
+    cost.slowdown = stepCost(next) / stepCost(running);
+    cost.etaSeconds = whole * cost.slowdown;
   }
   return cost;
 }

@@ -20,10 +20,14 @@ struct RunCost {
   double memoryLimit = 0.0;  // bytes; 0 = unknown
   QString drivingOption;     // the option behind most of the memory
   double etaSeconds = -1.0;  // whole run; -1 = unknown (nothing measured yet)
-  static constexpr double kLongRunSeconds = 600.0;  // asked about beyond 10 minutes
+  double slowdown = 1.0;     // step cost of the new settings / the running ones
+  // Asked about beyond 10 minutes when the change at least doubles the work (a run that
+  // was already long is not asked about at every edit).
+  static constexpr double kLongRunSeconds = 600.0;
+  static constexpr double kAskSlowdown = 2.0;
 
   bool overMemory() const { return memoryLimit > 0.0 && memoryBytes > memoryLimit; }
-  bool longRun() const { return etaSeconds > kLongRunSeconds; }
+  bool longRun() const { return etaSeconds > kLongRunSeconds && slowdown >= kAskSlowdown; }
   bool isHeavy() const { return overMemory() || longRun(); }
 };
 

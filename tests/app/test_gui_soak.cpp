@@ -147,7 +147,7 @@ class TestGuiSoak : public QObject {
                    soaked[k].pose.theta == reference[k].pose.theta,
                qPrintable(QString("pose %1 differs from the clean run").arg(k)));
     }
-    const std::string vtkText = vtkLog->GetOutput() ? vtkLog->GetOutput() : "";
+    const std::string vtkText = vtkLog->GetOutput();
     QVERIFY2(
         vtkText.find("ERROR") == std::string::npos && vtkText.find("Warning") == std::string::npos,
         vtkText.c_str());

@@ -2,6 +2,7 @@
 // it starts — memory from slam's MemoryEstimate, time scaled from the run in progress —
 // and the question it asks before a heavy one (issue 15/16: 99,999 particles ran with a
 // 54-minute ETA and no warning).
+#include <QAbstractButton>
 #include <QApplication>
 #include <QMessageBox>
 #include <QTimer>

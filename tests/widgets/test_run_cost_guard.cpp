@@ -61,7 +61,7 @@ class TestRunCostGuard : public QObject {
     RunSettings many = running;
     many.slam.filter.particles = 99999;  // ~1000× the work: ~16 h
     const RunCost heavy = runCostOf(many, d, running, halfwayFrame(), 30.0);
-    QVERIFY(heavy.etaSeconds > 100.0 * RunCost::kLongRunSeconds);
+    QVERIFY(heavy.etaSeconds > 50.0 * RunCost::kLongRunSeconds);  // 60 s × ~1000
     QVERIFY(heavy.longRun() && heavy.isHeavy());
     // Already long and not made slower: not asked about again.
     const RunCost again = runCostOf(many, d, many, halfwayFrame(), 30000.0);

@@ -18,7 +18,7 @@ add_dependencies(test_cli_limits pfslam)
 pfslam_add_test(test_run_kill SOURCES test_run_kill.cpp
   LIBS pfslam_common nlohmann_json::nlohmann_json LABELS app TIMEOUT 300)
 add_dependencies(test_run_kill pfslam)
-# GUI soak (issue 16): bounded rounds (PFSLAM_SOAK_ITERATIONS, default 12) of run/edit/
+# GUI soak (issue 16): bounded rounds (PFSLAM_SOAK_ITERATIONS, default 24) of run/edit/
 # restart/pause/step/export/engines/open, RSS and VTK log checked.
 if(PFSLAM_BUILD_GUI)
   pfslam_add_test(test_gui_soak SOURCES test_gui_soak.cpp LIBS pfslam_widgets

@@ -1,4 +1,4 @@
-// GUI soak (label soak; issue 16): PFSLAM_SOAK_ITERATIONS (default 12; CI may raise it)
+// GUI soak (label soak; issue 16): PFSLAM_SOAK_ITERATIONS (default 24; CI may raise it to 100)
 // rounds of {change a parameter mid-run, restart, cancel (pause), step, export a
 // figure, switch engines, open another dataset} on the built-in demo worlds, then
 // close. Asserts: every round's frames arrive and its figure is written; RSS after the
@@ -41,7 +41,7 @@ double rssMb() {
 int iterations() {
   bool ok = false;
   const int n = qEnvironmentVariableIntValue("PFSLAM_SOAK_ITERATIONS", &ok);
-  return ok && n > 0 ? n : 12;
+  return ok && n > 0 ? n : 24;  // RSS is compared after round 10 (datasets reopen every 4)
 }
 
 bool waitForFrame(MainWindow& w, const std::function<bool(const RunFrame&)>& ready) {

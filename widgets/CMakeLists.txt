@@ -58,6 +58,7 @@ add_library(pfslam_widgets STATIC
   workbench/map_tools.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
+  workbench/run_cost_guard.cpp
   workbench/session_controller.cpp
   workbench/shortcut_guard.cpp
   workbench/slam_worker.cpp

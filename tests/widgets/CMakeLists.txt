@@ -21,3 +21,6 @@ pfslam_add_test(test_export_restart SOURCES test_export_restart.cpp
 # the plots' time cursor and click-to-seek.
 pfslam_add_test(test_workbench_views SOURCES test_workbench_views.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+# The run-cost estimate and the question before a heavy run (run_cost_guard.h).
+pfslam_add_test(test_run_cost_guard SOURCES test_run_cost_guard.cpp
+  LIBS pfslam_widgets LABELS widgets TIMEOUT 60 GL)

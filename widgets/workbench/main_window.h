@@ -99,6 +99,10 @@ class MainWindow : public QMainWindow {
   // Shows the recorded frame at or before dataset time t (s): the plots' time cursor.
   void seekTo(double t);
   void onParametersChanged(bool restartNeeded);
+  // Asks before a run beyond the memory limit or ~10 min (run_cost_guard.h); false =
+  // declined and the form reverted. showRunCost() refreshes the panel's estimate.
+  bool acceptRunCost();
+  void showRunCost();
   void applySettings();
   void showError(const QString& title, const QString& message);
   // Where the open dialogs start: the folder of the last dataset opened.

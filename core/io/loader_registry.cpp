@@ -67,6 +67,7 @@ std::optional<std::uint64_t> demoSeed(const std::string& name) {
   return seed;
 }
 
+}  // namespace
 
 std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::string& name) {
   if (!name.starts_with("sim:")) return std::nullopt;

@@ -110,13 +110,14 @@ class TestWorkbenchViews : public QObject {
     map->camera()->SetFocalPoint(40.0, 40.0, 0.0);
     window->actions().fit->trigger();
     // The first frame after F already shows both maps fitted: the walls (black cells,
-    // below the legends) of the left map (dead reckoning, exact odometry here) match
+    // between the legends at the top and the colour bar at the bottom right, whose
+    // labels are dark too: rows 25-80 % of a narrow view) of the left map (dead reckoning, exact odometry here) match
     // the right map's.
     const QImage frame = map->viewWidget()->grabImage();
     const int half = frame.width() / 2;
     auto darkIn = [&](int x0, int x1) {
       int n = 0;
-      for (int yy = frame.height() * 3 / 10; yy < frame.height() * 9 / 10; ++yy)
+      for (int yy = frame.height() / 4; yy < frame.height() * 4 / 5; ++yy)
         for (int xx = x0; xx < x1; ++xx) n += qGray(frame.pixel(xx, yy)) < 40 ? 1 : 0;
       return n;
     };

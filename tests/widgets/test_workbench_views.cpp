@@ -111,8 +111,8 @@ class TestWorkbenchViews : public QObject {
     window->actions().fit->trigger();
     // The first frame after F already shows both maps fitted: the walls (black cells,
     // between the legends at the top and the colour bar at the bottom right, whose
-    // labels are dark too: rows 25-80 % of a narrow view) of the left map (dead reckoning, exact odometry here) match
-    // the right map's.
+    // labels are dark too: rows 25-80 % of a narrow view) of the left map (dead reckoning, exact
+    // odometry here) match the right map's.
     const QImage frame = map->viewWidget()->grabImage();
     const int half = frame.width() / 2;
     auto darkIn = [&](int x0, int x1) {

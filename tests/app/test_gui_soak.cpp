@@ -53,6 +53,18 @@ bool waitForFrame(MainWindow& w, const std::function<bool(const RunFrame&)>& rea
       kWaitMs);
 }
 
+// The latest frame once no newer one has arrived for 300 ms (the worker is paused).
+RunFramePtr settledFrame(MainWindow& w) {
+  RunFramePtr f = w.session().latestFrame();
+  for (int waited = 0; waited < kWaitMs; waited += 300) {
+    QTest::qWait(300);
+    const RunFramePtr now = w.session().latestFrame();
+    if (now == f) return f;
+    f = now;
+  }
+  return f;
+}
+
 // Opens `path` ("demo", "demo:2") and waits for it and its first frame.
 bool openAndWait(MainWindow& w, const QString& path) {
   QSignalSpy opened(&w.session(), &SessionController::datasetOpened);
@@ -108,10 +120,21 @@ class TestGuiSoak : public QObject {
       QVERIFY(waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done > 0; }));
       if (w.session().running()) w.actions().runPause->trigger();  // cancel
       QVERIFY(QTest::qWaitFor([&] { return !w.session().running(); }, kWaitMs));
-      const std::size_t before = w.session().latestFrame()->pf->scansProcessed;
+      // The frame of the paused run: frames reach the window through a coalescing timer,
+      // so the latest one may still be from before the restart until no new one comes.
+      const std::size_t before = settledFrame(w)->pf->scansProcessed;
       w.actions().step->trigger();
-      QVERIFY2(waitForFrame(w, [&](const RunFrame& f) { return f.pf->scansProcessed > before; }),
-               qPrintable(QString("round %1: step did nothing").arg(i)));
+      const bool stepped =
+          waitForFrame(w, [&](const RunFrame& f) { return f.pf->scansProcessed > before; });
+      const RunFramePtr after = w.session().latestFrame();
+      QVERIFY2(stepped, qPrintable(QString("round %1: step did nothing (scans %2 before, %3 "
+                                           "after; event %4 of %5; running %6)")
+                                       .arg(i)
+                                       .arg(before)
+                                       .arg(after->pf->scansProcessed)
+                                       .arg(after->done)
+                                       .arg(after->total)
+                                       .arg(w.session().running())));
       FigureRequest figure;
       figure.width = 400;
       figure.height = 300;

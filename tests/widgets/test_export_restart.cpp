@@ -84,7 +84,14 @@ class TestExportRestart : public QObject {
       return window.mapView()->viewWidget()->grabImage();
     };
     QVERIFY(runToEnd());
-    const QImage reference = shown();
+    // The reference is the view once it stops changing (the last grid upload of a run
+    // can land a repaint after the final frame).
+    QImage reference = shown();
+    for (int k = 0; k < 20; ++k) {
+      const QImage again = shown();
+      if (again == reference) break;
+      reference = again;
+    }
     QVERIFY(!reference.isNull());
     for (int cycle = 0; cycle < 5; ++cycle) {
       FigureRequest request;
@@ -97,12 +104,22 @@ class TestExportRestart : public QObject {
       QCOMPARE(figure.cols, 800);
       QVERIFY2(darkFraction(figure) > 0.002, "the exported figure shows the walls");
       // The view right after the export, then after restart → run to the end.
-      QVERIFY2(meanDifference(shown(), reference) < 1.0,
-               qPrintable(QString("cycle %1: view after the export").arg(cycle)));
+      const QImage afterExport = shown();
+      QVERIFY2(meanDifference(afterExport, reference) < 1.0,
+               qPrintable(QString("cycle %1: view after the export (%2 grey levels, %3x%4 vs "
+                                  "%5x%6)")
+                              .arg(cycle)
+                              .arg(meanDifference(afterExport, reference))
+                              .arg(afterExport.width())
+                              .arg(afterExport.height())
+                              .arg(reference.width())
+                              .arg(reference.height())));
       window.actions().restart->trigger();
+      // The view itself must have taken the restarted run (the session's latest frame can
+      // be ahead of it), or the end-of-run wait below could pass on the old run's frame.
       QVERIFY(QTest::qWaitFor(
           [&] {
-            const RunFramePtr f = window.session().latestFrame();
+            const RunFramePtr f = window.mapView()->frame();
             return f && f->done < f->total;
           },
           kWaitMs));

@@ -82,3 +82,7 @@ if(PFSLAM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(packaging)
+
+# The link graph for the layer check (scripts/check_layers.py, test_layers).
+include(PfslamLayerGraph)
+pfslam_write_layer_graph()

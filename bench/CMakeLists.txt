@@ -12,7 +12,7 @@ target_link_libraries(bench_slam PRIVATE pfslam_observation benchmark::benchmark
 
 # Loaders: CARMEN log load wall time, npz reader throughput (MB/s).
 add_executable(bench_loaders bench_loaders.cpp)
-target_link_libraries(bench_loaders PRIVATE pfslam_io PkgConfig::LIBZIP benchmark::benchmark
+target_link_libraries(bench_loaders PRIVATE pfslam_datasets PkgConfig::LIBZIP benchmark::benchmark
   pfslam_warnings)
 
 # Simulator: world generation, path, LiDAR scans/s, one RGB-D frame, the demo dataset.

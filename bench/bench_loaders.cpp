@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "common/data_locator.h"
-#include "io/loader_registry.h"
+#include "datasets/open_dataset.h"
 #include "io/npz_reader.h"
 #include "io/npz_writer.h"
 

@@ -4,16 +4,19 @@ add_subdirectory(common)
 add_subdirectory(geometry)
 add_subdirectory(data)
 add_subdirectory(io)
+add_subdirectory(export)
+add_subdirectory(eval)
 add_subdirectory(sim)
+add_subdirectory(datasets)
 add_subdirectory(motion)
 add_subdirectory(mapping)
 add_subdirectory(observation)
 add_subdirectory(filter)
 add_subdirectory(texture)
-add_subdirectory(eval)
 add_subdirectory(slam)
 
 add_library(pfslam_core INTERFACE)
 target_link_libraries(pfslam_core INTERFACE
-  pfslam_common pfslam_geometry pfslam_data pfslam_io pfslam_sim pfslam_motion
+  pfslam_common pfslam_geometry pfslam_data pfslam_io pfslam_export pfslam_sim
+  pfslam_datasets pfslam_motion
   pfslam_mapping pfslam_observation pfslam_filter pfslam_texture pfslam_eval pfslam_slam)

@@ -1,7 +1,7 @@
 // Fuzzes TUM trajectories as `pfslam eval` reads them (core/io/trajectory_io.h).
 #include "common/error.h"
 #include "fuzz_files.h"
-#include "io/trajectory_io.h"
+#include "io/tum_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = pfslam::fuzz::writeInput("input.tum", pfslam::fuzz::asText(data, size));

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "common/error.h"
-#include "io/loader_registry.h"
 #include "sim/scenario.h"
+#include "sim/sim_loader.h"
 #include "slam/engine_factory.h"
 #include "slam/slam_options.h"
 #include "sweep/spec_sampling.h"

@@ -7,7 +7,7 @@
 #include "common/error.h"
 #include "eval/relations.h"
 #include "eval/trajectory_metrics.h"
-#include "io/trajectory_io.h"
+#include "io/tum_reader.h"
 
 namespace pfslam::cli {
 namespace {

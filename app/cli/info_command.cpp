@@ -5,8 +5,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "datasets/open_dataset.h"
 #include "io/dataset_summary.h"
-#include "io/loader_registry.h"
 
 namespace pfslam::cli {
 namespace {

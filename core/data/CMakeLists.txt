@@ -2,7 +2,8 @@ add_library(pfslam_data STATIC
   records.cpp
   robot_model.cpp
   dataset.cpp
-  event_stream.cpp)
+  event_stream.cpp
+  map_images.h)
 target_include_directories(pfslam_data PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_data
   PUBLIC pfslam_geometry pfslam_common Eigen3::Eigen opencv_core

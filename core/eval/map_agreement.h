@@ -6,8 +6,8 @@
 #include <cstddef>
 
 #include "data/dataset.h"
+#include "data/map_images.h"
 #include "geometry/pose2.h"
-#include "slam/snapshot.h"
 
 namespace pfslam {
 

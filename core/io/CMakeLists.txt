@@ -1,4 +1,6 @@
-# pfslam_io: dataset loaders (one file each) + LoaderRegistry, npz/npy reader.
+# pfslam_io: dataset loaders (one file each) + LoaderRegistry, npz/npy reader and
+# writer, TUM reader. Depends on neither the simulator nor the writers of engine results
+# (export/); datasets/ registers the simulator beside these loaders.
 add_library(pfslam_io STATIC
   compressed_file.cpp
   unpack_limit.cpp
@@ -18,15 +20,14 @@ add_library(pfslam_io STATIC
   kaist_loader.cpp
   dataset_summary.cpp
   laser_usability.cpp
-  loader_registry.cpp)
+  loader_registry.cpp
+  tum_reader.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io
   PUBLIC pfslam_data
-  PRIVATE pfslam_sim BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::MATIO pfslam_warnings)
+  PRIVATE BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::MATIO pfslam_warnings)
 # Ground truth beside simulated ECE276A folders is read with OpenCV (PNG rasters).
 target_link_libraries(pfslam_io PRIVATE opencv_imgcodecs)
-# Writers of exported results (map PGM+YAML, TUM trajectory, run report).
-target_sources(pfslam_io PRIVATE map_writer.cpp trajectory_io.cpp report_writer.cpp)
 target_link_libraries(pfslam_io PUBLIC nlohmann_json::nlohmann_json)
 # libdeflate (Debian libdeflate-dev, scripts/setup-deps): the npz reader inflates
 # deflated members with it, about twice as fast as zlib; without it libzip (zlib) does.

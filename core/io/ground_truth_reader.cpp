@@ -7,7 +7,7 @@
 
 #include "common/error.h"
 #include "io/quoted_path.h"
-#include "io/trajectory_io.h"
+#include "io/tum_reader.h"
 
 namespace pfslam {
 namespace {

@@ -1,12 +1,10 @@
 #pragma once
-// LoaderRegistry: the available dataset loaders; picks the one that scores a path
-// highest (DESIGN.md, Loaders). openDataset() is the single entry point for apps.
-#include <cstdint>
+// LoaderRegistry: a set of dataset loaders; picks the one that scores a path highest
+// (DESIGN.md, Loaders). The registry apps use, with the simulator registered beside the
+// file loaders, and openDataset(), their single entry point, are in
+// datasets/open_dataset.h (above io and sim, so loaders depend on neither).
 #include <memory>
-#include <optional>
-#include <stop_token>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "io/loader.h"
@@ -15,8 +13,8 @@ namespace pfslam {
 
 class LoaderRegistry {
  public:
-  // A registry holding the built-in loaders (CARMEN, ECE276A, THOR, KAIST).
-  static LoaderRegistry withBuiltins();
+  // A registry holding the file loaders of io/ (CARMEN, ECE276A, THOR, KAIST).
+  static LoaderRegistry withFileLoaders();
 
   void add(std::unique_ptr<Loader> loader);
   const std::vector<std::unique_ptr<Loader>>& loaders() const { return loaders_; }
@@ -28,22 +26,5 @@ class LoaderRegistry {
  private:
   std::vector<std::unique_ptr<Loader>> loaders_;
 };
-
-// The registry of built-in loaders (created once, thread-safe).
-const LoaderRegistry& builtinLoaders();
-
-// Opens a dataset file or folder with the best built-in loader, the simulated demo
-// for "demo" / "demo:SEED" (seed an unsigned integer, default 1), or a stress scenario
-// for "sim:SCENARIO" / "sim:SCENARIO:SEED" (sim/scenario.h: the records the CARMEN log
-// of `pfslam sim --scenario` holds, in memory, scored by its ground truth; relations
-// come with the written log). Throws DataError naming the path when it does not exist,
-// no loader can read it, or the scenario is unknown (listing the known ones).
-Dataset openDataset(const std::string& pathOrName, const LoadOptions& options = {},
-                    ProgressFn progress = {}, std::stop_token stop = {});
-
-// "sim:NAME" → (NAME, 1), "sim:NAME:SEED" → (NAME, SEED); nullopt for a name that does
-// not start with "sim:". Throws DataError when SEED is not an unsigned integer. The
-// scenario name itself is not checked (sim::checkScenarioName does).
-std::optional<std::pair<std::string, std::uint64_t>> scenarioOf(const std::string& name);
 
 }  // namespace pfslam

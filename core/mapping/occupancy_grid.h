@@ -11,10 +11,10 @@
 
 #include <Eigen/Core>
 
+#include "data/map_images.h"
 #include "geometry/pose2.h"
 #include "mapping/mapping_options.h"
 #include "mapping/prepared_scan.h"
-#include "slam/snapshot.h"
 
 namespace pfslam {
 

@@ -20,8 +20,8 @@
 
 #include <Eigen/Core>
 
+#include "data/map_images.h"
 #include "geometry/pose2.h"
-#include "slam/snapshot.h"
 
 namespace pfslam {
 

@@ -1,5 +1,7 @@
 # pfslam_sim: the built-in simulator (procedural world, true path, sensors, ground
-# truth) and the demo dataset.
+# truth), the demo dataset and stress scenarios, registered as a loader (sim_loader),
+# and the writers of simulated datasets: ECE276A folders, CARMEN logs with their
+# ground-truth relations (eval/relations.h).
 add_library(pfslam_sim STATIC
   floor_pattern.cpp
   sim_layout.cpp
@@ -14,21 +16,14 @@ add_library(pfslam_sim STATIC
   ring_layout.cpp
   odometry_model.cpp
   laser_model.cpp
-  scenario.cpp)
-target_include_directories(pfslam_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_sim
-  PUBLIC pfslam_data pfslam_geometry pfslam_common opencv_core
-  PRIVATE opencv_imgproc TBB::tbb pfslam_warnings)
-
-# pfslam_sim_export: writes simulated datasets in the ECE276A folder format, stress
-# scenarios as CARMEN logs with their ground-truth relations (eval/relations.h). A separate target because it needs pfslam_io (npz writer, TUM trajectories),
-# which itself links pfslam_sim for openDataset("demo").
-add_library(pfslam_sim_export STATIC
+  scenario.cpp
+  sim_loader.cpp
   ece276a_writer.cpp
   carmen_writer.cpp
   relations_sampler.cpp
   scenario_export.cpp)
-target_include_directories(pfslam_sim_export PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pfslam_sim_export
-  PUBLIC pfslam_sim pfslam_io pfslam_eval
-  PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json pfslam_warnings)
+target_include_directories(pfslam_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pfslam_sim
+  PUBLIC pfslam_io pfslam_eval pfslam_data pfslam_geometry pfslam_common opencv_core
+  PRIVATE pfslam_export opencv_imgproc opencv_imgcodecs TBB::tbb nlohmann_json::nlohmann_json
+          pfslam_warnings)

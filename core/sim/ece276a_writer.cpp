@@ -11,8 +11,8 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "export/tum_writer.h"
 #include "io/npz_writer.h"
-#include "io/trajectory_io.h"
 
 namespace pfslam::sim {
 namespace {

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "common/error.h"
+#include "geometry/angle.h"
 #include "sim/sim_random.h"
 
 namespace pfslam::sim {
@@ -34,7 +35,7 @@ Eigen::Vector3d pixelRay(const WorldCamera& cam, double u, double v) {
 // under 5 mm at 5 m, far below the Kinect's disparity quantisation).
 class WallFan {
  public:
-  static constexpr double kStep = 0.02 * 3.14159265358979323846 / 180.0;
+  static constexpr double kStep = degToRad(0.02);
 
   WallFan(const SimWorld& world, const WorldCamera& cam, int width, int height, double maxRange)
       : origin_(cam.c.head<2>()) {

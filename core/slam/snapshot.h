@@ -7,44 +7,18 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <opencv2/core.hpp>
 
+#include "data/map_images.h"
 #include "geometry/pose2.h"
 
 namespace pfslam {
 
-// Occupancy grid copy: log-odds per cell, row-major, row 0 at world y = originY,
-// column 0 at world x = originX (cell corners), `resolution` metres per cell.
-struct GridImage {
-  double originX = 0.0;
-  double originY = 0.0;
-  double resolution = 0.05;
-  int width = 0;
-  int height = 0;
-  std::vector<float> logOdds;
-  // Occupancy probability thresholds used for the thresholded view and map export.
-  double occupiedThreshold = 0.65;
-  double freeThreshold = 0.35;
-
-  float at(int col, int row) const { return logOdds[static_cast<std::size_t>(row) * width + col]; }
-};
-
-// Texture map: CV_8UC3 BGR, same geometry as the GridImage it was built with;
-// `observed` CV_8UC1 is 255 where a colour was written.
-struct TextureImage {
-  double originX = 0.0;
-  double originY = 0.0;
-  double resolution = 0.05;
-  cv::Mat colour;
-  cv::Mat observed;
-};
-
 // Per-step statistics returned by SlamEngine::step().
 struct StepStats {
-  std::size_t step = 0;      // index of the event in the stream
-  double t = 0.0;            // event time, seconds
-  bool updated = false;      // a scan update happened in this step
-  double neff = 0.0;         // effective sample size 1/Σw² after the update
+  std::size_t step = 0;  // index of the event in the stream
+  double t = 0.0;        // event time, seconds
+  bool updated = false;  // a scan update happened in this step
+  double neff = 0.0;     // effective sample size 1/Σw² after the update
   bool resampled = false;
   Pose2 bestPose;
   // Wall time per phase, milliseconds.
@@ -56,17 +30,17 @@ struct StepStats {
 };
 
 struct Snapshot {
-  std::string engine;        // "pf", "dr", ...
+  std::string engine;  // "pf", "dr", ...
   std::size_t step = 0;
   std::size_t scansProcessed = 0;
   double t = 0.0;
   Pose2 bestPose;
-  std::shared_ptr<const GridImage> grid;          // may be shared by consecutive snapshots
-  std::shared_ptr<const TextureImage> texture;    // null when the dataset has no images
+  std::shared_ptr<const GridImage> grid;        // may be shared by consecutive snapshots
+  std::shared_ptr<const TextureImage> texture;  // null when the dataset has no images
   std::vector<Pose2> particles;
-  std::vector<double> weights;                    // normalised, same order as particles
-  std::vector<TimedPose> trajectory;              // one pose per scan processed
-  std::vector<Eigen::Vector2f> scanWorld;         // current scan endpoints, world frame
+  std::vector<double> weights;             // normalised, same order as particles
+  std::vector<TimedPose> trajectory;       // one pose per scan processed
+  std::vector<Eigen::Vector2f> scanWorld;  // current scan endpoints, world frame
   StepStats last;
 };
 

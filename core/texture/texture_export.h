@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "slam/snapshot.h"
+#include "data/map_images.h"
 
 namespace pfslam {
 

@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "slam/snapshot.h"
+#include "data/map_images.h"
 #include "texture/texture_options.h"
 
 namespace pfslam {

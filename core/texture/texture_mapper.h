@@ -7,10 +7,10 @@
 #include <cstddef>
 #include <memory>
 
+#include "data/map_images.h"
 #include "data/records.h"
 #include "data/robot_model.h"
 #include "geometry/pose2.h"
-#include "slam/snapshot.h"
 #include "texture/texture_options.h"
 
 namespace pfslam {

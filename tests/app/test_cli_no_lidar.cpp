@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "io/trajectory_io.h"
+#include "io/tum_reader.h"
 #include "support/temp_dir.h"
 #include "support/test_data.h"
 

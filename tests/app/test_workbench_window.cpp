@@ -24,8 +24,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bridge/vtk_view_widget.h"
-#include "io/map_writer.h"
-#include "io/trajectory_io.h"
+#include "export/map_writer.h"
+#include "io/tum_reader.h"
 #include "panels/parameters_panel.h"
 #include "support/temp_dir.h"
 #include "workbench/main_window.h"

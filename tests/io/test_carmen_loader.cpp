@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "datasets/open_dataset.h"
 #include "io/carmen_loader.h"
-#include "io/loader_registry.h"
 #include "io_test_util.h"
 #include "support/temp_dir.h"
 #include "support/test_data.h"

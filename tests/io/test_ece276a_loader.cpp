@@ -8,8 +8,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "datasets/open_dataset.h"
 #include "io/ece276a_loader.h"
-#include "io/loader_registry.h"
 #include "io_test_util.h"
 #include "npz_test_writer.h"
 #include "support/temp_dir.h"

@@ -6,9 +6,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "datasets/open_dataset.h"
 #include "io/kaist_loader.h"
 #include "io/kaist_param.h"
-#include "io/loader_registry.h"
 #include "io/stamped_csv.h"
 #include "io_test_util.h"
 #include "support/temp_dir.h"

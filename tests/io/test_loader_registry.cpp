@@ -2,8 +2,8 @@
 // and the dataset summary shared by `pfslam info` and the GUI.
 #include <QtTest>
 
+#include "datasets/open_dataset.h"
 #include "io/dataset_summary.h"
-#include "io/loader_registry.h"
 #include "io_test_util.h"
 #include "npz_test_writer.h"
 #include "support/temp_dir.h"
@@ -25,8 +25,14 @@ class TestLoaderRegistry : public QObject {
   void builtinsAreRegistered() {
     std::vector<std::string> names;
     for (const auto& l : builtinLoaders().loaders()) names.push_back(l->name());
-    QCOMPARE(names, (std::vector<std::string>{"carmen", "ece276a", "thor", "kaist"}));
+    // The simulator is registered like the file loaders (datasets/open_dataset.h).
+    QCOMPARE(names, (std::vector<std::string>{"carmen", "ece276a", "thor", "kaist", "sim"}));
     QVERIFY(builtinLoaders().byName("thor") != nullptr);
+    QCOMPARE(builtinLoaders().find("demo:7"), builtinLoaders().byName("sim"));
+    QCOMPARE(builtinLoaders().find("sim:fast-turns:2"), builtinLoaders().byName("sim"));
+    // io's own registry holds only the file loaders.
+    QCOMPARE(LoaderRegistry::withFileLoaders().loaders().size(), std::size_t{4});
+    QVERIFY(LoaderRegistry::withFileLoaders().find("demo:7") == nullptr);
     QVERIFY(builtinLoaders().byName("nope") == nullptr);
   }
   void detectsByContentAndExtension() {

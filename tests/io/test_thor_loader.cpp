@@ -6,7 +6,7 @@
 
 #include <numbers>
 
-#include "io/loader_registry.h"
+#include "datasets/open_dataset.h"
 #include "io/thor_loader.h"
 #include "io_test_util.h"
 #include "support/temp_dir.h"

@@ -12,10 +12,10 @@ pfslam_add_test(test_sim_random SOURCES test_sim_random.cpp
 pfslam_add_test(test_npz_writer SOURCES test_npz_writer.cpp
   LIBS pfslam_io LABELS core TIMEOUT 60)
 pfslam_add_test(test_sim_export SOURCES test_sim_export.cpp
-  LIBS pfslam_sim_export pfslam_io pfslam_texture opencv_imgcodecs LABELS core TIMEOUT 180)
+  LIBS pfslam_sim pfslam_datasets pfslam_io pfslam_texture opencv_imgcodecs LABELS core TIMEOUT 180)
 add_dependencies(test_sim_export pfslam)
 pfslam_add_test(test_sim_scenarios SOURCES test_sim_scenarios.cpp
   LIBS pfslam_sim LABELS core TIMEOUT 300)
 pfslam_add_test(test_scenario_export SOURCES test_scenario_export.cpp
-  LIBS pfslam_sim_export pfslam_io pfslam_eval LABELS core TIMEOUT 300)
+  LIBS pfslam_sim pfslam_datasets pfslam_io pfslam_eval LABELS core TIMEOUT 300)
 add_dependencies(test_scenario_export pfslam)

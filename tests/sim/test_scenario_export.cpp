@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "datasets/open_dataset.h"
 #include "eval/relations.h"
 #include "geometry/angle.h"
 #include "io/carmen_loader.h"
 #include "io/io_test_util.h"
 #include "io/laser_usability.h"
-#include "io/loader_registry.h"
 #include "sim/carmen_writer.h"
 #include "sim/relations_sampler.h"
 #include "sim/scenario_export.h"

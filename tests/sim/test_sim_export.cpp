@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.h"
-#include "io/loader_registry.h"
+#include "datasets/open_dataset.h"
 #include "io/npz_reader.h"
 #include "sim/demo_dataset.h"
 #include "sim/ece276a_writer.h"

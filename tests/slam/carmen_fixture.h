@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "datasets/open_dataset.h"
 #include "eval/relations.h"
-#include "io/loader_registry.h"
 #include "session_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"

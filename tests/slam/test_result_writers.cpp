@@ -9,8 +9,9 @@
 #include "common/error.h"
 #include "eval/relations.h"
 #include "eval/trajectory_metrics.h"
-#include "io/map_writer.h"
-#include "io/trajectory_io.h"
+#include "export/map_writer.h"
+#include "export/tum_writer.h"
+#include "io/tum_reader.h"
 #include "support/temp_dir.h"
 
 using namespace pfslam;

@@ -7,8 +7,8 @@
 #include <QStatusBar>
 
 #include "common/error.h"
-#include "io/map_writer.h"
-#include "io/trajectory_io.h"
+#include "export/map_writer.h"
+#include "export/tum_writer.h"
 #include "panels/parameters_panel.h"
 #include "texture/texture_export.h"
 #include "workbench/export_dialog.h"

@@ -4,9 +4,9 @@
 #include <QPainter>
 #include <QWidget>
 #include <cmath>
-#include <numbers>
 
 #include "bridge/vtk_view_widget.h"
+#include "geometry/angle.h"
 
 namespace pfslam {
 
@@ -15,7 +15,7 @@ double Measurement::length() const {
 }
 
 double Measurement::angleDegrees() const {
-  return std::atan2(to.y() - from.y(), to.x() - from.x()) * 180.0 / std::numbers::pi;
+  return radToDeg(std::atan2(to.y() - from.y(), to.x() - from.x()));
 }
 
 // Paints the ruler over the view; lets every mouse event through to the view.

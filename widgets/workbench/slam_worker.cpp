@@ -18,10 +18,10 @@
 #endif
 
 #include "common/error.h"
+#include "datasets/open_dataset.h"
 #include "eval/relations.h"
+#include "export/report_writer.h"
 #include "io/dataset_summary.h"
-#include "io/loader_registry.h"
-#include "io/report_writer.h"
 #include "slam/engine_factory.h"
 #include "slam/run_report.h"
 #include "slam/run_session.h"

@@ -1,13 +1,12 @@
 #include "scene/detail/robot_layer.h"
 
-#include <numbers>
-
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include "geometry/angle.h"
 #include "scene/detail/glyph_shapes.h"
 
 namespace pfslam::detail {
@@ -31,7 +30,7 @@ void RobotLayer::set(const Pose2* pose) {
   hasPose_ = pose != nullptr;
   if (pose) {
     actor_->SetPosition(pose->x, pose->y, z_);
-    actor_->SetOrientation(0.0, 0.0, pose->theta * 180.0 / std::numbers::pi);
+    actor_->SetOrientation(0.0, 0.0, radToDeg(pose->theta));
   }
   actor_->SetVisibility(visible_ && hasPose_);
 }

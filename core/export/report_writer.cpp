@@ -1,4 +1,4 @@
-#include "io/report_writer.h"
+#include "export/report_writer.h"
 
 #include "common/atomic_file.h"
 

@@ -1,4 +1,4 @@
-#include "io/map_writer.h"
+#include "export/map_writer.h"
 
 #include <cmath>
 #include <fstream>

@@ -7,7 +7,7 @@
 // the top of the map (largest y).
 #include <filesystem>
 
-#include "slam/snapshot.h"
+#include "data/map_images.h"
 
 namespace pfslam {
 

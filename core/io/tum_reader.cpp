@@ -1,26 +1,12 @@
-#include "io/trajectory_io.h"
+#include "io/tum_reader.h"
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
-#include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace pfslam {
-
-void writeTumTrajectory(const std::filesystem::path& file, const std::vector<TimedPose>& poses) {
-  writeFileAtomically(file, [&](std::ostream& out) {
-    out.precision(std::numeric_limits<double>::max_digits10);
-    out << "# timestamp x y z qx qy qz qw\n";
-    for (const TimedPose& p : poses) {
-      const double half = 0.5 * p.pose.theta;
-      out << p.t << ' ' << p.pose.x << ' ' << p.pose.y << " 0 0 0 " << std::sin(half) << ' '
-          << std::cos(half) << '\n';
-    }
-  });
-}
 
 std::vector<TimedPose> readTumTrajectory(const std::filesystem::path& file) {
   std::ifstream in(file);

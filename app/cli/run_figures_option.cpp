@@ -45,11 +45,11 @@ void RunFiguresOption::write([[maybe_unused]] RunSession& session,
     const SnapshotPtr snapshot = session.engine(i).snapshot();
     const RunHistory* history = i < histories_.size() ? histories_[i].get() : nullptr;
     if (snapshot->engine == "dr") {
-      in.dr = snapshot;
-      in.drHistory = history;
-    } else if (!in.pf) {
-      in.pf = snapshot;
-      in.pfHistory = history;
+      in.compared = snapshot;
+      in.comparedHistory = history;
+    } else if (!in.primary) {
+      in.primary = snapshot;
+      in.primaryHistory = history;
     }
   }
   if (session.dataset()->groundTruth)

@@ -70,7 +70,7 @@ bool openAndWait(MainWindow& w, const QString& path) {
   QSignalSpy opened(&w.session(), &SessionController::datasetOpened);
   w.openPath(path);
   return opened.wait(kWaitMs) &&
-         waitForFrame(w, [](const RunFrame& f) { return f.pf && f.total > 0; });
+         waitForFrame(w, [](const RunFrame& f) { return f.primary && f.total > 0; });
 }
 
 void setParticles(MainWindow& w, int n) {
@@ -85,8 +85,8 @@ std::vector<TimedPose> runToEnd(MainWindow& w, int particles) {
   setParticles(w, particles);
   w.actions().restart->trigger();
   if (!w.session().running()) w.actions().runPause->trigger();
-  if (!waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done == f.total; })) return {};
-  return w.session().latestFrame()->pf->trajectory;
+  if (!waitForFrame(w, [](const RunFrame& f) { return f.primary && f.done == f.total; })) return {};
+  return w.session().latestFrame()->primary->trajectory;
 }
 
 }  // namespace
@@ -113,25 +113,25 @@ class TestGuiSoak : public QObject {
     for (int i = 0; i < n; ++i) {
       MainWindow& w = *window;
       if (!w.session().running()) w.actions().runPause->trigger();  // run
-      QVERIFY2(waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done > 5; }),
+      QVERIFY2(waitForFrame(w, [](const RunFrame& f) { return f.primary && f.done > 5; }),
                qPrintable(QString("round %1: no frames").arg(i)));
       setParticles(w, 20 + i % 3);  // mid-run: restarts
       w.actions().restart->trigger();
-      QVERIFY(waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done > 0; }));
+      QVERIFY(waitForFrame(w, [](const RunFrame& f) { return f.primary && f.done > 0; }));
       if (w.session().running()) w.actions().runPause->trigger();  // cancel
       QVERIFY(QTest::qWaitFor([&] { return !w.session().running(); }, kWaitMs));
       // The frame of the paused run: frames reach the window through a coalescing timer,
       // so the latest one may still be from before the restart until no new one comes.
-      const std::size_t before = settledFrame(w)->pf->scansProcessed;
+      const std::size_t before = settledFrame(w)->primary->scansProcessed;
       w.actions().step->trigger();
       const bool stepped =
-          waitForFrame(w, [&](const RunFrame& f) { return f.pf->scansProcessed > before; });
+          waitForFrame(w, [&](const RunFrame& f) { return f.primary->scansProcessed > before; });
       const RunFramePtr after = w.session().latestFrame();
       QVERIFY2(stepped, qPrintable(QString("round %1: step did nothing (scans %2 before, %3 "
                                            "after; event %4 of %5; running %6)")
                                        .arg(i)
                                        .arg(before)
-                                       .arg(after->pf->scansProcessed)
+                                       .arg(after->primary->scansProcessed)
                                        .arg(after->done)
                                        .arg(after->total)
                                        .arg(w.session().running())));

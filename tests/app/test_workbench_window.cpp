@@ -58,7 +58,7 @@ bool waitForFrame(MainWindow& window, const std::function<bool(const RunFrame&)>
 
 // Opens the demo and waits for its first frame.
 bool openDemo(MainWindow& window) {
-  return waitForFrame(window, [](const RunFrame& f) { return f.pf && f.total > 0; });
+  return waitForFrame(window, [](const RunFrame& f) { return f.primary && f.total > 0; });
 }
 
 // Number of pixels of `image` darker than `level` (occupied cells, trajectories).
@@ -73,8 +73,8 @@ int darkPixels(const QImage& image, const QRect& area, int level = 90) {
 // Steps until at least `updates` scan updates are done (each S press = one update).
 bool stepUpdates(MainWindow& window, std::size_t updates) {
   for (std::size_t i = 0; i < updates; ++i) window.actions().step->trigger();
-  return waitForFrame(window,
-                      [&](const RunFrame& f) { return f.pf && f.pf->scansProcessed >= updates; });
+  return waitForFrame(
+      window, [&](const RunFrame& f) { return f.primary && f.primary->scansProcessed >= updates; });
 }
 
 }  // namespace
@@ -106,20 +106,21 @@ class TestWorkbenchWindow : public QObject {
     QTest::keyClick(particles, Qt::Key_Enter);
     QCOMPARE(window.settings().slam.filter.particles, std::size_t{40});
     // The restart with 40 particles arrives, then 5 scan updates.
-    QVERIFY(waitForFrame(window, [](const RunFrame& f) { return f.pf->particles.size() == 40; }));
+    QVERIFY(
+        waitForFrame(window, [](const RunFrame& f) { return f.primary->particles.size() == 40; }));
     QVERIFY(stepUpdates(window, 5));
     QTest::qWait(3 * SessionController::kRepaintMs);
     const RunFramePtr frame = window.mapView()->frame();
-    QVERIFY(frame && frame->pf);
-    QCOMPARE(frame->pf->particles.size(), std::size_t{40});
-    QVERIFY(frame->pf->scansProcessed >= 5);
-    QVERIFY(frame->pf->grid);
+    QVERIFY(frame && frame->primary);
+    QCOMPARE(frame->primary->particles.size(), std::size_t{40});
+    QVERIFY(frame->primary->scansProcessed >= 5);
+    QVERIFY(frame->primary->grid);
     // The scene holds the data: actors, bounds around the robot, dark map pixels.
-    MapScene& scene = window.mapView()->pfScene();
+    MapScene& scene = window.mapView()->primaryScene();
     QVERIFY(scene.renderer()->GetViewProps()->GetNumberOfItems() >= 5);
     const Bounds2 bounds = scene.dataBounds();
     QVERIFY(!bounds.empty());
-    const Pose2 pose = frame->pf->bestPose;
+    const Pose2 pose = frame->primary->bestPose;
     QVERIFY(pose.x >= bounds.xmin && pose.x <= bounds.xmax);
     QVERIFY(pose.y >= bounds.ymin && pose.y <= bounds.ymax);
     window.actions().fit->trigger();
@@ -139,11 +140,11 @@ class TestWorkbenchWindow : public QObject {
     QTest::qWait(3 * SessionController::kRepaintMs);
     auto* renderers = window.mapView()->viewWidget()->renderWindow()->GetRenderers();
     QCOMPARE(renderers->GetNumberOfItems(), 2);
-    QVERIFY(!window.mapView()->pfScene().dataBounds().empty());
-    QVERIFY(!window.mapView()->drScene().dataBounds().empty());
+    QVERIFY(!window.mapView()->primaryScene().dataBounds().empty());
+    QVERIFY(!window.mapView()->comparedScene().dataBounds().empty());
     // Linked cameras: one camera object for both maps.
-    QCOMPARE(window.mapView()->drScene().renderer()->GetActiveCamera(),
-             window.mapView()->pfScene().renderer()->GetActiveCamera());
+    QCOMPARE(window.mapView()->comparedScene().renderer()->GetActiveCamera(),
+             window.mapView()->primaryScene().renderer()->GetActiveCamera());
     window.actions().fit->trigger();
     const QImage image = window.mapView()->viewWidget()->grabImage();
     const int half = image.width() / 2;
@@ -160,7 +161,7 @@ class TestWorkbenchWindow : public QObject {
     QVERIFY(stepUpdates(window, 4));
     QTest::qWait(3 * SessionController::kRepaintMs);
     const RunFramePtr frame = window.mapView()->frame();
-    QVERIFY(frame && frame->pf && frame->pf->grid);
+    QVERIFY(frame && frame->primary && frame->primary->grid);
 
     FigureRequest png{FigureSource::MapView, FigureFormat::Png, 640, 480, 200.0, dir / "map.png"};
     window.writeFigure(png);
@@ -182,32 +183,34 @@ class TestWorkbenchWindow : public QObject {
 
     window.writeMapFiles(QString::fromStdString((dir / "grid.pgm").string()));
     const PgmImage pgm = readPgm(dir / "grid.pgm");
-    QCOMPARE(pgm.width, frame->pf->grid->width);
-    QCOMPARE(pgm.height, frame->pf->grid->height);
+    QCOMPARE(pgm.width, frame->primary->grid->width);
+    QCOMPARE(pgm.height, frame->primary->grid->height);
     const std::string yaml = readAll(dir / "grid.yaml");
     QVERIFY(yaml.find("grid.pgm") != std::string::npos);
     QVERIFY(yaml.find("occupied_thresh: 0.65") != std::string::npos);
 
     window.writeTrajectories(QString::fromStdString(dir.path().string()));
     // The names `pfslam run` writes (issue 15, defect 10).
-    QCOMPARE(readTumTrajectory(dir / "trajectory_pf.tum").size(), frame->pf->trajectory.size());
-    QCOMPARE(readTumTrajectory(dir / "trajectory_dr.tum").size(), frame->dr->trajectory.size());
+    QCOMPARE(readTumTrajectory(dir / "trajectory_pf.tum").size(),
+             frame->primary->trajectory.size());
+    QCOMPARE(readTumTrajectory(dir / "trajectory_dr.tum").size(),
+             frame->compared->trajectory.size());
     QVERIFY(!readTumTrajectory(dir / "truth.tum").empty());
 
     // Texture map: the demo's Kinect sees the floor every 2 s; step until the PF has a
     // texture, then the PNG has its size and observed (opaque) cells.
     for (std::size_t updates = 8; updates <= 200; updates += 8) {
       const RunFramePtr f = window.mapView()->frame();
-      if (f && f->pf && f->pf->texture) break;
+      if (f && f->primary && f->primary->texture) break;
       QVERIFY(stepUpdates(window, updates));
       QTest::qWait(3 * SessionController::kRepaintMs);
     }
     const RunFramePtr textured = window.mapView()->frame();
-    QVERIFY(textured && textured->pf && textured->pf->texture);
+    QVERIFY(textured && textured->primary && textured->primary->texture);
     window.writeTextureFile(QString::fromStdString((dir / "texture.png").string()));
     const QImage texture(QString::fromStdString((dir / "texture.png").string()));
-    QCOMPARE(texture.width(), textured->pf->texture->colour.cols);
-    QCOMPARE(texture.height(), textured->pf->texture->colour.rows);
+    QCOMPARE(texture.width(), textured->primary->texture->colour.cols);
+    QCOMPARE(texture.height(), textured->primary->texture->colour.rows);
     int opaque = 0;
     for (int y = 0; y < texture.height(); ++y)
       for (int x = 0; x < texture.width(); ++x) opaque += qAlpha(texture.pixel(x, y)) > 0 ? 1 : 0;
@@ -222,7 +225,7 @@ class TestWorkbenchWindow : public QObject {
     QCOMPARE(report["preset"].get<std::string>(), std::string("demo.json"));
     QCOMPARE(report["engines"][0]["engine"].get<std::string>(), std::string("pf"));
     QCOMPARE(report["engines"][0]["scanUpdates"].get<std::size_t>(),
-             window.session().pfHistory().entries.size());
+             window.session().primaryHistory().entries.size());
     QVERIFY(report["engines"][0]["scores"].contains("groundTruth"));
   }
 

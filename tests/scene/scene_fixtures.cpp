@@ -72,11 +72,11 @@ Pose2 loopPose(double t) {
 RoomRun makeRoomRun() {
   RoomRun run;
   run.groundTruth = std::make_shared<GroundTruth>();
-  run.pf = std::make_shared<Snapshot>();
-  run.dr = std::make_shared<Snapshot>();
-  run.pf->engine = "pf";
-  run.dr->engine = "dr";
-  run.pf->grid = run.dr->grid = makeRoomGrid();
+  run.primary = std::make_shared<Snapshot>();
+  run.compared = std::make_shared<Snapshot>();
+  run.primary->engine = "pf";
+  run.compared->engine = "dr";
+  run.primary->grid = run.compared->grid = makeRoomGrid();
   const int steps = 160;
   double neff = 100.0;
   for (int i = 0; i <= steps; ++i) {
@@ -89,8 +89,8 @@ RoomRun makeRoomRun() {
     const double drift = 0.004 * i;
     const Pose2 dr{5.0 + (truth.x - 5.0) * (1.0 + drift) + 0.6 * drift,
                    4.0 + (truth.y - 4.0) * (1.0 - 0.5 * drift), truth.theta + 0.5 * drift};
-    run.pf->trajectory.push_back({i * 0.5, pf});
-    run.dr->trajectory.push_back({i * 0.5, dr});
+    run.primary->trajectory.push_back({i * 0.5, pf});
+    run.compared->trajectory.push_back({i * 0.5, dr});
     StepStats s;
     s.step = static_cast<std::size_t>(i);
     s.t = i * 0.5;
@@ -105,37 +105,37 @@ RoomRun makeRoomRun() {
     s.mapMs = 1.5;
     s.resampleMs = s.resampled ? 0.3 : 0.0;
     s.bestPose = pf;
-    run.pfHistory.add(s, std::hypot(pf.x - truth.x, pf.y - truth.y), 0.0);
+    run.primaryHistory.add(s, std::hypot(pf.x - truth.x, pf.y - truth.y), 0.0);
     StepStats d = s;
     d.neff = 1.0;
     d.bestPose = dr;
-    run.drHistory.add(d, std::hypot(dr.x - truth.x, dr.y - truth.y), 0.5 * drift);
+    run.comparedHistory.add(d, std::hypot(dr.x - truth.x, dr.y - truth.y), 0.5 * drift);
   }
-  run.pfHistory.engine = "pf";
-  run.pfHistory.particleCount = 100;
-  run.drHistory.engine = "dr";
-  run.pf->bestPose = run.pf->trajectory.back().pose;
-  run.dr->bestPose = run.dr->trajectory.back().pose;
-  run.pf->scansProcessed = run.dr->scansProcessed = run.pf->trajectory.size();
+  run.primaryHistory.engine = "pf";
+  run.primaryHistory.particleCount = 100;
+  run.comparedHistory.engine = "dr";
+  run.primary->bestPose = run.primary->trajectory.back().pose;
+  run.compared->bestPose = run.compared->trajectory.back().pose;
+  run.primary->scansProcessed = run.compared->scansProcessed = run.primary->trajectory.size();
   // 100 particles on a 10 × 10 lattice around the robot, weights a Gaussian of distance.
   double sum = 0.0;
   for (int i = 0; i < 100; ++i) {
     const double dx = 0.12 * (i % 10 - 4.5), dy = 0.12 * (i / 10 - 4.5);
-    const Pose2& b = run.pf->bestPose;
-    run.pf->particles.push_back({b.x + dx, b.y + dy, b.theta + 0.02 * (i % 7 - 3)});
+    const Pose2& b = run.primary->bestPose;
+    run.primary->particles.push_back({b.x + dx, b.y + dy, b.theta + 0.02 * (i % 7 - 3)});
     const double w = std::exp(-(dx * dx + dy * dy) / (2.0 * 0.2 * 0.2));
-    run.pf->weights.push_back(w);
+    run.primary->weights.push_back(w);
     sum += w;
   }
-  for (double& w : run.pf->weights) w /= sum;
+  for (double& w : run.primary->weights) w /= sum;
   // A scan from the final pose: rays hitting the room's walls and the pillar.
-  const Pose2& p = run.pf->bestPose;
+  const Pose2& p = run.primary->bestPose;
   for (int k = 0; k < 180; ++k) {
     const double a = p.theta - 0.5 * std::numbers::pi + k * std::numbers::pi / 180.0;
     for (double r = 0.1; r < 12.0; r += 0.02) {
       const double x = p.x + r * std::cos(a), y = p.y + r * std::sin(a);
       if (isWall(x, y)) {
-        run.pf->scanWorld.emplace_back(static_cast<float>(x), static_cast<float>(y));
+        run.primary->scanWorld.emplace_back(static_cast<float>(x), static_cast<float>(y));
         break;
       }
     }

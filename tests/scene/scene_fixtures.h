@@ -27,7 +27,7 @@ std::shared_ptr<Snapshot> makeBlockSnapshot();
 struct RoomRun {
   std::shared_ptr<Snapshot> pf, dr;
   std::shared_ptr<GroundTruth> groundTruth;
-  RunHistory pfHistory, drHistory;
+  RunHistory primaryHistory, comparedHistory;
 };
 RoomRun makeRoomRun();
 

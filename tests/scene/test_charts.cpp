@@ -41,19 +41,19 @@ class TestCharts : public QObject {
   void neffLineSpansTheRunAndResamplingIsMarked() {
     const RoomRun run = makeRoomRun();
     ChartFigure chart;
-    buildNeffChart(chart, run.pfHistory);
+    buildNeffChart(chart, run.primaryHistory);
     const cv::Mat image = renderToImage(chart, 600, 400);
     // The line covers most of the plot width; the red marks appear at the resamplings.
     QVERIFY(columnsWith(image, {0.12, 0.47, 0.71}) > 300);
     // One thin tick of the rug per resampling step (the steps are > 1 pixel apart here).
     const int marks = columnsWith(image, ScenePalette{}.pfTrajectory, 80);  // 1 px, smoothed
     const auto resamplings =
-        std::count_if(run.pfHistory.entries.begin(), run.pfHistory.entries.end(),
+        std::count_if(run.primaryHistory.entries.begin(), run.primaryHistory.entries.end(),
                       [](const auto& e) { return e.stats.resampled; });
     QVERIFY2(marks >= 0.8 * resamplings,
              qPrintable(QString("%1 tick columns for %2 resamplings").arg(marks).arg(resamplings)));
     ChartFigure none;  // a history without resampling: no red marks
-    RunHistory flat = run.pfHistory;
+    RunHistory flat = run.primaryHistory;
     for (auto& e : flat.entries) e.stats.resampled = false;
     buildNeffChart(none, flat);
     QCOMPARE(columnsWith(renderToImage(none, 600, 400), ScenePalette{}.pfTrajectory, 10), 0);
@@ -62,7 +62,7 @@ class TestCharts : public QObject {
   void histogramBarsAreDrawn() {
     const RoomRun run = makeRoomRun();
     ChartFigure chart;
-    buildWeightHistogram(chart, *run.pf, 20);
+    buildWeightHistogram(chart, *run.primary, 20);
     const cv::Mat image = renderToImage(chart, 600, 400);
     QVERIFY(columnsWith(image, {0.13, 0.57, 0.55}, 15) > 100);
   }
@@ -70,11 +70,11 @@ class TestCharts : public QObject {
   void timingAndErrorCharts() {
     const RoomRun run = makeRoomRun();
     ChartFigure timing;
-    buildTimingChart(timing, run.pfHistory);
+    buildTimingChart(timing, run.primaryHistory);
     const cv::Mat t = renderToImage(timing, 600, 400);
     QVERIFY(columnsWith(t, {1.0, 0.5, 0.05}) > 300);  // scan matching line (orange)
     ChartFigure error;
-    buildErrorChart(error, {&run.pfHistory, &run.drHistory});
+    buildErrorChart(error, {&run.primaryHistory, &run.comparedHistory});
     const cv::Mat e = renderToImage(error, 600, 400);
     QVERIFY(columnsWith(e, ScenePalette{}.pfTrajectory) > 300);
     QVERIFY(columnsWith(e, ScenePalette{}.drTrajectory) > 300);
@@ -83,13 +83,13 @@ class TestCharts : public QObject {
   void timeAxesCountFromTheRunStart() {
     // CARMEN-like stamps (Unix time): every chart's x values start near 0, not 9.8e8.
     const RoomRun run = makeRoomRun();
-    RunHistory pf = run.pfHistory, dr = run.drHistory;
+    RunHistory pf = run.primaryHistory, dr = run.comparedHistory;
     constexpr double kEpoch = 9.8e8;
     for (RunHistory* h : {&pf, &dr})
       for (auto& e : h->entries) e.stats.t += kEpoch;
-    const double first = run.pfHistory.entries.front().stats.t;
+    const double first = run.primaryHistory.entries.front().stats.t;
     std::vector<double> updates;  // times of the scan updates, where both charts have rows
-    for (const auto& e : run.pfHistory.entries)
+    for (const auto& e : run.primaryHistory.entries)
       if (e.stats.updated) updates.push_back(e.stats.t);
     QVERIFY(updates.size() > 2);
     auto xRange = [](const ChartFigure& f) {
@@ -108,7 +108,7 @@ class TestCharts : public QObject {
     }
     QVERIFY(xRange(error).first >= 0.0 && xRange(error).second < 1e3);
     // Relations: the same origin, given by the caller (the run's first event).
-    std::vector<TimedPose> trajectory = run.pf->trajectory;
+    std::vector<TimedPose> trajectory = run.primary->trajectory;
     for (TimedPose& p : trajectory) p.t += kEpoch;
     const double t2 = trajectory.back().t;
     const std::vector<Relation> relations{
@@ -198,11 +198,11 @@ class TestCharts : public QObject {
 
   void timeCursorCutsTheSeriesAndMapsPixelsToTimes() {
     const RoomRun run = makeRoomRun();
-    const double t0 = run.pfHistory.entries.front().stats.t;
+    const double t0 = run.primaryHistory.entries.front().stats.t;
     const double cursor = t0 + 40.0;  // seconds into the run
     ChartFigure chart;
     chart.setTimeCursor(cursor);
-    buildNeffChart(chart, run.pfHistory);
+    buildNeffChart(chart, run.primaryHistory);
     QCOMPARE(chart.timeOrigin(), t0);
     vtkTable* line = chart.chart()->GetPlot(0)->GetInput();
     QVERIFY(line->GetValue(line->GetNumberOfRows() - 1, 0).ToDouble() <= 40.0 + 1e-9);
@@ -222,7 +222,7 @@ class TestCharts : public QObject {
   void legendListsOnlySeriesDrawn() {
     const RoomRun run = makeRoomRun();  // no images: the texture phase never takes time
     ChartFigure timing;
-    buildTimingChart(timing, run.pfHistory);
+    buildTimingChart(timing, run.primaryHistory);
     QStringList labels;
     for (vtkIdType i = 0; i < timing.chart()->GetNumberOfPlots(); ++i)
       labels << QString::fromStdString(timing.chart()->GetPlot(i)->GetLabel());
@@ -231,7 +231,7 @@ class TestCharts : public QObject {
     // Titles start with their tab's name in the Plots panel.
     QVERIFY(QString::fromStdString(timing.chart()->GetTitle()).startsWith("Time per step"));
     ChartFigure neff;
-    buildNeffChart(neff, run.pfHistory);
+    buildNeffChart(neff, run.primaryHistory);
     QVERIFY(QString::fromStdString(neff.chart()->GetTitle()).startsWith("N_eff"));
   }
 };

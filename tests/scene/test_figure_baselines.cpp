@@ -33,7 +33,7 @@ FigureOptions smallFigures() {
 }
 
 RunFigureInputs inputs(const RoomRun& run) {
-  return {run.pf, run.dr, run.groundTruth, &run.pfHistory, &run.drHistory};
+  return {run.primary, run.compared, run.groundTruth, &run.primaryHistory, &run.comparedHistory};
 }
 
 std::filesystem::path env(const char* name) {
@@ -90,7 +90,7 @@ class TestFigureBaselines : public QObject {
 
   void neffFigure() {
     const RoomRun run = makeRoomRun();
-    compareWithBaseline(renderNeffFigure(run.pfHistory, smallFigures()), "neff");
+    compareWithBaseline(renderNeffFigure(run.primaryHistory, smallFigures()), "neff");
   }
 };
 

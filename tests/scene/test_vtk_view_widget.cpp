@@ -152,7 +152,7 @@ class TestVtkViewWidget : public QObject {
     // its context and its graphics resources and show the pixels it showed before.
     const RoomRun room = makeRoomRun();
     const SceneInput block{makeBlockSnapshot(), nullptr, {}, nullptr};
-    const SceneInput full{room.pf, room.dr, {}, room.groundTruth};
+    const SceneInput full{room.primary, room.compared, {}, room.groundTruth};
     SceneOptions everything;  // particles, scan, robot, legend, scale bar: every layer
     scene_->setOptions(everything);
     auto shown = [&](const SceneInput& input) {

@@ -85,13 +85,13 @@ bool waitForDataset(MainWindow& window, const QString& path) {
                return d && QString::fromStdString(d->sourcePath) == path;
              },
              kWaitMs) &&
-         waitForFrame(window, [](const RunFrame& f) { return f.pf && f.total > 0; });
+         waitForFrame(window, [](const RunFrame& f) { return f.primary && f.total > 0; });
 }
 
 bool stepUpdates(MainWindow& window, std::size_t updates) {
   for (std::size_t i = 0; i < updates; ++i) window.actions().step->trigger();
-  return waitForFrame(window,
-                      [&](const RunFrame& f) { return f.pf && f.pf->scansProcessed >= updates; });
+  return waitForFrame(
+      window, [&](const RunFrame& f) { return f.primary && f.primary->scansProcessed >= updates; });
 }
 
 StartupOptions noDataset() {
@@ -223,11 +223,12 @@ class TestMainWindow : public QObject {
     QCOMPARE(window.parametersPanel()->presetName(), QString("carmen.json"));
     QCOMPARE(window.settings().slam.filter.particles, carmen.filter.particles);
     QCOMPARE(window.datasetPanel()->decimationField()->value(), carmen.scan.beamStride);
-    QCOMPARE(window.session().latestFrame()->pf->particles.size(), carmen.filter.particles);
+    QCOMPARE(window.session().latestFrame()->primary->particles.size(), carmen.filter.particles);
     // An edit still restarts, once.
     auto* particles = qobject_cast<QSpinBox*>(window.parametersPanel()->field("filter.particles"));
     particles->setValue(17);
-    QVERIFY(waitForFrame(window, [](const RunFrame& f) { return f.pf->particles.size() == 17; }));
+    QVERIFY(
+        waitForFrame(window, [](const RunFrame& f) { return f.primary->particles.size() == 17; }));
     QCOMPARE(window.session().runsStarted(), std::size_t(2));
   }
 
@@ -271,19 +272,20 @@ class TestMainWindow : public QObject {
     primary->setCurrentIndex(primary->findData("dr"));
     comparison->setCurrentIndex(comparison->findData("pf"));
     QVERIFY(waitForFrame(window, [](const RunFrame& f) {
-      return f.pf && f.pf->engine == "dr" && f.dr && f.dr->engine == "pf";
+      return f.primary && f.primary->engine == "dr" && f.compared && f.compared->engine == "pf";
     }));
     QCOMPARE(window.settings().primaryEngine, std::string("dr"));
     QVERIFY(stepUpdates(window, 3));
-    QCOMPARE(window.session().pfHistory().engine, std::string("dr"));
-    QCOMPARE(window.session().drHistory().engine, std::string("pf"));
+    QCOMPARE(window.session().primaryHistory().engine, std::string("dr"));
+    QCOMPARE(window.session().comparedHistory().engine, std::string("pf"));
     window.actions().sideBySide->setChecked(true);
     QCOMPARE(window.displayPanel()->layoutBox()->currentIndex(), 1);
     // No comparison: the main engine alone.
     primary->setCurrentIndex(primary->findData("pf"));
     comparison->setCurrentIndex(comparison->findData(QString()));
-    QVERIFY(waitForFrame(window,
-                         [](const RunFrame& f) { return f.pf && f.pf->engine == "pf" && !f.dr; }));
+    QVERIFY(waitForFrame(window, [](const RunFrame& f) {
+      return f.primary && f.primary->engine == "pf" && !f.compared;
+    }));
     // Choosing the main engine as its own comparison is no comparison.
     comparison->setCurrentIndex(comparison->findData("pf"));
     QCOMPARE(window.displayPanel()->comparisonEngine(), QString());

@@ -16,7 +16,7 @@ RunFramePtr makeFrame(std::size_t done, std::size_t particles,
   pf->weights.resize(particles);
   pf->grid = std::move(grid);
   auto frame = std::make_shared<RunFrame>();
-  frame->pf = pf;
+  frame->primary = pf;
   frame->done = done;
   return frame;
 }

@@ -60,8 +60,8 @@ bool waitForFrame(MainWindow& window, const std::function<bool(const RunFrame&)>
 
 bool stepUpdates(MainWindow& window, std::size_t updates) {
   for (std::size_t i = 0; i < updates; ++i) window.actions().step->trigger();
-  return waitForFrame(window,
-                      [&](const RunFrame& f) { return f.pf && f.pf->scansProcessed >= updates; });
+  return waitForFrame(
+      window, [&](const RunFrame& f) { return f.primary && f.primary->scansProcessed >= updates; });
 }
 
 }  // namespace
@@ -83,7 +83,7 @@ class TestWorkbenchViews : public QObject {
     window->resize(1400, 900);
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-    if (!waitForFrame(*window, [](const RunFrame& f) { return f.pf && f.total > 0; }))
+    if (!waitForFrame(*window, [](const RunFrame& f) { return f.primary && f.total > 0; }))
       return nullptr;
     window->session().setSpeed(0.0);
     return window;
@@ -124,13 +124,13 @@ class TestWorkbenchViews : public QObject {
     const int leftDark = darkIn(0, half), rightDark = darkIn(half, frame.width());
     QVERIFY2(rightDark > 50 && std::abs(leftDark - rightDark) < 0.3 * rightDark,
              qPrintable(QString("dark pixels left %1, right %2").arg(leftDark).arg(rightDark)));
-    vtkRenderer* left = map->drScene().renderer();
-    vtkRenderer* right = map->pfScene().renderer();
+    vtkRenderer* left = map->comparedScene().renderer();
+    vtkRenderer* right = map->primaryScene().renderer();
     QCOMPARE(left->GetActiveCamera(), right->GetActiveCamera());
     const auto [x, y] = focal(right);
     QVERIFY2(std::abs(x - 40.0) > 1.0, "the fit moved the camera back to the data");
     // The fit covers both maps' data: the room's walls, 10 m × 6 m.
-    const Bounds2 b = map->pfScene().dataBounds();
+    const Bounds2 b = map->primaryScene().dataBounds();
     QVERIFY(x > b.xmin && x < b.xmax && y > b.ymin && y < b.ymax);
     // Rendered again without a change: the camera stays (no map fits to other bounds).
     const double scale = right->GetActiveCamera()->GetParallelScale();
@@ -145,9 +145,9 @@ class TestWorkbenchViews : public QObject {
     QVERIFY(stepUpdates(*window, 2));
     MapView* map = window->mapView();
     map->viewWidget()->grabImage();
-    const Bounds2 b = map->pfScene().dataBounds();
+    const Bounds2 b = map->primaryScene().dataBounds();
     QVERIFY(!b.empty());
-    auto [x, y] = focal(map->pfScene().renderer());
+    auto [x, y] = focal(map->primaryScene().renderer());
     QVERIFY2(x >= b.xmin && x <= b.xmax && y >= b.ymin && y <= b.ymax,
              "the view is fitted to the first data of the new dataset");
     // Zoom in far and pan away: with Follow on, the next frames re-centre on the robot.
@@ -162,8 +162,8 @@ class TestWorkbenchViews : public QObject {
     QVERIFY(map->follows());
     QVERIFY(stepUpdates(*window, 6));
     QTest::qWait(4 * SessionController::kRepaintMs);
-    const Pose2 robot = map->frame()->pf->bestPose;
-    std::tie(x, y) = focal(map->pfScene().renderer());
+    const Pose2 robot = map->frame()->primary->bestPose;
+    std::tie(x, y) = focal(map->primaryScene().renderer());
     QVERIFY2(std::hypot(robot.x - x, robot.y - y) < 0.5,
              qPrintable(QString("robot (%1, %2), view centre (%3, %4)")
                             .arg(robot.x)
@@ -191,10 +191,11 @@ class TestWorkbenchViews : public QObject {
     QTest::keyClick(particles, Qt::Key_Space);
     QVERIFY(QTest::qWaitFor([&] { return !window->session().running(); }, 10000));
     // S steps one scan update from the field.
-    const std::size_t scans = window->session().latestFrame()->pf->scansProcessed;
+    const std::size_t scans = window->session().latestFrame()->primary->scansProcessed;
     QTest::keyClick(particles, Qt::Key_S);
-    QVERIFY(waitForFrame(
-        *window, [&](const RunFrame& f) { return f.pf && f.pf->scansProcessed == scans + 1; }));
+    QVERIFY(waitForFrame(*window, [&](const RunFrame& f) {
+      return f.primary && f.primary->scansProcessed == scans + 1;
+    }));
     // Digits still edit the field; Enter commits the value (one restart with it).
     particles->selectAll();
     QTest::keyClicks(particles, "35");

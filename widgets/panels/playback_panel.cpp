@@ -97,7 +97,7 @@ void PlaybackPanel::showProgress(const RunFrame& frame, double etaSeconds) {
       tr("Time %1 s / %2 s").arg(frame.t - frame.tBegin, 0, 'f', 2).arg(span, 0, 'f', 2));
   // Scans are what the filter updates on; events (odometry, IMU, images) are what the
   // run steps through: both counts, named.
-  const std::size_t scan = frame.pf ? frame.pf->scansProcessed : 0;
+  const std::size_t scan = frame.primary ? frame.primary->scansProcessed : 0;
   step_->setText(scans_ > 0 ? tr("Scan %1 of %2 \u00b7 event %3 of %4")
                                   .arg(scan)
                                   .arg(scans_)

@@ -97,7 +97,7 @@ void PlotsPanel::setFrame(const RunFramePtr& frame) {
   const double cursor =
       frame && frame->done > 0 ? frame->t : std::numeric_limits<double>::quiet_NaN();
   for (const auto& figure : figures_) figure->setTimeCursor(cursor);
-  setSnapshot(frame ? frame->pf : nullptr);
+  setSnapshot(frame ? frame->primary : nullptr);
   scheduleRefresh();
 }
 
@@ -140,7 +140,8 @@ void PlotsPanel::refreshRelations() {
   if (!relations_) return;
   QStringList parts;
   std::size_t scored = 0;
-  for (const SnapshotPtr& s : {frame_ ? frame_->pf : nullptr, frame_ ? frame_->dr : nullptr}) {
+  for (const SnapshotPtr& s :
+       {frame_ ? frame_->primary : nullptr, frame_ ? frame_->compared : nullptr}) {
     if (!s) continue;
     const RelationsError e = evaluateRelations(s->trajectory, *relations_);
     scored = std::max(scored, e.scored);
@@ -180,7 +181,8 @@ void PlotsPanel::rebuild(PlotKind kind) {
     case PlotKind::Error: {
       if (relations_) {
         std::vector<RelationSeries> series;
-        for (const SnapshotPtr& s : {frame_ ? frame_->pf : nullptr, frame_ ? frame_->dr : nullptr})
+        for (const SnapshotPtr& s :
+             {frame_ ? frame_->primary : nullptr, frame_ ? frame_->compared : nullptr})
           if (s)
             series.push_back(relationSeries(s->engine, s->trajectory, *relations_, frame_->tBegin));
         buildRelationsChart(figure, series);

@@ -23,8 +23,8 @@ SceneOptions figureSceneOptions(const FigureOptions& options) {
 void setUpMapScene(MapScene& scene, const RunFigureInputs& in, const FigureOptions& options) {
   scene.setOptions(figureSceneOptions(options));
   SceneInput input;
-  input.primary = in.pf ? in.pf : in.dr;
-  input.secondary = in.pf ? in.dr : nullptr;
+  input.primary = in.primary ? in.primary : in.compared;
+  input.secondary = in.primary ? in.compared : nullptr;
   input.groundTruth = in.groundTruth;
   scene.update(input);
   scene.fitCamera();
@@ -44,14 +44,15 @@ cv::Mat renderMapFigure(const RunFigureInputs& in, const FigureOptions& options)
 }
 
 cv::Mat renderComparisonFigure(const RunFigureInputs& in, const FigureOptions& options) {
-  if (!in.pf || !in.dr) throw Error("the comparison figure needs both the PF and the DR run");
+  if (!in.primary || !in.compared)
+    throw Error("the comparison figure needs both engines' runs (primary and compared)");
   MapScene left, right;
   SceneOptions s = figureSceneOptions(options);
   s.showParticles = false;  // same content on both sides: map, trajectory, scan, robot
   for (MapScene* scene : {&left, &right}) scene->setOptions(s);
   SceneInput dr, pf;
-  dr.primary = in.dr;
-  pf.primary = in.pf;
+  dr.primary = in.compared;
+  pf.primary = in.primary;
   dr.groundTruth = pf.groundTruth = in.groundTruth;
   left.update(dr);
   right.update(pf);
@@ -81,7 +82,7 @@ cv::Mat renderTimingFigure(const RunHistory& history, const FigureOptions& optio
 
 cv::Mat renderErrorFigure(const RunFigureInputs& in, const FigureOptions& options) {
   ChartFigure chart;
-  buildErrorChart(styled(chart, options), {in.pfHistory, in.drHistory});
+  buildErrorChart(styled(chart, options), {in.primaryHistory, in.comparedHistory});
   return renderToImage(chart, options.width, options.height * 2 / 3);
 }
 
@@ -93,7 +94,7 @@ std::vector<std::filesystem::path> writeRunFigures(const std::filesystem::path& 
     writePng(image, folder / name, options.dpi);
     written.push_back(folder / name);
   };
-  if (in.pf || in.dr) {
+  if (in.primary || in.compared) {
     png(renderMapFigure(in, options), "map.png");
     if (options.vector) {
       MapScene scene;
@@ -105,13 +106,14 @@ std::vector<std::filesystem::path> writeRunFigures(const std::filesystem::path& 
       }
     }
   }
-  if (in.pf && in.dr) png(renderComparisonFigure(in, options), "comparison.png");
-  const RunHistory* main = in.pfHistory ? in.pfHistory : in.drHistory;
+  if (in.primary && in.compared) png(renderComparisonFigure(in, options), "comparison.png");
+  const RunHistory* main = in.primaryHistory ? in.primaryHistory : in.comparedHistory;
   if (main && !main->entries.empty()) {
     png(renderNeffFigure(*main, options), "neff.png");
     png(renderTimingFigure(*main, options), "timing.png");
   }
-  if ((in.pfHistory && in.pfHistory->hasErrors()) || (in.drHistory && in.drHistory->hasErrors()))
+  if ((in.primaryHistory && in.primaryHistory->hasErrors()) ||
+      (in.comparedHistory && in.comparedHistory->hasErrors()))
     png(renderErrorFigure(in, options), "error.png");
   return written;
 }

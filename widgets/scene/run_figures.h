@@ -20,11 +20,11 @@
 namespace pfslam {
 
 struct RunFigureInputs {
-  SnapshotPtr pf;                                  // may be null
-  SnapshotPtr dr;                                  // may be null
+  SnapshotPtr primary;                             // may be null
+  SnapshotPtr compared;                            // may be null
   std::shared_ptr<const GroundTruth> groundTruth;  // may be null
-  const RunHistory* pfHistory = nullptr;
-  const RunHistory* drHistory = nullptr;
+  const RunHistory* primaryHistory = nullptr;
+  const RunHistory* comparedHistory = nullptr;
 };
 
 struct FigureOptions {

@@ -51,31 +51,33 @@ FigureFormat formatForPath(const std::filesystem::path& path, FigureFormat fallb
 }
 
 void exportMapFigure(const MapView& view, const FigureRequest& request) {
-  MapScene pf;
-  MapScene dr;
-  pf.fitOnFirstData = false;
-  dr.fitOnFirstData = false;
+  MapScene primary;
+  MapScene compared;
+  primary.fitOnFirstData = false;
+  compared.fitOnFirstData = false;
   SceneOptions options = view.sceneOptions();
   options.fontSize = figureFontPixels(request);
-  pf.setOptions(options);
-  dr.setOptions(options);
+  primary.setOptions(options);
+  compared.setOptions(options);
   std::vector<vtkRenderer*> renderers;
   if (view.layout() == MapLayout::SideBySide) {
-    dr.update(view.drInput());
-    pf.update(view.pfInput());
+    compared.update(view.comparedInput());
+    primary.update(view.primaryInput());
     const RunFramePtr frame = view.frame();
-    dr.setTitle(frame && frame->dr ? engineLabel(frame->dr->engine) : "Dead reckoning");
-    pf.setTitle(frame && frame->pf ? engineLabel(frame->pf->engine) : "Particle filter");
-    dr.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
-    pf.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
-    dr.renderer()->SetActiveCamera(pf.renderer()->GetActiveCamera());
-    renderers = {dr.renderer(), pf.renderer()};
+    compared.setTitle(frame && frame->compared ? engineLabel(frame->compared->engine)
+                                               : "Dead reckoning");
+    primary.setTitle(frame && frame->primary ? engineLabel(frame->primary->engine)
+                                             : "Particle filter");
+    compared.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
+    primary.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
+    compared.renderer()->SetActiveCamera(primary.renderer()->GetActiveCamera());
+    renderers = {compared.renderer(), primary.renderer()};
   } else {
-    pf.update(view.overlayInput());
-    renderers = {pf.renderer()};
+    primary.update(view.overlayInput());
+    renderers = {primary.renderer()};
   }
   // The camera as shown in the window (pan and zoom kept).
-  pf.renderer()->GetActiveCamera()->DeepCopy(view.camera());
+  primary.renderer()->GetActiveCamera()->DeepCopy(view.camera());
   writeRenderers(renderers, request);
 }
 

@@ -92,7 +92,7 @@ void MainWindow::buildDocks() {
   displayPanel_ = new DisplayPanel(this);
   playbackPanel_ = new PlaybackPanel({actions_.runPause, actions_.step, actions_.restart}, this);
   plotsPanel_ = new PlotsPanel(this);
-  plotsPanel_->setHistories(&session_->pfHistory(), &session_->drHistory());
+  plotsPanel_->setHistories(&session_->primaryHistory(), &session_->comparedHistory());
   auto* dataset =
       makeDock(this, tr("Dataset"), "datasetDock", datasetPanel_, Qt::LeftDockWidgetArea);
   auto* params =

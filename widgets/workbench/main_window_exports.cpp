@@ -29,15 +29,15 @@ void MainWindow::writeFigure(const FigureRequest& request) {
     return;
   }
   const RunFramePtr frame = shownFrame();
-  exportChartFigure(request, session_->pfHistory(), session_->drHistory(),
-                    frame ? frame->pf : nullptr);
+  exportChartFigure(request, session_->primaryHistory(), session_->comparedHistory(),
+                    frame ? frame->primary : nullptr);
 }
 
 void MainWindow::writeMapFiles(const QString& pgm) {
   const RunFramePtr frame = shownFrame();
-  if (!frame || !frame->pf || !frame->pf->grid)
+  if (!frame || !frame->primary || !frame->primary->grid)
     throw Error(pgm.toStdString() + ": there is no map yet (run at least one step)");
-  GridImage grid = *frame->pf->grid;  // with the thresholds set in the Parameters panel
+  GridImage grid = *frame->primary->grid;  // with the thresholds set in the Parameters panel
   grid.occupiedThreshold = settings_.slam.mapping.occupiedThreshold;
   grid.freeThreshold = settings_.slam.mapping.freeThreshold;
   const QFileInfo info(pgm);
@@ -47,11 +47,11 @@ void MainWindow::writeMapFiles(const QString& pgm) {
 
 void MainWindow::writeTrajectories(const QString& folder) {
   const RunFramePtr frame = shownFrame();
-  if (!frame || !frame->pf)
+  if (!frame || !frame->primary)
     throw Error(folder.toStdString() + ": there is no trajectory yet (run at least one step)");
   const QDir dir(folder);
   // trajectory_<engine>.tum, the names `pfslam run` writes (trajectory_pf.tum, …).
-  for (const SnapshotPtr& s : {frame->pf, frame->dr})
+  for (const SnapshotPtr& s : {frame->primary, frame->compared})
     if (s)
       writeTumTrajectory(
           dir.filePath("trajectory_" + QString::fromStdString(s->engine) + ".tum").toStdString(),
@@ -63,10 +63,10 @@ void MainWindow::writeTrajectories(const QString& folder) {
 
 void MainWindow::writeTextureFile(const QString& png) {
   const RunFramePtr frame = shownFrame();
-  if (!frame || !frame->pf || !frame->pf->texture)
+  if (!frame || !frame->primary || !frame->primary->texture)
     throw Error(png.toStdString() +
                 ": there is no texture map (the dataset has no images, or none was seen yet)");
-  writeTexturePng(png.toStdString(), *frame->pf->texture);
+  writeTexturePng(png.toStdString(), *frame->primary->texture);
 }
 
 void MainWindow::writeReport(const QString& file) {

@@ -39,25 +39,25 @@ MapView::MapView(QWidget* parent)
     : QWidget(parent),
       view_(new CountingView(this)),
       tools_(new MapTools(view_)),
-      pfScene_(std::make_unique<MapScene>()),
-      drScene_(std::make_unique<MapScene>()) {
+      primaryScene_(std::make_unique<MapScene>()),
+      comparedScene_(std::make_unique<MapScene>()) {
   auto* box = new QVBoxLayout(this);
   box->setContentsMargins(0, 0, 0, 0);
   box->addWidget(view_);
   view_->setMinimumSize(320, 240);
   view_->setToolTip(tr("Drag to pan, wheel to zoom, double-click (or F) to fit; M: measure"));
   // One camera for both maps: panning or zooming one pans and zooms the other.
-  drScene_->renderer()->SetActiveCamera(pfScene_->renderer()->GetActiveCamera());
+  comparedScene_->renderer()->SetActiveCamera(primaryScene_->renderer()->GetActiveCamera());
   // Both maps fit to the same bounds: they share one camera and have viewports of the
   // same size, so each renderer's fit (done as it is about to draw) gives the same view
   // and the same scale bar; fitting only one left the map drawn first a frame behind.
   view_->setFitFunction([this](vtkRenderer*) {
     const Bounds2 bounds = fitBounds();
-    pfScene_->fitCamera(bounds);
-    if (layout_ == MapLayout::SideBySide) drScene_->fitCamera(bounds);
+    primaryScene_->fitCamera(bounds);
+    if (layout_ == MapLayout::SideBySide) comparedScene_->fitCamera(bounds);
   });
-  pfScene_->fitOnFirstData = false;  // MapView fits both maps itself (applyInputs)
-  drScene_->fitOnFirstData = false;
+  primaryScene_->fitOnFirstData = false;  // MapView fits both maps itself (applyInputs)
+  comparedScene_->fitOnFirstData = false;
   gridTimer_.setSingleShot(true);
   connect(&gridTimer_, &QTimer::timeout, this, [this] { applyInputs(true); });
   setLayout(MapLayout::Overlay);
@@ -65,24 +65,24 @@ MapView::MapView(QWidget* parent)
 
 MapView::~MapView() {
   // The bridge must let go of the renderers before the scenes are destroyed.
-  view_->removeRenderer(pfScene_->renderer());
-  view_->removeRenderer(drScene_->renderer());
+  view_->removeRenderer(primaryScene_->renderer());
+  view_->removeRenderer(comparedScene_->renderer());
 }
 
 void MapView::setLayout(MapLayout layout) {
   layout_ = layout;
-  view_->removeRenderer(pfScene_->renderer());
-  view_->removeRenderer(drScene_->renderer());
+  view_->removeRenderer(primaryScene_->renderer());
+  view_->removeRenderer(comparedScene_->renderer());
   if (layout == MapLayout::SideBySide) {
-    drScene_->renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
-    pfScene_->renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
-    view_->addRenderer(drScene_->renderer());
+    comparedScene_->renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
+    primaryScene_->renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
+    view_->addRenderer(comparedScene_->renderer());
   } else {
-    pfScene_->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
+    primaryScene_->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
   }
   titles_[0].clear();
   titles_[1].clear();
-  view_->addRenderer(pfScene_->renderer());
+  view_->addRenderer(primaryScene_->renderer());
   applyInputs();
   fitView();
 }
@@ -91,12 +91,12 @@ void MapView::applyTitles() {
   // Side by side: each map is titled by its engine (the comparison engine on the left).
   std::string left, right;
   if (layout_ == MapLayout::SideBySide) {
-    left = frame_ && frame_->dr ? engineLabel(frame_->dr->engine) : std::string("—");
-    right = frame_ && frame_->pf ? engineLabel(frame_->pf->engine) : std::string("—");
+    left = frame_ && frame_->compared ? engineLabel(frame_->compared->engine) : std::string("—");
+    right = frame_ && frame_->primary ? engineLabel(frame_->primary->engine) : std::string("—");
     if (!frame_) left = "Comparison", right = "Main engine";
   }
-  if (left != titles_[0]) drScene_->setTitle(titles_[0] = left);
-  if (right != titles_[1]) pfScene_->setTitle(titles_[1] = right);
+  if (left != titles_[0]) comparedScene_->setTitle(titles_[0] = left);
+  if (right != titles_[1]) primaryScene_->setTitle(titles_[1] = right);
 }
 
 void MapView::setFrame(const RunFramePtr& frame, bool streaming) {
@@ -123,8 +123,8 @@ void MapView::setSceneOptions(const SceneOptions& options) {
   options_ = options;
   options_.occupiedThreshold = occupied;  // set by setThresholds() (Parameters panel)
   options_.freeThreshold = free;
-  pfScene_->setOptions(options_);
-  drScene_->setOptions(options_);
+  primaryScene_->setOptions(options_);
+  comparedScene_->setOptions(options_);
   view_->update();
 }
 
@@ -133,47 +133,47 @@ void MapView::setThresholds(double occupied, double free) {
   if (options_.occupiedThreshold == occupied && options_.freeThreshold == free) return;
   options_.occupiedThreshold = occupied;
   options_.freeThreshold = free;
-  pfScene_->setOptions(options_);
-  drScene_->setOptions(options_);
+  primaryScene_->setOptions(options_);
+  comparedScene_->setOptions(options_);
   view_->update();
 }
 
 void MapView::clear() {
   frame_.reset();
   truth_.reset();
-  view_->removeRenderer(pfScene_->renderer());
-  view_->removeRenderer(drScene_->renderer());
-  pfScene_ = std::make_unique<MapScene>();
-  drScene_ = std::make_unique<MapScene>();
-  drScene_->renderer()->SetActiveCamera(pfScene_->renderer()->GetActiveCamera());
-  pfScene_->fitOnFirstData = false;
-  drScene_->fitOnFirstData = false;
+  view_->removeRenderer(primaryScene_->renderer());
+  view_->removeRenderer(comparedScene_->renderer());
+  primaryScene_ = std::make_unique<MapScene>();
+  comparedScene_ = std::make_unique<MapScene>();
+  comparedScene_->renderer()->SetActiveCamera(primaryScene_->renderer()->GetActiveCamera());
+  primaryScene_->fitOnFirstData = false;
+  comparedScene_->fitOnFirstData = false;
   fitOnData_ = true;
-  pfScene_->setOptions(options_);
-  drScene_->setOptions(options_);
+  primaryScene_->setOptions(options_);
+  comparedScene_->setOptions(options_);
   setLayout(layout_);
 }
 
 SceneInput MapView::overlayInput() const {
   SceneInput input;
   if (frame_) {
-    input.primary = frame_->pf;
-    input.secondary = frame_->dr;
+    input.primary = frame_->primary;
+    input.secondary = frame_->compared;
   }
   input.groundTruth = truth_;
   return input;
 }
 
-SceneInput MapView::pfInput() const {
+SceneInput MapView::primaryInput() const {
   SceneInput input;
-  if (frame_) input.primary = frame_->pf;
+  if (frame_) input.primary = frame_->primary;
   input.groundTruth = truth_;
   return input;
 }
 
-SceneInput MapView::drInput() const {
+SceneInput MapView::comparedInput() const {
   SceneInput input;
-  if (frame_) input.primary = frame_->dr;
+  if (frame_) input.primary = frame_->compared;
   input.groundTruth = truth_;
   return input;
 }
@@ -185,15 +185,15 @@ void MapView::applyInputs(bool refreshGrid) {
     sinceGrid_.start();
   }
   if (layout_ == MapLayout::SideBySide) {
-    pfScene_->update(pfInput(), refreshGrid);
-    drScene_->update(drInput(), refreshGrid);
+    primaryScene_->update(primaryInput(), refreshGrid);
+    comparedScene_->update(comparedInput(), refreshGrid);
   } else {
-    pfScene_->update(overlayInput(), refreshGrid);
+    primaryScene_->update(overlayInput(), refreshGrid);
   }
   if (fitOnData_ && !fitBounds().empty()) {
     // A new dataset: fitted on every frame until the first scan (or, without LiDAR,
     // the first motion) has been drawn, then left to the user.
-    const SnapshotPtr& shown = frame_ ? frame_->pf : nullptr;
+    const SnapshotPtr& shown = frame_ ? frame_->primary : nullptr;
     fitOnData_ = !(shown && (shown->scansProcessed > 0 || shown->trajectory.size() > 1));
     fitView();
   } else if (follow_) {
@@ -203,8 +203,8 @@ void MapView::applyInputs(bool refreshGrid) {
 }
 
 Bounds2 MapView::fitBounds() const {
-  Bounds2 bounds = pfScene_->dataBounds();
-  if (layout_ == MapLayout::SideBySide) bounds.include(drScene_->dataBounds());
+  Bounds2 bounds = primaryScene_->dataBounds();
+  if (layout_ == MapLayout::SideBySide) bounds.include(comparedScene_->dataBounds());
   return bounds;
 }
 
@@ -217,10 +217,10 @@ void MapView::setFollow(bool follow) {
 void MapView::keepRobotInView() {
   // Follow-robot camera: when the primary robot leaves the middle 60 % of the view, the
   // shared camera is re-centred on it (the zoom stays). Metres, world frame.
-  if (!frame_ || !frame_->pf) return;
-  const Pose2& robot = frame_->pf->bestPose;
+  if (!frame_ || !frame_->primary) return;
+  const Pose2& robot = frame_->primary->bestPose;
   vtkCamera* camera = this->camera();
-  const int* size = pfScene_->renderer()->GetSize();
+  const int* size = primaryScene_->renderer()->GetSize();
   if (size[1] <= 0) return;
   const double halfH = camera->GetParallelScale();
   const double halfW = halfH * size[0] / size[1];
@@ -238,7 +238,7 @@ void MapView::fitView() {
 }
 
 vtkCamera* MapView::camera() const {
-  return pfScene_->renderer()->GetActiveCamera();
+  return primaryScene_->renderer()->GetActiveCamera();
 }
 
 long long MapView::paintCount() const {

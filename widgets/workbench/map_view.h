@@ -57,8 +57,8 @@ class MapView : public QWidget {
 
   // What the views show now (for exports, which render their own scenes from it).
   SceneInput overlayInput() const;
-  SceneInput pfInput() const;
-  SceneInput drInput() const;
+  SceneInput primaryInput() const;
+  SceneInput comparedInput() const;
   const SceneOptions& sceneOptions() const { return options_; }
   RunFramePtr frame() const { return frame_; }
 
@@ -67,8 +67,8 @@ class MapView : public QWidget {
   MapTools* tools() const { return tools_; }
   // The camera both maps share.
   vtkCamera* camera() const;
-  MapScene& pfScene() { return *pfScene_; }
-  MapScene& drScene() { return *drScene_; }
+  MapScene& primaryScene() { return *primaryScene_; }
+  MapScene& comparedScene() { return *comparedScene_; }
   // Frames the view has rendered (renderFrame calls) since it was created, and the
   // milliseconds spent rendering them and updating the scenes (setFrame).
   long long paintCount() const;
@@ -89,8 +89,8 @@ class MapView : public QWidget {
   class CountingView;
   CountingView* view_;
   MapTools* tools_;
-  std::unique_ptr<MapScene> pfScene_;
-  std::unique_ptr<MapScene> drScene_;
+  std::unique_ptr<MapScene> primaryScene_;
+  std::unique_ptr<MapScene> comparedScene_;
   MapLayout layout_ = MapLayout::Overlay;
   SceneOptions options_;
   RunFramePtr frame_;

@@ -168,20 +168,20 @@ void SessionController::onStats(const StepBatchPtr& batch) {
   if (!batch) return;
   if (batch->restart) {
     ++runsStarted_;
-    pfHistory_ = RunHistory{primaryEngine_, 0, {}};
-    drHistory_ = RunHistory{comparisonEngine_, 0, {}};
+    primaryHistory_ = RunHistory{primaryEngine_, 0, {}};
+    comparedHistory_ = RunHistory{comparisonEngine_, 0, {}};
     // The worker cleared the mailbox before it sent this batch, so the mailbox holds
     // nothing or the new run's first frame (which may already have been taken and
     // shown when two restarts came in quick succession).
     latest_ = mailbox_->peek();
     eventsPerSecond_ = 0.0;
   }
-  for (std::size_t i = 0; i < batch->pf.size(); ++i) {
-    if (!batch->pf[i].updated) continue;  // plots are per scan update
-    appendHistory(pfHistory_, batch->pf[i]);
-    if (i < batch->dr.size()) appendHistory(drHistory_, batch->dr[i]);
+  for (std::size_t i = 0; i < batch->primary.size(); ++i) {
+    if (!batch->primary[i].updated) continue;  // plots are per scan update
+    appendHistory(primaryHistory_, batch->primary[i]);
+    if (i < batch->compared.size()) appendHistory(comparedHistory_, batch->compared[i]);
   }
-  pfHistory_.particleCount = batch->particleCount;
+  primaryHistory_.particleCount = batch->particleCount;
   emit historyGrew();
 }
 
@@ -202,8 +202,8 @@ void SessionController::onDatasetOpened(const OpenedDataset& opened) {
   dataset_ = opened.dataset;
   primaryEngine_ = opened.settings.primaryEngine;
   comparisonEngine_ = opened.settings.comparison();
-  pfHistory_ = RunHistory{primaryEngine_, 0, {}};
-  drHistory_ = RunHistory{comparisonEngine_, 0, {}};
+  primaryHistory_ = RunHistory{primaryEngine_, 0, {}};
+  comparedHistory_ = RunHistory{comparisonEngine_, 0, {}};
   latest_.reset();
   emit datasetOpened(dataset_, opened.path, opened.summary);
 }

@@ -6,8 +6,8 @@
 // frames replace it), keeps the run's statistics for the plots, and stops the thread
 // cleanly (stop token, QThread::quit + wait) when destroyed.
 //
-// pfHistory()/latestFrame()->pf are the primary engine's (the particle filter by
-// default), drHistory()/->dr the comparison engine's (dead reckoning by default); each
+// primaryHistory()/latestFrame()->primary are the primary engine's (the particle filter by
+// default), comparedHistory()/->compared the comparison engine's (dead reckoning by default); each
 // RunHistory's `engine` names the engine.
 #include <memory>
 
@@ -47,8 +47,8 @@ class SessionController : public QObject {
   const OpenedDataset& opened() const { return opened_; }
   RelationsPtr relations() const { return opened_.relations; }
   const SnapshotHistory& history() const { return *history_; }
-  const RunHistory& pfHistory() const { return pfHistory_; }
-  const RunHistory& drHistory() const { return drHistory_; }
+  const RunHistory& primaryHistory() const { return primaryHistory_; }
+  const RunHistory& comparedHistory() const { return comparedHistory_; }
   bool running() const { return running_; }
   // Runs the worker has started (each new dataset, settings change or restart counts
   // one): opening a dataset builds exactly one.
@@ -110,8 +110,8 @@ class SessionController : public QObject {
   std::string primaryEngine_ = "pf";
   std::string comparisonEngine_ = "dr";
   QElapsedTimer sinceEmit_;
-  RunHistory pfHistory_;
-  RunHistory drHistory_;
+  RunHistory primaryHistory_;
+  RunHistory comparedHistory_;
   QElapsedTimer rateClock_;
   std::size_t rateDone_ = 0;
   double eventsPerSecond_ = 0.0;

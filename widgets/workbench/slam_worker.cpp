@@ -146,14 +146,14 @@ SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
     if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
       throw ConfigError(name + ": " + reason);
   PreparedRun prepared;
-  prepared.pfTap = std::make_shared<std::vector<StepStats>>();
-  prepared.drTap = std::make_shared<std::vector<StepStats>>();
+  prepared.primaryTap = std::make_shared<std::vector<StepStats>>();
+  prepared.comparedTap = std::make_shared<std::vector<StepStats>>();
   std::vector<std::unique_ptr<SlamEngine>> engines;
   engines.push_back(std::make_unique<StatsTapEngine>(
-      makeEngine(settings.primaryEngine, settings.slam), prepared.pfTap));
+      makeEngine(settings.primaryEngine, settings.slam), prepared.primaryTap));
   if (const std::string comparison = settings.comparison(); !comparison.empty())
-    engines.push_back(
-        std::make_unique<StatsTapEngine>(makeEngine(comparison, settings.slam), prepared.drTap));
+    engines.push_back(std::make_unique<StatsTapEngine>(makeEngine(comparison, settings.slam),
+                                                       prepared.comparedTap));
   prepared.session =
       std::make_unique<RunSession>(dataset, std::move(engines), settings.streamOptions(*dataset));
   return prepared;
@@ -161,8 +161,8 @@ SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
 
 void SlamWorker::beginRun(PreparedRun prepared) {
   session_ = std::move(prepared.session);
-  pfTap_ = std::move(prepared.pfTap);
-  drTap_ = std::move(prepared.drTap);
+  primaryTap_ = std::move(prepared.primaryTap);
+  comparedTap_ = std::move(prepared.comparedTap);
   lastFrame_.reset();
   mailbox_->clear();
   history_->clear(std::max<std::size_t>(1, session_->events().size() / kTargetRecorded));
@@ -212,9 +212,9 @@ void SlamWorker::restart() {
   if (!session_) return;
   const bool wasRunning = running_;
   session_->restart();
-  pfTap_->clear();
-  drTap_->clear();
-  PreparedRun same{std::move(session_), pfTap_, drTap_};
+  primaryTap_->clear();
+  comparedTap_->clear();
+  PreparedRun same{std::move(session_), primaryTap_, comparedTap_};
   beginRun(std::move(same));
   if (wasRunning) run();
 }
@@ -296,8 +296,8 @@ RunFramePtr SlamWorker::frameNow() {
   if (lastFrame_ && lastFrame_->done == done) return lastFrame_;
   auto frame = std::make_shared<RunFrame>();
   // Engine 0 is the primary engine, engine 1 (when run) the comparison engine.
-  frame->pf = session_->engineCount() > 0 ? session_->engine(0).snapshot() : nullptr;
-  frame->dr = session_->engineCount() > 1 ? session_->engine(1).snapshot() : nullptr;
+  frame->primary = session_->engineCount() > 0 ? session_->engine(0).snapshot() : nullptr;
+  frame->compared = session_->engineCount() > 1 ? session_->engine(1).snapshot() : nullptr;
   const auto& events = session_->events();
   frame->done = done;
   frame->total = events.size();
@@ -311,11 +311,11 @@ RunFramePtr SlamWorker::frameNow() {
 }
 
 void SlamWorker::flushStats() {
-  pending_->pf.insert(pending_->pf.end(), pfTap_->begin(), pfTap_->end());
-  pending_->dr.insert(pending_->dr.end(), drTap_->begin(), drTap_->end());
-  pfTap_->clear();
-  drTap_->clear();
-  if (pending_->pf.empty() && !pending_->restart) return;
+  pending_->primary.insert(pending_->primary.end(), primaryTap_->begin(), primaryTap_->end());
+  pending_->compared.insert(pending_->compared.end(), comparedTap_->begin(), comparedTap_->end());
+  primaryTap_->clear();
+  comparedTap_->clear();
+  if (pending_->primary.empty() && !pending_->restart) return;
   emit statsAvailable(pending_);
   pending_ = std::make_shared<StepBatch>();
   pending_->particleCount = settings_.slam.filter.particles;

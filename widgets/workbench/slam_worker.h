@@ -98,8 +98,8 @@ class SlamWorker : public QObject {
   // comparison engine) report each step's statistics into the two taps.
   struct PreparedRun {
     std::unique_ptr<RunSession> session;
-    std::shared_ptr<std::vector<StepStats>> pfTap;
-    std::shared_ptr<std::vector<StepStats>> drTap;
+    std::shared_ptr<std::vector<StepStats>> primaryTap;
+    std::shared_ptr<std::vector<StepStats>> comparedTap;
   };
   static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings);
   // The dataset family's preset over the current settings (engines kept, full range).
@@ -128,8 +128,8 @@ class SlamWorker : public QObject {
   RelationsPtr relations_;
   RunSettings settings_;
   std::unique_ptr<RunSession> session_;
-  std::shared_ptr<std::vector<StepStats>> pfTap_;
-  std::shared_ptr<std::vector<StepStats>> drTap_;
+  std::shared_ptr<std::vector<StepStats>> primaryTap_;
+  std::shared_ptr<std::vector<StepStats>> comparedTap_;
   std::shared_ptr<StepBatch> pending_;
   RunFramePtr lastFrame_;
   double speed_ = 0.0;

@@ -22,8 +22,8 @@ std::size_t frameSnapshotBytes(const SnapshotPtr& s, const SnapshotPtr& previous
 }
 
 std::size_t frameBytes(const RunFrame& f, const RunFrame* previous) {
-  return frameSnapshotBytes(f.pf, previous ? previous->pf : nullptr) +
-         frameSnapshotBytes(f.dr, previous ? previous->dr : nullptr) + sizeof(RunFrame);
+  return frameSnapshotBytes(f.primary, previous ? previous->primary : nullptr) +
+         frameSnapshotBytes(f.compared, previous ? previous->compared : nullptr) + sizeof(RunFrame);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include "observation/correlation_matcher.h"
 #include "observation/likelihood_field.h"
 #include "observation/scan_refiner.h"
-#include "rbpf_synthetic_world.h"
+#include "slam/rbpf_synthetic_world.h"
 
 using namespace pfslam;
 

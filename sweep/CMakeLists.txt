@@ -6,6 +6,7 @@ add_library(pfslam_sweep STATIC
   spec_sampling.cpp
   sweep_plan.cpp
   run_process.cpp
+  dataset_caches.cpp
   local_runner.cpp
   slurm_backend.cpp
   sweep_results.cpp

@@ -61,6 +61,15 @@ void recordSpawnFailure(const SweepRun& run, const SweepLayout& layout, const st
   writeFileAtomically(layout.failure(run.id), failure.dump(2) + "\n");
 }
 
+pid_t startRun(const SweepRun& run, const SweepSpec& spec, const SweepLayout& layout,
+               const LocalRunOptions& options) {
+  auto args = runArguments(run, spec, layout.runDir(run.id));
+  if (options.inProcess && singleThreaded()) {
+    return forkProcess(layout.stderrLog(run.id), [&] { return options.inProcess(args); });
+  }
+  return spawnProcess(options.pfslam, args, layout.stderrLog(run.id));
+}
+
 std::string duration(double s) {
   char buf[32];
   const long t = std::lround(s);
@@ -128,8 +137,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
       std::filesystem::remove_all(layout.runDir(run.id), ec);  // a partial folder of a killed run
       pid_t pid = -1;
       try {
-        pid = spawnProcess(options.pfslam, runArguments(run, spec, layout.runDir(run.id)),
-                           layout.stderrLog(run.id));
+        pid = startRun(run, spec, layout, options);
       } catch (const Error& e) {  // e.g. the executable replaced mid-sweep: this run fails
         recordSpawnFailure(run, layout, e.what());
         ++p.failed;

@@ -18,6 +18,10 @@ struct LocalRunOptions {
   std::filesystem::path pfslam;  // the pfslam executable
   std::size_t jobs = 1;          // worker processes at once
   bool keepTrajectories = false;
+  // When set, and while the sweep process has one thread, each run is a fork of it that
+  // calls inProcess(arguments of `pfslam run`) and exits with its result, instead of a
+  // new `pfslam` program (run_process.h: no executable to load per run).
+  std::function<int(const std::vector<std::string>&)> inProcess;
 };
 
 struct SweepProgress {

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "sweep/run_process.h"
 
 namespace pfslam::sweep {
 namespace {
@@ -20,13 +22,42 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-std::vector<std::string> readJobIds(const SweepLayout& layout) {
-  std::vector<std::string> ids;
+struct JobRecord {
+  std::string id;
+  std::size_t tasks = 0;  // 0: not recorded (a folder of an older pfslam)
+};
+
+std::vector<JobRecord> readJobs(const SweepLayout& layout) {
+  std::vector<JobRecord> jobs;
   std::ifstream in(layout.root / "slurm_jobs.txt");
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) ids.push_back(line);
+    std::istringstream words(line);
+    JobRecord job;
+    if (words >> job.id) {
+      words >> job.tasks;
+      jobs.push_back(job);
+    }
   }
-  return ids;
+  return jobs;
+}
+
+// The live array tasks of `job` (squeue -r: one line per task, "INDEX STATE").
+std::vector<ArrayTask> liveTasks(const JobRecord& job, std::size_t runs, std::string& text) {
+  std::vector<ArrayTask> tasks;
+  std::string out;
+  if (runCommandCapture("squeue -h -r -j " + quoted(job.id) + " -o '%a %T'", out) != 0) {
+    text += "squeue job " + job.id + ": " + out;
+    return tasks;
+  }
+  const std::size_t count = job.tasks ? job.tasks : std::min<std::size_t>(runs, 1000);
+  std::istringstream lines(out);
+  for (std::string index, state; lines >> index >> state;) {
+    char* end = nullptr;
+    const unsigned long i = std::strtoul(index.c_str(), &end, 10);
+    if (end == index.c_str() || *end != '\0' || i >= count) continue;  // "N/A", ranges
+    tasks.push_back({job.id, i, count, state});
+  }
+  return tasks;
 }
 
 }  // namespace
@@ -71,7 +102,8 @@ std::string sbatchScript(const std::filesystem::path& pfslam, const std::filesys
   return s.str();
 }
 
-std::string submitSweep(const std::filesystem::path& script, const SweepLayout& layout) {
+std::string submitSweep(const std::filesystem::path& script, const SweepLayout& layout,
+                        std::size_t tasks) {
   std::filesystem::create_directories(layout.root / "slurm");
   std::string out;
   const int rc = runCommandCapture("sbatch --parsable " + quoted(script.string()), out);
@@ -80,40 +112,70 @@ std::string submitSweep(const std::filesystem::path& script, const SweepLayout& 
                 "): " + out);
   std::string id = out.substr(0, out.find_first_of(";\n"));
   const auto jobs = layout.root / "slurm_jobs.txt";
-  std::ofstream(jobs, std::ios::app) << id << '\n';
+  std::ofstream(jobs, std::ios::app) << id << ' ' << tasks << '\n';
   return id;
 }
 
-SweepStatus sweepStatus(const SweepLayout& layout, const std::vector<SweepRun>& runs) {
+SweepStatus classifyRuns(const SweepLayout& layout, const std::vector<SweepRun>& runs,
+                         const std::vector<ArrayTask>& tasks) {
+  enum class State { Done, Failed, Running, Pending, Open };
   SweepStatus st;
   st.total = runs.size();
-  for (const auto& r : runs) {
-    if (layout.done(r.id)) {
-      ++st.done;
-    } else if (std::filesystem::exists(layout.failure(r.id))) {
-      ++st.failed;
+  std::vector<State> state(runs.size(), State::Open);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (layout.done(runs[i].id)) {
+      state[i] = State::Done;
+    } else if (std::filesystem::exists(layout.failure(runs[i].id))) {
+      state[i] = State::Failed;
+    } else if (runLogLocked(layout.stderrLog(runs[i].id))) {
+      state[i] = State::Running;
     }
   }
-  st.jobIds = readJobIds(layout);
-  for (const auto& id : st.jobIds) {
+  for (const auto& task : tasks) {
+    const bool running = task.state == "RUNNING" || task.state == "COMPLETING";
+    const bool pending = task.state == "PENDING" || task.state == "CONFIGURING" ||
+                         task.state == "REQUEUED" || task.state == "SUSPENDED";
+    st.tasksRunning += running;
+    st.tasksPending += pending;
+    if (!running && !pending) continue;
+    // The task's shard: runs index, index + count, ... (shardOf), in the order it runs them.
+    bool onOne = false;
+    for (std::size_t i = task.index; i < runs.size(); i += task.count)
+      onOne |= state[i] == State::Running;
+    for (std::size_t i = task.index; i < runs.size(); i += task.count) {
+      if (state[i] != State::Open) continue;
+      state[i] = running && !onOne ? State::Running : State::Pending;
+      onOne |= running;
+    }
+  }
+  for (const State s : state) {
+    st.done += s == State::Done;
+    st.failed += s == State::Failed;
+    st.running += s == State::Running;
+    st.pending += s == State::Pending;
+    st.interrupted += s == State::Open;
+  }
+  return st;
+}
+
+SweepStatus sweepStatus(const SweepLayout& layout, const std::vector<SweepRun>& runs) {
+  std::string text;
+  std::vector<ArrayTask> tasks;
+  const auto jobs = readJobs(layout);
+  for (const auto& job : jobs) {
+    const auto live = liveTasks(job, runs.size(), text);
+    tasks.insert(tasks.end(), live.begin(), live.end());
     std::string out;
-    if (runCommandCapture("squeue -h -r -j " + quoted(id) + " -o '%i %T'", out) == 0) {
-      std::istringstream lines(out);
-      for (std::string task, state; lines >> task >> state;) {
-        if (state == "RUNNING" || state == "COMPLETING") ++st.running;
-        if (state == "PENDING" || state == "CONFIGURING") ++st.pending;
-      }
-      st.schedulerText += "squeue job " + id + ":\n" + out;
+    if (runCommandCapture("sacct -n -P -X -j " + quoted(job.id) + " -o JobID,State,ExitCode",
+                          out) == 0) {
+      text += "sacct job " + job.id + ":\n" + out;
     } else {
-      st.schedulerText += "squeue job " + id + ": " + out;
-    }
-    if (runCommandCapture("sacct -n -P -X -j " + quoted(id) + " -o JobID,State,ExitCode", out) ==
-        0) {
-      st.schedulerText += "sacct job " + id + ":\n" + out;
-    } else {
-      st.schedulerText += "sacct job " + id + ": " + out;
+      text += "sacct job " + job.id + ": " + out;
     }
   }
+  SweepStatus st = classifyRuns(layout, runs, tasks);
+  for (const auto& job : jobs) st.jobIds.push_back(job.id);
+  st.schedulerText = std::move(text);
   return st;
 }
 

@@ -27,18 +27,38 @@ std::size_t arrayTasks(const SlurmOptions& o, std::size_t runs);
 std::string sbatchScript(const std::filesystem::path& pfslam, const std::filesystem::path& spec,
                          const SweepLayout& layout, std::size_t runs, const SlurmOptions& o);
 
-// Writes DIR/sweep.sbatch, submits it (sbatch --parsable), appends the job id to
-// DIR/slurm_jobs.txt and returns it. Throws Error with sbatch's output on failure.
-std::string submitSweep(const std::filesystem::path& script, const SweepLayout& layout);
+// Submits DIR/sweep.sbatch (`sbatch --parsable`), appends "JOBID TASKS" to
+// DIR/slurm_jobs.txt (status maps a job's array tasks to shards with it) and returns the
+// job id. Throws Error with sbatch's output on failure.
+std::string submitSweep(const std::filesystem::path& script, const SweepLayout& layout,
+                        std::size_t tasks);
 
-struct SweepStatus {
-  std::size_t total = 0, done = 0, failed = 0, running = 0, pending = 0;
-  std::vector<std::string> jobIds;
-  std::string schedulerText;  // squeue/sacct lines, or why they could not be asked
+// A live array task (squeue): task `index` of a job of `count` tasks runs shard
+// index/count; state is squeue's (RUNNING, PENDING, ...).
+struct ArrayTask {
+  std::string job;
+  std::size_t index = 0, count = 1;
+  std::string state;
 };
 
-// Counts from the folder (done = report.json, failed = failed/<id>.json) and, for the
-// job ids in DIR/slurm_jobs.txt, squeue's running/pending array tasks.
+// Where each run of a sweep stands. done: report.json; failed: failed/<id>.json;
+// running: a live process holds its log's lock, or it is the run a RUNNING array task is
+// on (its shard's first unfinished run: a task runs its shard in order, one at a time);
+// pending: queued, in the shard of a live task; interrupted: none of these (its process
+// or task ended without a result: run the sweep again, or re-submit, to finish it).
+struct SweepStatus {
+  std::size_t total = 0, done = 0, failed = 0, running = 0, pending = 0, interrupted = 0;
+  std::size_t tasksRunning = 0, tasksPending = 0;  // live array tasks
+  std::vector<std::string> jobIds;
+  std::string schedulerText;  // sacct lines, or why squeue/sacct could not be asked
+};
+
+// The counts of `runs` from the folder and the live `tasks` (no scheduler asked).
+SweepStatus classifyRuns(const SweepLayout& layout, const std::vector<SweepRun>& runs,
+                         const std::vector<ArrayTask>& tasks);
+
+// classifyRuns with the live tasks of the jobs in DIR/slurm_jobs.txt from squeue, and
+// sacct's account of those jobs (where accounting is on) as text.
 SweepStatus sweepStatus(const SweepLayout& layout, const std::vector<SweepRun>& runs);
 
 // Runs a shell command; returns its exit status and stdout+stderr.

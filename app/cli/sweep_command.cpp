@@ -10,9 +10,11 @@
 #include <memory>
 #include <thread>
 
+#include "cli/cli_app.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "sweep/dataset_caches.h"
 #include "sweep/local_runner.h"
 #include "sweep/slurm_backend.h"
 #include "sweep/sweep_figures.h"
@@ -35,6 +37,17 @@ std::filesystem::path selfExecutable() {
   auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("cannot find the pfslam executable (/proc/self/exe)");
   return exe;
+}
+
+// A run in a forked child of the sweep: the `pfslam run` command line, parsed and run as
+// the pfslam program would (local_runner.h).
+int runInProcess(const std::vector<std::string>& args) {
+  std::vector<std::string> words{"pfslam"};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  return runCli(static_cast<int>(words.size()), argv.data());
 }
 
 void parseShard(const std::string& text, std::size_t& index, std::size_t& count) {
@@ -61,7 +74,7 @@ int runSweep(const SweepArgs& a) {
     writePlan(layout, spec, runs);
     const auto file = layout.root / "sweep.sbatch";
     writeFileAtomically(file, script);
-    const std::string id = submitSweep(file, layout);
+    const std::string id = submitSweep(file, layout, arrayTasks(a.slurm, runs.size()));
     std::cout << "submitted job array " << id << " (" << arrayTasks(a.slurm, runs.size())
               << " tasks, " << runs.size() << " runs) from " << file.string()
               << "; `pfslam sweep status " << a.out << "` to follow\n";
@@ -82,9 +95,10 @@ int runSweep(const SweepArgs& a) {
     return 0;
   }
   writePlan(layout, spec, runs);
+  mine = withDatasetCaches(mine, layout);  // demo:/sim: worlds built once, then loaded
   LocalRunOptions options{selfExecutable(),
                           a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency()),
-                          a.keepTrajectories};
+                          a.keepTrajectories, runInProcess};
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   const SweepProgress p = runLocally(mine, spec, layout, options, [&](const SweepProgress& s) {
     if (tty) std::cerr << '\r' << progressLine(s) << "\033[K" << std::flush;
@@ -98,13 +112,18 @@ int statusCommand(const std::string& dir) {
   const SweepLayout layout{dir};
   const SweepPlan plan = readPlan(layout);
   const SweepStatus st = sweepStatus(layout, plan.runs);
-  std::cout << dir << ": " << st.done << '/' << st.total << " done, " << st.failed << " failed, "
-            << st.total - st.done - st.failed << " not finished";
+  std::cout << dir << ": " << st.done << '/' << st.total << " runs done, " << st.running
+            << " running, " << st.pending << " pending, " << st.failed << " failed, "
+            << st.interrupted << " interrupted\n";
+  if (st.interrupted)
+    std::cout << "  interrupted: started or queued, but no process or array task is on them; "
+                 "run the sweep again (or re-submit it) to finish them\n";
   if (!st.jobIds.empty()) {
-    std::cout << "; Slurm array tasks: " << st.running << " running, " << st.pending << " pending\n"
+    std::cout << "  Slurm job";
+    for (const auto& id : st.jobIds) std::cout << ' ' << id;
+    std::cout << ": " << st.tasksRunning << " array tasks running, " << st.tasksPending
+              << " pending\n"
               << st.schedulerText;
-  } else {
-    std::cout << '\n';
   }
   return 0;
 }

@@ -18,6 +18,7 @@ add_library(pfslam_io STATIC
   kaist_loader.cpp
   dataset_summary.cpp
   laser_usability.cpp
+  dataset_cache.cpp
   loader_registry.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_io

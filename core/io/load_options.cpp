@@ -40,6 +40,12 @@ void validateLoadOptions(const LoadOptions& o) {
   }
 }
 
+std::optional<std::pair<double, double>> timeWindow(const Dataset& d, const LoadOptions& o) {
+  if (!(o.timeBegin > 0.0 || std::isfinite(o.timeEnd))) return std::nullopt;
+  const double start = d.startTime();
+  return std::pair{start + o.timeBegin, start + o.timeEnd};
+}
+
 void applyLoadOptions(Dataset& d, const LoadOptions& o) {
   validateLoadOptions(o);
   for (Scan& s : d.scans) {
@@ -47,9 +53,8 @@ void applyLoadOptions(Dataset& d, const LoadOptions& o) {
     if (o.beamDecimation > 1) decimate(s, o.beamDecimation);
   }
   if (o.beamDecimation > 1) d.metadata["lidar.beam_decimation"] = std::to_string(o.beamDecimation);
-  if (o.timeBegin > 0.0 || std::isfinite(o.timeEnd)) {
-    const double start = d.startTime();
-    const double t0 = start + o.timeBegin, t1 = start + o.timeEnd;
+  if (const auto window = timeWindow(d, o)) {
+    const auto [t0, t1] = *window;
     keepTimeRange(d.scans, t0, t1);
     keepTimeRange(d.wheelTicks, t0, t1);
     keepTimeRange(d.imu, t0, t1);

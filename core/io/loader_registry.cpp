@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "io/carmen_loader.h"
+#include "io/dataset_cache.h"
 #include "io/ece276a_loader.h"
 #include "io/kaist_loader.h"
 #include "io/load_options.h"
@@ -22,6 +23,7 @@ LoaderRegistry LoaderRegistry::withBuiltins() {
   r.add(std::make_unique<Ece276aLoader>());
   r.add(std::make_unique<ThorLoader>());
   r.add(std::make_unique<KaistLoader>());
+  r.add(std::make_unique<DatasetCacheLoader>());
   return r;
 }
 

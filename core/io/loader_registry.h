@@ -15,7 +15,8 @@ namespace pfslam {
 
 class LoaderRegistry {
  public:
-  // A registry holding the built-in loaders (CARMEN, ECE276A, THOR, KAIST).
+  // A registry holding the built-in loaders (CARMEN, ECE276A, THOR, KAIST, and the
+  // dataset cache of io/dataset_cache.h).
   static LoaderRegistry withBuiltins();
 
   void add(std::unique_ptr<Loader> loader);

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # `pfslam sweep --backend slurm` against a real one-node Slurm cluster (slurm_cluster.sh):
 # a 6-run sweep as a job array gives the same table as the local sweep (errors bit for
-# bit); one array task killed mid-run is completed by re-submitting, and the five
-# finished runs are not re-run (their report.json files are untouched).
+# bit); `sweep status` counts runs (done/running/pending/failed/interrupted) from the
+# reports and the live array tasks; one array task killed mid-run is completed by
+# re-submitting, and the five finished runs are not re-run (their report.json files are
+# untouched).
 # Usage: test_sweep_slurm.sh PFSLAM_BINARY TESTS_SWEEP_DIR
 set -euo pipefail
 pfslam="${1:?usage: $0 PFSLAM_BINARY TESTS_SWEEP_DIR}"
@@ -17,14 +19,14 @@ mkdir "$tmp/cluster"
 cleanup() { "$here/slurm_cluster.sh" stop "$tmp/cluster" || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 
-# 6 runs: particles 4, 8, 400 x seeds 1, 2 on 8 s of the demo robot (written once by
-# `pfslam sim`, no RGB-D); task i runs run i, tasks 4 and 5 (400 particles) are the slow
-# ones, so task 4 is killed while it runs.
-"$pfslam" sim --out "$tmp/sim-1" --seed 1 --duration 8 --rgbd-rate 0 --quiet
+# 6 runs: particles 4, 8, 400 x seeds 1, 2 on 8 s of the demo world (demo:1: the first
+# task to start builds DIR/datasets/demo-1.pfds under its lock, the others wait for it and
+# load it); task i runs run i, tasks 4 and 5 (400 particles) are the slow ones, so task 4
+# is killed while it runs.
 cat >"$tmp/spec.json" <<SPEC
-{"datasets": ["$tmp/sim-1"], "engines": ["pf"], "preset": "demo",
+{"datasets": ["demo:1"], "engines": ["pf"], "preset": "demo",
  "axes": [{"key": "filter.particles", "values": [4, 8, 400]}],
- "seeds": [1, 2]}
+ "seeds": [1, 2], "run": {"end": 8}}
 SPEC
 
 "$pfslam" sweep "$tmp/spec.json" --out "$tmp/local" --jobs 2 --quiet
@@ -43,12 +45,21 @@ waitJob() {  # until squeue lists no task of job $1 (at most 240 s)
 
 t0=$(date +%s.%N)
 "$pfslam" sweep "$tmp/spec.json" --out "$tmp/slurm" --backend slurm --max-parallel 2
-job="$(tail -n1 "$tmp/slurm/slurm_jobs.txt")"
+job="$(tail -n1 "$tmp/slurm/slurm_jobs.txt" | cut -d' ' -f1)"
+[[ "$(tail -n1 "$tmp/slurm/slurm_jobs.txt" | cut -d' ' -f2)" == 6 ]] || fail "slurm_jobs.txt lacks the task count"
+# Right after submission every run is done, running or pending: none is interrupted.
+"$pfslam" sweep status "$tmp/slurm" >"$tmp/status0.txt"
+grep -Eq "^[^:]*: ([0-6])/6 runs done, ([0-6]) running, ([0-6]) pending, 0 failed, 0 interrupted" "$tmp/status0.txt" ||
+  fail "status after submit: $(head -n1 "$tmp/status0.txt")"
+read -r d r p < <(sed -E -n '1s/.*: ([0-9]+)\/6 runs done, ([0-9]+) running, ([0-9]+) pending.*/\1 \2 \3/p' "$tmp/status0.txt")
+[[ $((d + r + p)) -eq 6 ]] || fail "status after submit does not add up to 6 runs: $(head -n1 "$tmp/status0.txt")"
 grep -q -- "--array=0-5%2" "$tmp/slurm/sweep.sbatch" || fail "sbatch script lacks the array line"
 killed=""
 for _ in $(seq 2400); do
   if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
     sleep 0.5
+    "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"
+    grep -Eq "runs done, [1-2] running, " "$tmp/status1.txt" || fail "status while task 4 runs: $(head -n1 "$tmp/status1.txt")"
     scancel "${job}_4"
     killed=yes
     break
@@ -60,11 +71,12 @@ waitJob "$job"
 reports=("$tmp"/slurm/runs/*/report.json)
 [[ ${#reports[@]} -eq 5 ]] || fail "expected 5 finished runs after killing task 4, found ${#reports[@]}"
 "$pfslam" sweep status "$tmp/slurm" | tee "$tmp/status.txt"
-grep -q "5/6 done" "$tmp/status.txt" || fail "status does not report 5/6 done"
+grep -q "5/6 runs done, 0 running, 0 pending, 0 failed, 1 interrupted" "$tmp/status.txt" ||
+  fail "status after the kill does not report 5 done and 1 interrupted run"
 stat -c '%n %i %Y %y' "${reports[@]}" >"$tmp/before.txt"
 
 "$pfslam" sweep "$tmp/spec.json" --out "$tmp/slurm" --backend slurm --max-parallel 2
-job2="$(tail -n1 "$tmp/slurm/slurm_jobs.txt")"
+job2="$(tail -n1 "$tmp/slurm/slurm_jobs.txt" | cut -d' ' -f1)"
 [[ "$job2" != "$job" ]] || fail "re-submission did not submit a new job"
 waitJob "$job2"
 "$pfslam" sweep collect "$tmp/slurm" >/dev/null
@@ -73,6 +85,10 @@ stat -c '%n %i %Y %y' "${reports[@]}" >"$tmp/after.txt"
 diff "$tmp/before.txt" "$tmp/after.txt" || fail "finished runs were re-run by the re-submission"
 n=$(ls "$tmp"/slurm/runs/*/report.json | wc -l)
 [[ "$n" -eq 6 ]] || fail "expected 6 finished runs after re-submitting, found $n"
+"$pfslam" sweep status "$tmp/slurm" | grep -q "6/6 runs done, 0 running, 0 pending, 0 failed, 0 interrupted" ||
+  fail "status after the re-submission does not report 6/6 done"
+# The world was built once per sweep folder, the same bytes on both backends.
+cmp "$tmp/local/datasets/demo-1.pfds" "$tmp/slurm/datasets/demo-1.pfds" || fail "dataset caches differ"
 
 # Same rows, same errors and N_eff, bit for bit (columns 1-12: ids .. neff_mean; wall,
 # CPU and memory differ between machines and runs).

@@ -1,7 +1,13 @@
 // The local backend end to end with the real `pfslam run` (demo, a few seconds, few
 // particles): one process per run, resume skips finished runs, a failing run is recorded
 // and the others go on, collect writes the tables, figures and a loadable best preset.
+// `pfslam sweep` over demo:1 builds the world once into the folder's dataset cache, forks
+// its runs, and gives what `pfslam run demo:1` gives, bit for bit. Status counts runs.
 #include <QtTest>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -12,7 +18,10 @@
 
 #include "slam/slam_options.h"
 #include "support/temp_dir.h"
+#include "sweep/dataset_caches.h"
 #include "sweep/local_runner.h"
+#include "sweep/run_process.h"
+#include "sweep/slurm_backend.h"
 #include "sweep/sweep_figures.h"
 #include "sweep/sweep_results.h"
 
@@ -56,6 +65,29 @@ std::vector<std::string> lines(const std::filesystem::path& file) {
   return out;
 }
 
+std::string fileBytes(const std::filesystem::path& file) {
+  std::stringstream s;
+  s << std::ifstream(file, std::ios::binary).rdbuf();
+  return s.str();
+}
+
+nlohmann::json readJson(const std::filesystem::path& file) {
+  return nlohmann::json::parse(std::ifstream(file));
+}
+
+std::string commandOutput(const std::string& command) {
+  std::string out;
+  runCommandCapture(command, out);
+  return out;
+}
+
+SweepRun fakeRun(int i) {
+  SweepRun r;
+  r.id = "run";
+  r.id += static_cast<char>('0' + i);
+  return r;
+}
+
 }  // namespace
 
 class TestSweepLocal : public QObject {
@@ -70,7 +102,7 @@ class TestSweepLocal : public QObject {
     writePlan(layout, spec, runs);
     std::size_t calls = 0, maxRunning = 0;
     const auto p =
-        runLocally(runs, spec, layout, {pfslamBinary(), 2, false}, [&](const SweepProgress& s) {
+        runLocally(runs, spec, layout, {pfslamBinary(), 2, false, {}}, [&](const SweepProgress& s) {
           ++calls;
           maxRunning = std::max(maxRunning, s.running);
         });
@@ -84,7 +116,7 @@ class TestSweepLocal : public QObject {
       QVERIFY(!std::filesystem::exists(layout.runDir(r.id) / "trajectory_pf.tum"));  // pruned
     }
     const auto stamp = std::filesystem::last_write_time(layout.report(runs[0].id));
-    const auto again = runLocally(runs, spec, layout, {pfslamBinary(), 2, false}, {});
+    const auto again = runLocally(runs, spec, layout, {pfslamBinary(), 2, false, {}}, {});
     QCOMPARE(again.skipped, std::size_t(4));
     QCOMPARE(again.done, std::size_t(0));
     QCOMPARE(std::filesystem::last_write_time(layout.report(runs[0].id)), stamp);  // not re-run
@@ -143,7 +175,7 @@ class TestSweepLocal : public QObject {
     const SweepSpec spec = fourRuns();
     const auto runs = expandSweep(spec);
     const SweepLayout layout{dir / "sweep"};
-    const auto p = runLocally(runs, spec, layout, {wrapper, 2, true}, {});
+    const auto p = runLocally(runs, spec, layout, {wrapper, 2, true, {}}, {});
     QCOMPARE(p.done, std::size_t(2));
     QCOMPARE(p.failed, std::size_t(2));
     const auto rows = readResults(runs, layout);
@@ -158,16 +190,104 @@ class TestSweepLocal : public QObject {
       }
     }
     // An executable that cannot start fails every run, and the sweep still completes.
-    const auto none =
-        runLocally(runs, spec, SweepLayout{dir / "nobin"}, {dir / "no-such-pfslam", 2, false}, {});
+    const auto none = runLocally(runs, spec, SweepLayout{dir / "nobin"},
+                                 {dir / "no-such-pfslam", 2, false, {}}, {});
     QCOMPARE(none.failed, std::size_t(4));
     QVERIFY(readResults(runs, SweepLayout{dir / "nobin"})[0].stderrTail.find("cannot start") !=
             std::string::npos);
     // Re-running with a working pfslam runs only the failed ones and clears their records.
-    const auto retry = runLocally(runs, spec, layout, {pfslamBinary(), 2, false}, {});
+    const auto retry = runLocally(runs, spec, layout, {pfslamBinary(), 2, false, {}}, {});
     QCOMPARE(retry.skipped, std::size_t(2));
     QCOMPARE(retry.done, std::size_t(2));
     for (const auto& r : runs) QVERIFY(!std::filesystem::exists(layout.failure(r.id)));
+  }
+
+  void aDemoSweepLoadsItsWorldOnceAndMatchesDirectRuns() {
+    test::TempDir dir;
+    std::ofstream(dir / "spec.json") << R"({"datasets": ["demo:1"], "engines": ["pf"],
+      "axes": [{"key": "filter.particles", "values": [4, 8]}], "seeds": [3], "run": {"end": 3}})";
+    const std::string sweep = "'" + pfslamBinary().string() + "' sweep '" +
+                              (dir / "spec.json").string() + "' --out '" +
+                              (dir / "sweep").string() + "' --jobs 2 --keep-trajectories --quiet";
+    QCOMPARE(std::system(sweep.c_str()), 0);
+    const SweepLayout layout{dir / "sweep"};
+    const auto cache = datasetCachePath(layout, "demo:1");
+    QCOMPARE(cache, dir / "sweep" / "datasets" / "demo-1.pfds");
+    QVERIFY(std::filesystem::is_regular_file(cache));
+    std::size_t entries = 0;  // the cache and its lock, no temporary left behind
+    for (const auto& e : std::filesystem::directory_iterator(cache.parent_path())) {
+      ++entries;
+      QVERIFY2(e.path() == cache || e.path().extension() == ".lock", e.path().c_str());
+    }
+    QCOMPARE(entries, std::size_t(2));
+    const SweepPlan plan = readPlan(layout);
+    QCOMPARE(plan.runs.size(), std::size_t(2));
+    const SweepSpec spec = loadSweepSpec(dir / "spec.json");
+    for (const auto& run : plan.runs) {
+      QCOMPARE(run.source, std::string("demo:1"));  // the plan names the dataset, not the cache
+      // The same run as its own `pfslam run demo:1` program, building the world itself.
+      const auto direct = dir / ("direct-" + run.id);
+      const pid_t pid =
+          spawnProcess(pfslamBinary(), runArguments(run, spec, direct), dir / "direct.stderr");
+      QCOMPARE(waitChild(pid), 0);
+      const auto mine = readJson(layout.report(run.id))["engines"][0];
+      const auto theirs = readJson(direct / "report.json")["engines"][0];
+      QVERIFY(mine["scores"]["groundTruth"]["ate"]["rmse"].get<double>() > 0.0);
+      QCOMPARE(mine["scores"].dump(), theirs["scores"].dump());
+      QCOMPARE(mine["neff"].dump(), theirs["neff"].dump());
+      for (const char* file : {"trajectory_pf.tum", "map.pgm", "texture.png"}) {
+        QVERIFY2(!fileBytes(direct / file).empty(), file);
+        QVERIFY2(fileBytes(layout.runDir(run.id) / file) == fileBytes(direct / file), file);
+      }
+    }
+    const std::string status = commandOutput("'" + pfslamBinary().string() + "' sweep status '" +
+                                             layout.root.string() + "'");
+    QVERIFY2(status.find("2/2 runs done, 0 running, 0 pending, 0 failed, 0 interrupted") !=
+                 std::string::npos,
+             status.c_str());
+  }
+
+  void statusMapsArrayTasksToTheirShardsRuns() {
+    test::TempDir dir;
+    const SweepLayout layout{dir.path()};
+    std::vector<SweepRun> runs;
+    for (int i = 0; i < 7; ++i) runs.push_back(fakeRun(i));
+    for (const char* sub : {"failed", "logs"}) std::filesystem::create_directories(dir / sub);
+    std::filesystem::create_directories(layout.runDir("run0"));
+    std::ofstream(layout.report("run0")) << "{}";
+    std::ofstream(layout.failure("run1")) << "{}";
+    std::ofstream(layout.stderrLog("run5")) << "";  // a log nobody holds: the run was killed
+    // run2's process is alive: it holds the lock on its log.
+    std::ofstream(layout.stderrLog("run2")) << "";
+    const int fd = open(layout.stderrLog("run2").c_str(), O_RDONLY);
+    QVERIFY(fd >= 0 && flock(fd, LOCK_EX) == 0);
+    QVERIFY(runLogLocked(layout.stderrLog("run2")));
+    QVERIFY(!runLogLocked(layout.stderrLog("run5")));
+
+    SweepStatus st = classifyRuns(layout, runs, {});  // a local sweep, or no live task
+    QCOMPARE(st.done, std::size_t(1));
+    QCOMPARE(st.failed, std::size_t(1));
+    QCOMPARE(st.running, std::size_t(1));
+    QCOMPARE(st.pending, std::size_t(0));
+    QCOMPARE(st.interrupted, std::size_t(4));
+
+    // A 3-task array: task 0 (runs 0, 3, 6) runs, task 1 (runs 1, 4) is queued, task 2
+    // (runs 2, 5) runs and its process holds run 2's log.
+    st = classifyRuns(layout, runs,
+                      {{"17", 0, 3, "RUNNING"}, {"17", 1, 3, "PENDING"}, {"17", 2, 3, "RUNNING"}});
+    QCOMPARE(st.done, std::size_t(1));     // run 0
+    QCOMPARE(st.failed, std::size_t(1));   // run 1
+    QCOMPARE(st.running, std::size_t(2));  // run 3 (task 0's next run) and run 2 (locked)
+    QCOMPARE(st.pending, std::size_t(3));  // run 6 after run 3, run 4 queued, run 5 after run 2
+    QCOMPARE(st.interrupted, std::size_t(0));
+    QCOMPARE(st.tasksRunning, std::size_t(2));
+    QCOMPARE(st.tasksPending, std::size_t(1));
+
+    close(fd);  // run 2's process ends without a report; task 2 is gone
+    st = classifyRuns(layout, runs, {{"17", 0, 3, "RUNNING"}});
+    QCOMPARE(st.running, std::size_t(1));      // run 3
+    QCOMPARE(st.pending, std::size_t(1));      // run 6
+    QCOMPARE(st.interrupted, std::size_t(3));  // runs 2, 4, 5
   }
 };
 

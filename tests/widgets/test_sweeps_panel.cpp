@@ -2,10 +2,19 @@
 // report.json files as `pfslam sweep` writes them): the summary table sorts numerically
 // and filters, the figures show, a row becomes a loadable preset, a row's run is offered
 // for replay, and a folder that is not a sweep is refused with a message naming the file.
+// The workbench opens a sweep from File ▸ Open sweep… (Ctrl+Shift+W, no other action has
+// that key) and shows or hides the dock from View ▸ Sweeps.
+#include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QTableView>
@@ -17,6 +26,8 @@
 #include "panels/sweeps_panel.h"
 #include "slam/slam_options.h"
 #include "support/temp_dir.h"
+#include "workbench/main_window.h"
+#include "workbench/workbench_actions.h"
 
 using namespace pfslam;
 
@@ -62,6 +73,24 @@ int column(QTableView* t, const QString& header) {
     if (t->model()->headerData(c, Qt::Horizontal).toString() == header) return c;
   }
   return -1;
+}
+
+QMenu* menuNamed(QMainWindow& window, const QString& title) {
+  for (QAction* a : window.menuBar()->actions()) {
+    if (a->menu() && a->text() == title) return a->menu();
+  }
+  return nullptr;
+}
+
+// Answers the next folder dialog with `dir` once it is shown; `seen` tells it was.
+void answerFolderDialog(const QString& dir, bool* seen) {
+  QTimer::singleShot(200, [dir, seen] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    *seen = true;
+    dialog->setDirectory(dir);
+    static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept (protected there)
+  });
 }
 
 }  // namespace
@@ -112,6 +141,67 @@ class TestSweepsPanel : public QObject {
     const SlamOptions run = loadSlamOptions(replay.at(0).at(1).toString().toStdString());
     QCOMPARE(run.filter.particles, std::size_t(5));
     QCOMPARE(run.seed, std::uint64_t(1));
+  }
+
+  void theWorkbenchOpensASweepFromItsMenus() {
+    test::TempDir settings, dir;
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       QString::fromStdString(settings.path().string()));
+    writeSweep(dir.path());
+    const QString folder = QString::fromStdString(dir.path().string());
+    StartupOptions none;
+    none.path.clear();
+    MainWindow window(none);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    auto* dock = window.findChild<QDockWidget*>("sweepsDock");
+    QVERIFY(dock);
+    dock->hide();
+
+    QAction* open = window.actions().openSweep;
+    QVERIFY(menuNamed(window, "&File")->actions().contains(open));
+    QVERIFY(menuNamed(window, "&View")->actions().contains(dock->toggleViewAction()));
+    QCOMPARE(dock->toggleViewAction()->text(), QString("Sweeps"));
+    QCOMPARE(open->shortcut(), QKeySequence("Ctrl+Shift+W"));
+    QMap<QString, QString> keys;  // no two actions of the window share a shortcut
+    for (QAction* a : window.findChildren<QAction*>()) {
+      for (const QKeySequence& k : a->shortcuts()) {
+        const QString text = k.toString();
+        QVERIFY2(!keys.contains(text), qPrintable(text + ": " + keys[text] + " and " + a->text()));
+        keys[text] = a->text();
+      }
+    }
+
+    bool asked = false;
+    answerFolderDialog(folder, &asked);
+    QTest::keyClick(&window, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(asked);
+    QTRY_VERIFY(dock->isVisible());
+    QCOMPARE(window.sweepsPanel()->sweepDir(), folder);
+    QCOMPARE(window.sweepsPanel()->table()->model()->rowCount(), 3);
+    const QString shot = qEnvironmentVariable("PFSLAM_SWEEPS_SCREENSHOT");
+    if (!shot.isEmpty()) {
+      menuNamed(window, "&File")->popup(window.mapToGlobal(QPoint(0, window.menuBar()->height())));
+      QTest::qWait(300);
+      window.screen()->grabWindow(0).save(shot);
+      menuNamed(window, "&File")->hide();
+    }
+
+    dock->toggleViewAction()->trigger();  // View ▸ Sweeps hides the dock and shows it again
+    QVERIFY(!dock->isVisible());
+    dock->toggleViewAction()->trigger();
+    QVERIFY(dock->isVisible());
+
+    test::TempDir notASweep;  // refused with a message; the dock keeps its sweep
+    window.openSweep(QString::fromStdString(notASweep.path().string()));
+    auto* box = window.findChild<QMessageBox*>("errorBox");
+    QTRY_VERIFY(box && box->isVisible());
+    QVERIFY2(box->text().contains("plan.json"), qPrintable(box->text()));
+    box->close();
+    QCOMPARE(window.sweepsPanel()->sweepDir(), folder);
   }
 
   void refusesAFolderThatIsNotASweep() {

@@ -139,7 +139,7 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo});
+  file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo, actions_.openSweep});
   file->addSeparator();
   file->addActions({actions_.exportFigure, actions_.exportMap, actions_.exportTrajectories,
                     actions_.exportTexture, actions_.exportReport});
@@ -167,6 +167,7 @@ void MainWindow::buildMenus() {
   connect(actions_.openFolder, &QAction::triggered, this, &MainWindow::chooseFolder);
   connect(actions_.openFile, &QAction::triggered, this, &MainWindow::chooseFile);
   connect(actions_.openDemo, &QAction::triggered, this, [this] { openPath("demo"); });
+  connect(actions_.openSweep, &QAction::triggered, this, &MainWindow::chooseSweep);
   connect(actions_.quit, &QAction::triggered, this, &QWidget::close);
   connect(actions_.runPause, &QAction::triggered, session_, &SessionController::togglePause);
   connect(actions_.step, &QAction::triggered, session_, &SessionController::stepOnce);

@@ -45,6 +45,9 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   void openPath(const QString& path, bool autoRun = false);
+  // Opens a sweep folder in the Sweeps dock and shows the dock (File ▸ Open sweep… asks
+  // for the folder); a folder that is not a sweep gets a message, the dock keeps its sweep.
+  void openSweep(const QString& dir);
   // The engines compared (slam's engineNames(); comparison empty = none); restarts the run.
   void setEngines(const QString& primary, const QString& comparison);
 
@@ -109,6 +112,8 @@ class MainWindow : public QMainWindow {
   QString lastDataFolder() const;
   void chooseFolder();
   void chooseFile();
+  void chooseSweep();
+  void showSweepsDock();
   void exportFigure();
   void exportMap();
   void exportTrajectories();

@@ -1,7 +1,10 @@
-// MainWindow's Sweeps dock (panels/sweeps_panel.h): a row's options become the current
-// parameters; a replay opens the run's dataset, then applies its options and engine once
-// the dataset is open (the opening itself resets the form to the dataset's preset).
+// MainWindow's Sweeps dock (panels/sweeps_panel.h), opened from File ▸ Open sweep…
+// (Ctrl+Shift+W) and shown or hidden from View ▸ Sweeps: a row's options become the
+// current parameters; a replay opens the run's dataset, then applies its options and
+// engine once the dataset is open (the opening itself resets the form to the dataset's
+// preset).
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QStatusBar>
 
 #include "common/error.h"
@@ -35,6 +38,29 @@ void MainWindow::buildSweepsDock(QDockWidget* besides) {
           });
   connect(sweepsPanel_, &SweepsPanel::sweepError, this,
           [this](const QString& message) { showError(tr("Sweeps"), message); });
+}
+
+void MainWindow::showSweepsDock() {
+  auto* dock = findChild<QDockWidget*>("sweepsDock");
+  dock->show();
+  dock->raise();
+}
+
+void MainWindow::openSweep(const QString& dir) {
+  try {
+    sweepsPanel_->openSweep(dir);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot open the sweep"), QString::fromUtf8(e.what()));
+    return;
+  }
+  showSweepsDock();
+  statusBar()->showMessage(tr("Sweep %1 opened").arg(dir), 8000);
+}
+
+void MainWindow::chooseSweep() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Open sweep folder"), sweepsPanel_->sweepDir());
+  if (!dir.isEmpty()) openSweep(dir);
 }
 
 void MainWindow::applyPendingReplay() {

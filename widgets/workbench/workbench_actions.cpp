@@ -33,6 +33,10 @@ WorkbenchActions WorkbenchActions::create(QObject* owner) {
   a.openDemo =
       makeAction(owner, QObject::tr("Open &demo world"), QKeySequence(QObject::tr("Ctrl+D")),
                  QObject::tr("Open the built-in simulated world"), QStyle::SP_ComputerIcon);
+  a.openSweep =
+      makeAction(owner, QObject::tr("Open s&weep…"), QKeySequence(QObject::tr("Ctrl+Shift+W")),
+                 QObject::tr("Open a sweep folder (pfslam sweep --out) in the Sweeps view"),
+                 QStyle::SP_FileDialogDetailedView);
   a.quit = makeAction(owner, QObject::tr("&Quit"), QKeySequence::Quit,
                       QObject::tr("Quit the workbench"));
   a.runPause = makeAction(owner, QObject::tr("&Run"), QKeySequence(Qt::Key_Space),

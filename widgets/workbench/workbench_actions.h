@@ -1,7 +1,7 @@
 #pragma once
 // The main window's actions with their shortcuts (Space run/pause, S step, R restart,
-// Ctrl+O open, F fit, Shift+F follow robot, Ctrl+E export, …), created once and shared by menus,
-// toolbar and the playback panel.
+// Ctrl+O open, Ctrl+Shift+W open sweep, F fit, Shift+F follow robot, Ctrl+E export, …), created
+// once and shared by menus, toolbar and the playback panel.
 #include <QObject>
 
 class QAction;
@@ -12,6 +12,7 @@ struct WorkbenchActions {
   QAction* openFolder = nullptr;
   QAction* openFile = nullptr;
   QAction* openDemo = nullptr;
+  QAction* openSweep = nullptr;  // a `pfslam sweep --out` folder, into the Sweeps dock
   QAction* quit = nullptr;
   QAction* runPause = nullptr;
   QAction* step = nullptr;

@@ -9,7 +9,7 @@ add_library(pfslam_cli_lib STATIC
   cli/sweep_command.cpp)
 target_include_directories(pfslam_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_cli_lib PUBLIC pfslam_core CLI11::CLI11
-  PRIVATE pfslam_sim_export pfslam_sweep pfslam_warnings)
+  PRIVATE pfslam_sim_export pfslam_sweep TBB::tbb opencv_imgcodecs pfslam_warnings)
 
 # `pfslam run --figures` renders with the VTK scene library when the GUI is built.
 if(PFSLAM_BUILD_GUI)

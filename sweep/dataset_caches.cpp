@@ -74,7 +74,7 @@ std::vector<SweepRun> withDatasetCaches(const std::vector<SweepRun>& runs,
     std::filesystem::create_directories(file.parent_path());
     {
       FileLock lock(std::filesystem::path(file).replace_extension(".lock"));
-      if (!isDatasetCache(file)) buildCache(r.source, file);
+      if (!isCurrentDatasetCache(file)) buildCache(r.source, file);
     }
     caches[r.source] = file;
   }

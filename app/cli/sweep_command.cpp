@@ -5,10 +5,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
+
+#include <tbb/cache_aligned_allocator.h>
+#include <tbb/global_control.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cli/cli_app.h"
 #include "cli/commands.h"
@@ -39,9 +44,38 @@ std::filesystem::path selfExecutable() {
   return exe;
 }
 
+// Threads per run: the cores of a Slurm task (SLURM_CPUS_PER_TASK), else the machine's
+// cores shared by the `jobs` runs at once, so the pool does not oversubscribe the cores
+// (results do not depend on it: particle streams are seeded per particle, DESIGN.md).
+std::size_t threadsPerRun(std::size_t jobs) {
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const long n = std::strtol(slurm, nullptr, 10);
+    if (n > 0) return static_cast<std::size_t>(n);
+  }
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  return std::max<std::size_t>(1, cores / std::max<std::size_t>(1, jobs));
+}
+
+// One-time set-up that every run would repeat, done once in the sweep process so its
+// forked runs inherit it: TBB loads its allocator and topology libraries (dlopen) on
+// first use and OpenCV registers its image codecs (GDAL's among them) on the first
+// encode, together ~35 ms of CPU per run (perf). None of it starts a thread (the runner
+// checks: with a second thread it starts runs as new programs instead).
+void warmUpForForkedRuns() {
+  tbb::cache_aligned_allocator<char> allocator;
+  allocator.deallocate(allocator.allocate(64), 64);
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              std::max(1u, std::thread::hardware_concurrency()));
+  }
+  std::vector<uchar> png;
+  cv::imencode(".png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(0)), png);
+}
+
 // A run in a forked child of the sweep: the `pfslam run` command line, parsed and run as
-// the pfslam program would (local_runner.h).
-int runInProcess(const std::vector<std::string>& args) {
+// the pfslam program would (local_runner.h), on at most `threads` threads.
+int runInProcess(const std::vector<std::string>& args, std::size_t threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::vector<std::string> words{"pfslam"};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -96,9 +130,12 @@ int runSweep(const SweepArgs& a) {
   }
   writePlan(layout, spec, runs);
   mine = withDatasetCaches(mine, layout);  // demo:/sim: worlds built once, then loaded
-  LocalRunOptions options{selfExecutable(),
-                          a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency()),
-                          a.keepTrajectories, runInProcess};
+  const std::size_t jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = threadsPerRun(jobs);
+  warmUpForForkedRuns();
+  LocalRunOptions options{
+      selfExecutable(), jobs, a.keepTrajectories,
+      [threads](const std::vector<std::string>& args) { return runInProcess(args, threads); }};
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   const SweepProgress p = runLocally(mine, spec, layout, options, [&](const SweepProgress& s) {
     if (tty) std::cerr << '\r' << progressLine(s) << "\033[K" << std::flush;

@@ -1,5 +1,7 @@
 #include "io/dataset_cache.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -13,7 +15,7 @@ namespace pfslam {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'F', 'S', 'L', 'A', 'M', 'D', 'S'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 3;  // 2: start time in the header; 3: scan index
 
 // Field-by-field binary output (host layout). Records with many samples go as one block
 // of doubles, so reading a cache is a few large reads, not millions of small ones.
@@ -174,8 +176,18 @@ RobotModel getRobot(In& in) {
   return r;
 }
 
+// Bytes of one scan record as putScans writes it.
+std::uint64_t scanBytes(const Scan& s) {
+  return 8 + 4 * 4 + 8 + 4 * s.ranges.size() + 1 + (s.odometry ? 24 : 0) + 1 + (s.head ? 16 : 0);
+}
+
+// The scans' times and record sizes first (a reader with a time window seeks past the
+// scans it drops in one step per gap), then the records.
 void putScans(Out& o, const std::vector<Scan>& scans) {
-  o.put<std::uint64_t>(scans.size());
+  std::vector<double> times, sizes;
+  for (const Scan& s : scans) times.push_back(s.t), sizes.push_back(double(scanBytes(s)));
+  o.block(times);
+  o.block(sizes);  // exact: record sizes are far below 2^53
   for (const Scan& s : scans) {
     o.put(s.t), o.put(s.angleMin), o.put(s.angleIncrement), o.put(s.rangeMin), o.put(s.rangeMax);
     o.floats(s.ranges);
@@ -185,20 +197,36 @@ void putScans(Out& o, const std::vector<Scan>& scans) {
   }
 }
 
-std::vector<Scan> getScans(In& in) {
-  std::vector<Scan> scans(in.count(1ull << 28));
-  for (Scan& s : scans) {
-    s.t = in.get<double>(), s.angleMin = in.get<float>(), s.angleIncrement = in.get<float>();
-    s.rangeMin = in.get<float>(), s.rangeMax = in.get<float>();
-    s.ranges.resize(in.count(1u << 24));
-    in.bytes(s.ranges.data(), sizeof(float) * s.ranges.size());
-    if (in.get<std::uint8_t>()) s.odometry = getPose(in);
-    if (in.get<std::uint8_t>()) {
-      HeadAngles h;
-      h.neckYaw = in.get<double>(), h.headPitch = in.get<double>();
-      s.head = h;
-    }
+Scan getScan(In& in) {
+  Scan s;
+  s.t = in.get<double>(), s.angleMin = in.get<float>(), s.angleIncrement = in.get<float>();
+  s.rangeMin = in.get<float>(), s.rangeMax = in.get<float>();
+  s.ranges.resize(in.count(1u << 24));
+  in.bytes(s.ranges.data(), sizeof(float) * s.ranges.size());
+  if (in.get<std::uint8_t>()) s.odometry = getPose(in);
+  if (in.get<std::uint8_t>()) {
+    HeadAngles h;
+    h.neckYaw = in.get<double>(), h.headPitch = in.get<double>();
+    s.head = h;
   }
+  return s;
+}
+
+// The scans with t0 <= t <= t1; the others are skipped, not read.
+std::vector<Scan> getScans(In& in, double t0, double t1, std::uint64_t fileSize) {
+  const std::vector<double> times = in.block(), sizes = in.block();
+  if (sizes.size() != times.size()) in.fail("scan index of the wrong size");
+  std::vector<Scan> scans;
+  std::uint64_t skip = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (times[i] < t0 || times[i] > t1) {
+      skip += static_cast<std::uint64_t>(sizes[i]);
+      continue;
+    }
+    if (skip) in.skip(skip, fileSize), skip = 0;
+    scans.push_back(getScan(in));
+  }
+  if (skip) in.skip(skip, fileSize);
   return scans;
 }
 
@@ -308,6 +336,7 @@ void writeCache(std::ostream& os, const Dataset& d) {
   Out o(os);
   os.write(kMagic, sizeof kMagic);
   o.put(kVersion);
+  o.put(d.startTime());  // a reader's time window is relative to it (load_options.h)
   o.str(d.name), o.str(d.format), o.str(d.sourcePath);
   putRobot(o, d.robot);
   putScans(o, d.scans);
@@ -341,10 +370,16 @@ Dataset readDatasetCache(const std::filesystem::path& file, const LoadOptions& o
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not a dataset cache (bad magic)");
   if (const auto v = in.get<std::uint32_t>(); v != kVersion)
     in.fail("format version " + std::to_string(v) + ", expected " + std::to_string(kVersion));
+  // The window applyLoadOptions would keep on the whole dataset, from its start time:
+  // records outside it (scan ranges, RGB-D images) are skipped instead of read.
+  const double start = in.get<double>();
+  const bool windowed = options.timeBegin > 0.0 || std::isfinite(options.timeEnd);
+  const double t0 = windowed ? start + options.timeBegin : -INFINITY;
+  const double t1 = windowed ? start + options.timeEnd : INFINITY;
   Dataset d;
   d.name = in.str(), d.format = in.str(), d.sourcePath = in.str();
   d.robot = getRobot(in);
-  d.scans = getScans(in);
+  d.scans = getScans(in, t0, t1, fileSize);
   getStreams(in, d);
   if (in.get<std::uint8_t>()) d.groundTruth = getGroundTruth(in);
   for (auto n = in.count(1u << 20); n > 0; --n) {
@@ -352,25 +387,43 @@ Dataset readDatasetCache(const std::filesystem::path& file, const LoadOptions& o
     d.metadata[key] = in.str();
   }
   getFrames(in, d);
-  const auto window = timeWindow(d, options);  // the window applyLoadOptions keeps
   for (RgbdFrame& f : d.rgbd) {
     const auto size = in.get<std::uint64_t>();
-    if (window && (f.t < window->first || f.t > window->second)) {
+    if (f.t < t0 || f.t > t1) {
       in.skip(size, fileSize);
       continue;
     }
     f.disparity = in.mat(), f.rgb = in.mat();
   }
-  applyLoadOptions(d, options);
+  if (windowed) keepTimeWindow(d, t0, t1);
+  LoadOptions rest = options;  // beam decimation and max range; the window is applied
+  rest.timeBegin = 0.0;
+  rest.timeEnd = INFINITY;
+  applyLoadOptions(d, rest);
   return d;
 }
 
-bool isDatasetCache(const std::filesystem::path& path) {
+namespace {
+
+// The magic and version of `path`; version 0 when it is not a readable cache.
+std::uint32_t cacheVersion(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  if (!std::filesystem::is_regular_file(path, ec)) return 0;
   std::ifstream is(path, std::ios::binary);
   char magic[sizeof kMagic] = {};
-  return is.read(magic, sizeof magic) && std::memcmp(magic, kMagic, sizeof kMagic) == 0;
+  std::uint32_t version = 0;
+  if (!is.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return 0;
+  return is.read(reinterpret_cast<char*>(&version), sizeof version) ? std::max(version, 1u) : 1u;
+}
+
+}  // namespace
+
+bool isDatasetCache(const std::filesystem::path& path) {
+  return cacheVersion(path) != 0;
+}
+
+bool isCurrentDatasetCache(const std::filesystem::path& path) {
+  return cacheVersion(path) == kVersion;
 }
 
 int DatasetCacheLoader::canRead(const std::string& path) const {

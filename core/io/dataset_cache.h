@@ -29,8 +29,11 @@ void writeDatasetCache(const Dataset& dataset, const std::filesystem::path& file
 // truncated.
 Dataset readDatasetCache(const std::filesystem::path& file, const LoadOptions& options = {});
 
-// Whether `path` is a regular file starting with the cache's magic.
+// Whether `path` is a regular file starting with the cache's magic (of any version).
 bool isDatasetCache(const std::filesystem::path& path);
+// Whether `path` is a cache of this version (readDatasetCache reads it; a sweep rebuilds
+// a cache of another version).
+bool isCurrentDatasetCache(const std::filesystem::path& path);
 
 // The cache as a loader of the registry (`pfslam run DIR/datasets/demo-1.pfds`). The
 // dataset keeps the format, name and source path it was built with (e.g. "sim",

@@ -53,17 +53,18 @@ void applyLoadOptions(Dataset& d, const LoadOptions& o) {
     if (o.beamDecimation > 1) decimate(s, o.beamDecimation);
   }
   if (o.beamDecimation > 1) d.metadata["lidar.beam_decimation"] = std::to_string(o.beamDecimation);
-  if (const auto window = timeWindow(d, o)) {
-    const auto [t0, t1] = *window;
-    keepTimeRange(d.scans, t0, t1);
-    keepTimeRange(d.wheelTicks, t0, t1);
-    keepTimeRange(d.imu, t0, t1);
-    keepTimeRange(d.fog, t0, t1);
-    keepTimeRange(d.odometry, t0, t1);
-    keepTimeRange(d.joints, t0, t1);
-    keepTimeRange(d.rgbd, t0, t1);
-    keepTimeRange(d.stereo, t0, t1);
-  }
+  if (const auto window = timeWindow(d, o)) keepTimeWindow(d, window->first, window->second);
+}
+
+void keepTimeWindow(Dataset& d, double t0, double t1) {
+  keepTimeRange(d.scans, t0, t1);
+  keepTimeRange(d.wheelTicks, t0, t1);
+  keepTimeRange(d.imu, t0, t1);
+  keepTimeRange(d.fog, t0, t1);
+  keepTimeRange(d.odometry, t0, t1);
+  keepTimeRange(d.joints, t0, t1);
+  keepTimeRange(d.rgbd, t0, t1);
+  keepTimeRange(d.stereo, t0, t1);
 }
 
 }  // namespace pfslam

@@ -19,6 +19,9 @@ void applyLoadOptions(Dataset& dataset, const LoadOptions& options);
 std::optional<std::pair<double, double>> timeWindow(const Dataset& dataset,
                                                     const LoadOptions& options);
 
+// Drops the records of every stream outside [t0, t1] (absolute dataset time, seconds).
+void keepTimeWindow(Dataset& dataset, double t0, double t1);
+
 // Validates options before loading (same rules as above), naming the option.
 void validateLoadOptions(const LoadOptions& options);
 

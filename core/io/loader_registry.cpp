@@ -112,12 +112,15 @@ Dataset openDataset(const std::string& pathOrName, const LoadOptions& options, P
     throw DataError("dataset '" + pathOrName +
                     "' not found (expected a file, a folder, demo[:SEED] or sim:SCENARIO[:SEED])");
   }
+  if (isDatasetCache(pathOrName)) {  // no other loader needs to sniff a cache's bytes
+    return DatasetCacheLoader().load(pathOrName, options, progress, stop);
+  }
   const Loader* loader = builtinLoaders().find(pathOrName);
   if (loader == nullptr) {
     throw DataError("no loader recognises '" + pathOrName +
                     "': expected a CARMEN log (.clf/.log[.gz|.bz2]), an ECE276A folder of "
-                    "*NN.npz files, a THOR folder of train_*.mat files or a KAIST folder with "
-                    "sensor_data/ and param/");
+                    "*NN.npz files, a THOR folder of train_*.mat files, a KAIST folder with "
+                    "sensor_data/ and param/, or a dataset cache (.pfds)");
   }
   return loader->load(pathOrName, options, progress, stop);
 }

@@ -187,6 +187,7 @@ class TestDatasetCache : public QObject {
     const auto file = dir / "d.pfds";
     writeDatasetCache(d, file);
     QVERIFY(isDatasetCache(file));
+    QVERIFY(isCurrentDatasetCache(file));
     compareDatasets(d, readDatasetCache(file));
     // Through the registry, as `pfslam run FILE.pfds` opens it: the original format.
     const Dataset opened = openDataset(file.string());
@@ -231,6 +232,19 @@ class TestDatasetCache : public QObject {
                      what.find("bad image") != std::string::npos,
                  e.what());
       }
+    }
+    {  // a cache of another format version: recognised, refused naming the version
+      std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+      f.seekp(8);
+      const std::uint32_t old = 1;
+      f.write(reinterpret_cast<const char*>(&old), sizeof old);
+    }
+    QVERIFY(isDatasetCache(file) && !isCurrentDatasetCache(file));
+    try {
+      readDatasetCache(file);
+      QFAIL("a cache of version 1 was read");
+    } catch (const DataError& e) {
+      QVERIFY2(std::string(e.what()).find("format version 1") != std::string::npos, e.what());
     }
     std::ofstream(dir / "other.pfds") << "PFSLAMDX and more bytes";
     QVERIFY(!isDatasetCache(dir / "other.pfds"));

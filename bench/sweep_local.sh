@@ -24,7 +24,7 @@ mkdir -p "$out"
 spec="$here/resources/sweeps/demo_particles_noise.json"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 now() { date +%s.%N; }
-cpu() { awk '{ print $1 + $2 }' "$1"; }  # user + sys of a /usr/bin/time -f "%U %S" file
+cpu() { tail -n1 "$1" | awk '{ print $1 + $2 }'; }  # user + sys of a /usr/bin/time -f "%U %S" file
 
 echo "sweep folder: $out (jobs $jobs, $(nproc) cores), load before: $(load)"
 t0=$(now)
@@ -58,10 +58,11 @@ rm -rf "$out/exec"
 /usr/bin/time -f "%U %S" -o "$out/time_exec" "$bin" run demo:1 --preset demo --engine pf --end 0.02 --out "$out/exec" --quiet
 echo "fixed-cost runs done, load $(load)"
 
-python3 - "$out" "$jobs" "$t1" "$t2" "$(cpu "$out/time_fixed")" "$(cpu "$out/time_exec")" <<'PY'
+python3 - "$out" "$jobs" "$t1" "$t2" "$(cpu "$out/time_fixed")" "$(cpu "$out/time_exec")" \
+  "$(tail -qn1 "$out/time1" "$out/time2" | awk '{ s += $1 + $2 } END { print s }')" <<'PY'
 import glob, json, os, sys
 out, jobs = sys.argv[1], int(sys.argv[2])
-t1, t2, fixed_sweep_cpu, exec_cpu = map(float, sys.argv[3:7])
+t1, t2, fixed_sweep_cpu, exec_cpu, sweep_cpu = map(float, sys.argv[3:8])
 
 def runs(folder, since=0.0):
     rows = []
@@ -75,7 +76,14 @@ cpu = sum(p["cpuSeconds"] for p in resumed)
 allcpu = [p["cpuSeconds"] for p in runs("sweep")]
 wall = t2 - t1
 print(f"resumed part: {len(resumed)} runs, wall {wall:.1f} s, sum of run CPU {cpu:.1f} s")
-print(f"pool efficiency: wall / (CPU sum / {jobs}) = {wall / (cpu / jobs):.3f} (target <= 1.1)")
+print(f"pool efficiency: wall / (CPU sum / {jobs}) = {wall / (cpu / jobs):.3f} (target <= 1.1; "
+      f"on a loaded machine the runs' share of the cores, not the pool, sets it)")
+occupancy = sum(p["wallSeconds"] for p in resumed) / (jobs * wall)
+print(f"pool occupancy: sum of run wall / ({jobs} x sweep wall) = {occupancy:.3f} "
+      f"(1 = a run in every slot all the time; load-independent)")
+parent = sweep_cpu - sum(allcpu)
+print(f"sweep process's own CPU (spawning, waiting, records): {parent / len(allcpu) * 1000:.1f} ms "
+      f"per run")
 print(f"200-run sweep: mean run CPU {sum(allcpu) / len(allcpu) * 1000:.0f} ms")
 fixed = runs("fixed")
 child = sum(p["cpuSeconds"] for p in fixed) / len(fixed)
@@ -88,3 +96,4 @@ print(f"fixed cost of a run in a sweep (fork + cache load + write, 0.02 s of dat
       f"{per_run / whole * 100:.1f} %")
 print(f"the same as its own program (pfslam run demo:1: exec + world build): "
       f"{exec_cpu * 1000:.0f} ms CPU = {exec_cpu / whole * 100:.0f} % of the whole demo run")
+PY

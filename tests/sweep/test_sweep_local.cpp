@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -245,6 +246,46 @@ class TestSweepLocal : public QObject {
     QVERIFY2(status.find("2/2 runs done, 0 running, 0 pending, 0 failed, 0 interrupted") !=
                  std::string::npos,
              status.c_str());
+  }
+
+  void twoAxesGiveAHeatMap() {
+    test::TempDir dir;
+    std::vector<ResultRow> rows;  // 2 particle counts x 2 noises x 2 seeds
+    const std::size_t ate = metricIndex("ate_rmse_m"), wall = metricIndex("wall_s");
+    for (int particles : {10, 40}) {
+      for (double noise : {0.001, 0.004}) {
+        for (int seed : {1, 2}) {
+          ResultRow r;
+          r.run.id =
+              std::to_string(particles) + "-" + std::to_string(noise) + "-" + std::to_string(seed);
+          r.run.dataset = "demo:1", r.run.engine = "pf", r.run.seed = seed;
+          r.run.varied = {{"filter.particles", particles}, {"motion.sigmaTheta", noise}};
+          r.run.options = r.run.varied;
+          r.status = "ok";
+          r.metrics.assign(metricNames().size(), kMissing);
+          r.metrics[ate] = 1.0 / particles + 10.0 * noise + 0.001 * seed;
+          r.metrics[wall] = 0.01 * particles;
+          rows.push_back(r);
+        }
+      }
+    }
+    const std::vector<std::string> keys{"filter.particles", "motion.sigmaTheta"};
+    const auto summary = summarize(rows);
+    QCOMPARE(summary.size(), std::size_t(4));
+    const auto figures = writeSweepFigures(rows, summary, keys, "ate_rmse_m", dir.path());
+    QCOMPARE(figures.size(), std::size_t(8));  // 2 x error vs option, heat map, Pareto
+    const auto png = dir / "ate_rmse_m_heatmap.png";
+    QVERIFY(std::find(figures.begin(), figures.end(), png) != figures.end());
+    QVERIFY(std::filesystem::exists(dir / "ate_rmse_m_heatmap.svg"));
+    const cv::Mat image = cv::imread(png.string());
+    std::set<int> colours;  // the four cells' ramp colours (and text, axes, background)
+    for (int y = 0; y < image.rows; ++y) {
+      for (int x = 0; x < image.cols; ++x) {
+        const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+        if (p[0] != p[1] || p[1] != p[2]) colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
+      }
+    }
+    QVERIFY2(colours.size() >= 4, qPrintable(QString::number(colours.size())));
   }
 
   void statusMapsArrayTasksToTheirShardsRuns() {

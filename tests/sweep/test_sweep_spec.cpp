@@ -2,9 +2,13 @@
 // run ids, shards (sweep/sweep_spec.h, sweep/sweep_plan.h).
 #include <QtTest>
 
+#include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <set>
 
 #include "common/error.h"
+#include "sweep/slurm_backend.h"
 #include "sweep/spec_sampling.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/sweep_spec.h"
@@ -177,6 +181,46 @@ class TestSweepSpec : public QObject {
     QVERIFY(has("demo:1") && has("pf") && has("2") && has("out/x") && has("--quiet"));
     QVERIFY(has("filter.particles=5") && has("motion.sigmaTheta=0.001") && has("--end") &&
             has("5"));
+  }
+
+  void everyShippedExampleParses() {
+    const std::filesystem::path dir =
+        std::filesystem::path(std::getenv("PFSLAM_SOURCE_DIR")) / "resources" / "sweeps";
+    std::map<std::string, std::size_t> runs;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      runs[e.path().filename().string()] = expandSweep(loadSweepSpec(e.path())).size();
+    QCOMPARE(runs.size(), std::size_t(2));
+    QCOMPARE(runs["demo_particles_noise.json"], std::size_t(200));  // as its description says
+    QCOMPARE(runs["demo_small.json"], std::size_t(6));
+  }
+
+  void sbatchScriptCarriesTheSlurmOptions() {
+    SlurmOptions o;
+    o.partition = "gpu-lab";
+    o.time = "01:30:00";
+    o.mem = "4G";
+    o.cpusPerTask = 3;
+    o.maxParallel = 8;
+    o.extraLines = {"--account=lab42", "--qos=short"};
+    o.keepTrajectories = true;
+    const std::string script =
+        sbatchScript("/opt/pfslam/bin/pfslam", "/data/spec.json", SweepLayout{"/shared/sw"}, 12, o);
+    for (const char* line :
+         {"#SBATCH --array=0-11%8\n", "#SBATCH --partition=gpu-lab\n", "#SBATCH --time=01:30:00\n",
+          "#SBATCH --mem=4G\n", "#SBATCH --cpus-per-task=3\n", "#SBATCH --account=lab42\n",
+          "#SBATCH --qos=short\n", "#SBATCH --output=/shared/sw/slurm/%A_%a.out\n",
+          "exec '/opt/pfslam/bin/pfslam' sweep '/data/spec.json' --out '/shared/sw' --jobs 1 "
+          "--shard \"$SLURM_ARRAY_TASK_ID/12\" --keep-trajectories\n"}) {
+      QVERIFY2(script.find(line) != std::string::npos, line);
+    }
+    SlurmOptions few;
+    few.tasks = 4;  // 4 tasks of 3 runs each; no site options given: no such lines
+    const std::string small = sbatchScript("pfslam", "s.json", SweepLayout{"/shared/sw"}, 12, few);
+    QVERIFY(small.find("#SBATCH --array=0-3\n") != std::string::npos);
+    QVERIFY(small.find("--shard \"$SLURM_ARRAY_TASK_ID/4\"") != std::string::npos);
+    for (const char* absent : {"--partition", "--time", "--mem"})
+      QVERIFY2(small.find(std::string("#SBATCH ") + absent) == std::string::npos, absent);
+    QCOMPARE(arrayTasks(SlurmOptions{}, 5000), std::size_t(1000));  // at most 1000 by default
   }
 };
 

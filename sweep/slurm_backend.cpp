@@ -41,11 +41,11 @@ std::vector<JobRecord> readJobs(const SweepLayout& layout) {
   return jobs;
 }
 
-// The live array tasks of `job` (squeue -r: one line per task, "INDEX STATE").
+// The live array tasks of `job` (squeue -r: one line per task, "%K %T": array index, state).
 std::vector<ArrayTask> liveTasks(const JobRecord& job, std::size_t runs, std::string& text) {
   std::vector<ArrayTask> tasks;
   std::string out;
-  if (runCommandCapture("squeue -h -r -j " + quoted(job.id) + " -o '%a %T'", out) != 0) {
+  if (runCommandCapture("squeue -h -r -j " + quoted(job.id) + " -o '%K %T'", out) != 0) {
     text += "squeue job " + job.id + ": " + out;
     return tasks;
   }

@@ -7,6 +7,7 @@ add_library(pfslam_sweep STATIC
   sweep_plan.cpp
   run_process.cpp
   dataset_caches.cpp
+  sweep_workers.cpp
   local_runner.cpp
   slurm_backend.cpp
   sweep_results.cpp

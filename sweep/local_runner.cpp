@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sweep/run_process.h"
+#include "sweep/sweep_workers.h"
 
 namespace pfslam::sweep {
 namespace {
@@ -116,12 +117,15 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
   p.total = runs.size();
   std::vector<const SweepRun*> todo;
   for (const auto& r : runs) {
-    if (layout.done(r.id)) {
+    // Done, or running in another live process (its log is locked): not started here.
+    if (layout.done(r.id) || runLogLocked(layout.stderrLog(r.id))) {
       ++p.skipped;
     } else {
       todo.push_back(&r);
     }
   }
+  const WorkerRecord worker(layout, todo);  // `sweep status` sees this process's queue
+  const SignalForwarding forwarding;
   const auto notify = [&] {
     p.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (progress) progress(p);
@@ -145,6 +149,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
         continue;
       }
       active[pid] = {&run, std::chrono::steady_clock::now()};
+      trackChild(pid);
       p.running = active.size();
       notify();
     }
@@ -162,6 +167,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
     } else {
       ++p.failed;
     }
+    untrackChild(pid);
     active.erase(it);
     p.running = active.size();
     notify();

@@ -7,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -21,6 +23,20 @@ namespace pfslam::sweep {
 
 namespace {
 
+constexpr int kForwarded[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr std::size_t kMaxTracked = 1024;  // runs at once; more are not signalled
+std::atomic<pid_t> gChildren[kMaxTracked];
+struct sigaction gPrevious[3];
+
+void forwardSignal(int sig) {  // async-signal-safe: atomics, kill, signal, raise
+  for (auto& child : gChildren) {
+    const pid_t pid = child.load();
+    if (pid > 0) kill(pid, sig);
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);  // delivered when the handler returns: the default action ends us
+}
+
 // The stderr log of a run, truncated, with an exclusive flock that the run process holds
 // until it exits (runLogLocked() sees it). -1 when it cannot be opened.
 int openLockedLog(const std::filesystem::path& file) {
@@ -30,6 +46,31 @@ int openLockedLog(const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+SignalForwarding::SignalForwarding() {
+  struct sigaction action {};
+  action.sa_handler = forwardSignal;
+  sigemptyset(&action.sa_mask);
+  for (std::size_t i = 0; i < 3; ++i) sigaction(kForwarded[i], &action, &gPrevious[i]);
+}
+
+SignalForwarding::~SignalForwarding() {
+  for (std::size_t i = 0; i < 3; ++i) sigaction(kForwarded[i], &gPrevious[i], nullptr);
+}
+
+void trackChild(pid_t pid) {
+  for (auto& child : gChildren) {
+    pid_t empty = 0;
+    if (child.compare_exchange_strong(empty, pid)) return;
+  }
+}
+
+void untrackChild(pid_t pid) {
+  for (auto& child : gChildren) {
+    pid_t mine = pid;
+    if (child.compare_exchange_strong(mine, 0)) return;
+  }
+}
 
 bool runLogLocked(const std::filesystem::path& log) {
   const int fd = open(log.c_str(), O_RDONLY | O_CLOEXEC);
@@ -72,6 +113,7 @@ pid_t forkProcess(const std::filesystem::path& stderrFile, const std::function<i
   const pid_t pid = fork();
   if (pid < 0) throw Error(std::string("cannot fork a run process: ") + std::strerror(errno));
   if (pid > 0) return pid;
+  for (const int sig : kForwarded) signal(sig, SIG_DFL);  // the parent's forwarding is not ours
   const int null = open("/dev/null", O_RDWR);
   dup2(null, STDIN_FILENO);
   dup2(null, STDOUT_FILENO);
@@ -79,6 +121,8 @@ pid_t forkProcess(const std::filesystem::path& stderrFile, const std::function<i
     const int err = openLockedLog(stderrFile);
     if (err >= 0) dup2(err, STDERR_FILENO), close(err);
   }
+  if (null > STDERR_FILENO) close(null);
+  close_range(STDERR_FILENO + 1, ~0U, 0);  // no descriptor of the parent (locks) stays open
   int rc = 1;
   try {
     rc = body();

@@ -43,6 +43,20 @@ bool singleThreaded();
 // started by spawnProcess or forkProcess locks its log until it exits).
 bool runLogLocked(const std::filesystem::path& log);
 
+// While alive, SIGINT, SIGTERM and SIGHUP sent to this process are passed on to the
+// run processes registered with trackChild, then end this process as they would have:
+// the runs end with their sweep also when only the sweep was signalled (`kill PID`),
+// not only on Ctrl+C (which reaches the whole process group).
+class SignalForwarding {
+ public:
+  SignalForwarding();
+  ~SignalForwarding();
+  SignalForwarding(const SignalForwarding&) = delete;
+  SignalForwarding& operator=(const SignalForwarding&) = delete;
+};
+void trackChild(pid_t pid);
+void untrackChild(pid_t pid);
+
 // Waits for the child `pid`; returns its exit status, or -1 when it was killed.
 int waitChild(pid_t pid);
 

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sweep/run_process.h"
+#include "sweep/sweep_workers.h"
 
 namespace pfslam::sweep {
 namespace {
@@ -147,6 +149,11 @@ SweepStatus classifyRuns(const SweepLayout& layout, const std::vector<SweepRun>&
       state[i] = running && !onOne ? State::Running : State::Pending;
       onOne |= running;
     }
+  }
+  // Runs still queued in a live worker process (sweep_workers.h): local or any shard.
+  const std::set<std::string> queued = runsOfLiveWorkers(layout);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (state[i] == State::Open && queued.contains(runs[i].id)) state[i] = State::Pending;
   }
   for (const State s : state) {
     st.done += s == State::Done;

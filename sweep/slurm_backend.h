@@ -44,8 +44,9 @@ struct ArrayTask {
 // Where each run of a sweep stands. done: report.json; failed: failed/<id>.json;
 // running: a live process holds its log's lock, or it is the run a RUNNING array task is
 // on (its shard's first unfinished run: a task runs its shard in order, one at a time);
-// pending: queued, in the shard of a live task; interrupted: none of these (its process
-// or task ended without a result: run the sweep again, or re-submit, to finish it).
+// pending: queued, in the shard of a live task or the list of a live worker process
+// (sweep_workers.h); interrupted: none of these (its process or task ended without a
+// result: run the sweep again, or re-submit, to finish it).
 struct SweepStatus {
   std::size_t total = 0, done = 0, failed = 0, running = 0, pending = 0, interrupted = 0;
   std::size_t tasksRunning = 0, tasksPending = 0;  // live array tasks

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -25,6 +26,7 @@
 #include "sweep/slurm_backend.h"
 #include "sweep/sweep_figures.h"
 #include "sweep/sweep_results.h"
+#include "sweep/sweep_workers.h"
 
 using namespace pfslam;
 using namespace pfslam::sweep;
@@ -248,6 +250,37 @@ class TestSweepLocal : public QObject {
              status.c_str());
   }
 
+  void signallingTheSweepEndsItsRuns() {
+    test::TempDir dir;
+    nlohmann::json spec = nlohmann::json::parse(R"({"engines": ["pf"], "preset": "demo",
+      "axes": [{"key": "filter.particles", "values": [20000, 20001]}]})");
+    spec["datasets"] = {simFolder().string()};
+    std::ofstream(dir / "spec.json") << spec.dump();
+    const SweepLayout layout{dir / "sweep"};
+    const pid_t sweep = spawnProcess(
+        pfslamBinary(),
+        {"sweep", (dir / "spec.json").string(), "--out", layout.root.string(), "--jobs", "2"},
+        dir / "sweep.stderr");
+    std::vector<std::filesystem::path> logs;  // the runs' logs, once both runs hold them
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+          logs.clear();
+          std::error_code ec;
+          for (const auto& e : std::filesystem::directory_iterator(layout.root / "logs", ec))
+            if (runLogLocked(e.path())) logs.push_back(e.path());
+          return logs.size() == 2;
+        }(),
+        60000);
+    QVERIFY(kill(sweep, SIGTERM) == 0);  // the sweep only, as `kill PID` does
+    QCOMPARE(waitChild(sweep), -1);      // ended by the signal
+    for (const auto& log : logs) QTRY_VERIFY_WITH_TIMEOUT(!runLogLocked(log), 5000);  // runs too
+    const std::string status = commandOutput("'" + pfslamBinary().string() + "' sweep status '" +
+                                             layout.root.string() + "'");
+    QVERIFY2(status.find("0/2 runs done, 0 running, 0 pending, 0 failed, 2 interrupted") !=
+                 std::string::npos,
+             status.c_str());
+  }
+
   void twoAxesGiveAHeatMap() {
     test::TempDir dir;
     std::vector<ResultRow> rows;  // 2 particle counts x 2 noises x 2 seeds
@@ -329,6 +362,17 @@ class TestSweepLocal : public QObject {
     QCOMPARE(st.running, std::size_t(1));      // run 3
     QCOMPARE(st.pending, std::size_t(1));      // run 6
     QCOMPARE(st.interrupted, std::size_t(3));  // runs 2, 4, 5
+
+    {  // a live worker process (a local sweep, a shard) still has runs 4 and 5 queued
+      const std::vector<const SweepRun*> queue{&runs[4], &runs[5]};
+      const WorkerRecord worker(layout, queue);
+      QCOMPARE(runsOfLiveWorkers(layout), (std::set<std::string>{"run4", "run5"}));
+      st = classifyRuns(layout, runs, {});
+      QCOMPARE(st.pending, std::size_t(2));
+      QCOMPARE(st.interrupted, std::size_t(3));  // runs 2, 3, 6
+    }
+    QVERIFY(runsOfLiveWorkers(layout).empty());  // the worker ended: its record is gone
+    QCOMPARE(classifyRuns(layout, runs, {}).interrupted, std::size_t(5));
   }
 };
 

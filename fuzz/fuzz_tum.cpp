@@ -1,4 +1,4 @@
-// Fuzzes TUM trajectories as `pfslam eval` reads them (core/io/trajectory_io.h).
+// Fuzzes TUM trajectories as `pfslam eval` reads them (core/io/tum_reader.h).
 #include "common/error.h"
 #include "fuzz_files.h"
 #include "io/tum_reader.h"

@@ -6,6 +6,8 @@ add_library(pfslam_sweep STATIC
   spec_sampling.cpp
   sweep_plan.cpp
   run_process.cpp
+  dataset_caches.cpp
+  sweep_workers.cpp
   local_runner.cpp
   slurm_backend.cpp
   sweep_results.cpp
@@ -13,4 +15,4 @@ add_library(pfslam_sweep STATIC
   sweep_figures.cpp)
 target_include_directories(pfslam_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pfslam_sweep PUBLIC pfslam_slam nlohmann_json::nlohmann_json
-  PRIVATE pfslam_common pfslam_io pfslam_sim opencv_core opencv_imgproc opencv_imgcodecs pfslam_warnings)
+  PRIVATE pfslam_common pfslam_io pfslam_datasets pfslam_sim opencv_core opencv_imgproc opencv_imgcodecs pfslam_warnings)

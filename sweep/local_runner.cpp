@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sweep/run_process.h"
+#include "sweep/sweep_workers.h"
 
 namespace pfslam::sweep {
 namespace {
@@ -61,6 +62,15 @@ void recordSpawnFailure(const SweepRun& run, const SweepLayout& layout, const st
   writeFileAtomically(layout.failure(run.id), failure.dump(2) + "\n");
 }
 
+pid_t startRun(const SweepRun& run, const SweepSpec& spec, const SweepLayout& layout,
+               const LocalRunOptions& options) {
+  auto args = runArguments(run, spec, layout.runDir(run.id));
+  if (options.inProcess && singleThreaded()) {
+    return forkProcess(layout.stderrLog(run.id), [&] { return options.inProcess(args); });
+  }
+  return spawnProcess(options.pfslam, args, layout.stderrLog(run.id));
+}
+
 std::string duration(double s) {
   char buf[32];
   const long t = std::lround(s);
@@ -107,12 +117,15 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
   p.total = runs.size();
   std::vector<const SweepRun*> todo;
   for (const auto& r : runs) {
-    if (layout.done(r.id)) {
+    // Done, or running in another live process (its log is locked): not started here.
+    if (layout.done(r.id) || runLogLocked(layout.stderrLog(r.id))) {
       ++p.skipped;
     } else {
       todo.push_back(&r);
     }
   }
+  const WorkerRecord worker(layout, todo);  // `sweep status` sees this process's queue
+  const SignalForwarding forwarding;
   const auto notify = [&] {
     p.elapsedSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (progress) progress(p);
@@ -128,8 +141,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
       std::filesystem::remove_all(layout.runDir(run.id), ec);  // a partial folder of a killed run
       pid_t pid = -1;
       try {
-        pid = spawnProcess(options.pfslam, runArguments(run, spec, layout.runDir(run.id)),
-                           layout.stderrLog(run.id));
+        pid = startRun(run, spec, layout, options);
       } catch (const Error& e) {  // e.g. the executable replaced mid-sweep: this run fails
         recordSpawnFailure(run, layout, e.what());
         ++p.failed;
@@ -137,6 +149,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
         continue;
       }
       active[pid] = {&run, std::chrono::steady_clock::now()};
+      trackChild(pid);
       p.running = active.size();
       notify();
     }
@@ -154,6 +167,7 @@ SweepProgress runLocally(const std::vector<SweepRun>& runs, const SweepSpec& spe
     } else {
       ++p.failed;
     }
+    untrackChild(pid);
     active.erase(it);
     p.running = active.size();
     notify();

@@ -5,14 +5,21 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
 
+#include <tbb/cache_aligned_allocator.h>
+#include <tbb/global_control.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli/cli_app.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "sweep/dataset_caches.h"
 #include "sweep/local_runner.h"
 #include "sweep/slurm_backend.h"
 #include "sweep/sweep_figures.h"
@@ -35,6 +42,46 @@ std::filesystem::path selfExecutable() {
   auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("cannot find the pfslam executable (/proc/self/exe)");
   return exe;
+}
+
+// Threads per run: the cores of a Slurm task (SLURM_CPUS_PER_TASK), else the machine's
+// cores shared by the `jobs` runs at once, so the pool does not oversubscribe the cores
+// (results do not depend on it: particle streams are seeded per particle, DESIGN.md).
+std::size_t threadsPerRun(std::size_t jobs) {
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const long n = std::strtol(slurm, nullptr, 10);
+    if (n > 0) return static_cast<std::size_t>(n);
+  }
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  return std::max<std::size_t>(1, cores / std::max<std::size_t>(1, jobs));
+}
+
+// One-time set-up that every run would repeat, done once in the sweep process so its
+// forked runs inherit it: TBB loads its allocator and topology libraries (dlopen) on
+// first use and OpenCV registers its image codecs (GDAL's among them) on the first
+// encode, together ~35 ms of CPU per run (perf). None of it starts a thread (the runner
+// checks: with a second thread it starts runs as new programs instead).
+void warmUpForForkedRuns() {
+  tbb::cache_aligned_allocator<char> allocator;
+  allocator.deallocate(allocator.allocate(64), 64);
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              std::max(1u, std::thread::hardware_concurrency()));
+  }
+  std::vector<uchar> png;
+  cv::imencode(".png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(0)), png);
+}
+
+// A run in a forked child of the sweep: the `pfslam run` command line, parsed and run as
+// the pfslam program would (local_runner.h), on at most `threads` threads.
+int runInProcess(const std::vector<std::string>& args, std::size_t threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::vector<std::string> words{"pfslam"};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  return runCli(static_cast<int>(words.size()), argv.data());
 }
 
 void parseShard(const std::string& text, std::size_t& index, std::size_t& count) {
@@ -61,7 +108,7 @@ int runSweep(const SweepArgs& a) {
     writePlan(layout, spec, runs);
     const auto file = layout.root / "sweep.sbatch";
     writeFileAtomically(file, script);
-    const std::string id = submitSweep(file, layout);
+    const std::string id = submitSweep(file, layout, arrayTasks(a.slurm, runs.size()));
     std::cout << "submitted job array " << id << " (" << arrayTasks(a.slurm, runs.size())
               << " tasks, " << runs.size() << " runs) from " << file.string()
               << "; `pfslam sweep status " << a.out << "` to follow\n";
@@ -82,9 +129,13 @@ int runSweep(const SweepArgs& a) {
     return 0;
   }
   writePlan(layout, spec, runs);
-  LocalRunOptions options{selfExecutable(),
-                          a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency()),
-                          a.keepTrajectories};
+  mine = withDatasetCaches(mine, layout);  // demo:/sim: worlds built once, then loaded
+  const std::size_t jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = threadsPerRun(jobs);
+  warmUpForForkedRuns();
+  LocalRunOptions options{
+      selfExecutable(), jobs, a.keepTrajectories,
+      [threads](const std::vector<std::string>& args) { return runInProcess(args, threads); }};
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   const SweepProgress p = runLocally(mine, spec, layout, options, [&](const SweepProgress& s) {
     if (tty) std::cerr << '\r' << progressLine(s) << "\033[K" << std::flush;
@@ -98,13 +149,18 @@ int statusCommand(const std::string& dir) {
   const SweepLayout layout{dir};
   const SweepPlan plan = readPlan(layout);
   const SweepStatus st = sweepStatus(layout, plan.runs);
-  std::cout << dir << ": " << st.done << '/' << st.total << " done, " << st.failed << " failed, "
-            << st.total - st.done - st.failed << " not finished";
+  std::cout << dir << ": " << st.done << '/' << st.total << " runs done, " << st.running
+            << " running, " << st.pending << " pending, " << st.failed << " failed, "
+            << st.interrupted << " interrupted\n";
+  if (st.interrupted)
+    std::cout << "  interrupted: started or queued, but no process or array task is on them; "
+                 "run the sweep again (or re-submit it) to finish them\n";
   if (!st.jobIds.empty()) {
-    std::cout << "; Slurm array tasks: " << st.running << " running, " << st.pending << " pending\n"
+    std::cout << "  Slurm job";
+    for (const auto& id : st.jobIds) std::cout << ' ' << id;
+    std::cout << ": " << st.tasksRunning << " array tasks running, " << st.tasksPending
+              << " pending\n"
               << st.schedulerText;
-  } else {
-    std::cout << '\n';
   }
   return 0;
 }

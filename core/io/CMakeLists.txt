@@ -20,6 +20,7 @@ add_library(pfslam_io STATIC
   kaist_loader.cpp
   dataset_summary.cpp
   laser_usability.cpp
+  dataset_cache.cpp
   loader_registry.cpp
   tum_reader.cpp)
 target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)

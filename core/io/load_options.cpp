@@ -40,6 +40,12 @@ void validateLoadOptions(const LoadOptions& o) {
   }
 }
 
+std::optional<std::pair<double, double>> timeWindow(const Dataset& d, const LoadOptions& o) {
+  if (!(o.timeBegin > 0.0 || std::isfinite(o.timeEnd))) return std::nullopt;
+  const double start = d.startTime();
+  return std::pair{start + o.timeBegin, start + o.timeEnd};
+}
+
 void applyLoadOptions(Dataset& d, const LoadOptions& o) {
   validateLoadOptions(o);
   for (Scan& s : d.scans) {
@@ -47,18 +53,18 @@ void applyLoadOptions(Dataset& d, const LoadOptions& o) {
     if (o.beamDecimation > 1) decimate(s, o.beamDecimation);
   }
   if (o.beamDecimation > 1) d.metadata["lidar.beam_decimation"] = std::to_string(o.beamDecimation);
-  if (o.timeBegin > 0.0 || std::isfinite(o.timeEnd)) {
-    const double start = d.startTime();
-    const double t0 = start + o.timeBegin, t1 = start + o.timeEnd;
-    keepTimeRange(d.scans, t0, t1);
-    keepTimeRange(d.wheelTicks, t0, t1);
-    keepTimeRange(d.imu, t0, t1);
-    keepTimeRange(d.fog, t0, t1);
-    keepTimeRange(d.odometry, t0, t1);
-    keepTimeRange(d.joints, t0, t1);
-    keepTimeRange(d.rgbd, t0, t1);
-    keepTimeRange(d.stereo, t0, t1);
-  }
+  if (const auto window = timeWindow(d, o)) keepTimeWindow(d, window->first, window->second);
+}
+
+void keepTimeWindow(Dataset& d, double t0, double t1) {
+  keepTimeRange(d.scans, t0, t1);
+  keepTimeRange(d.wheelTicks, t0, t1);
+  keepTimeRange(d.imu, t0, t1);
+  keepTimeRange(d.fog, t0, t1);
+  keepTimeRange(d.odometry, t0, t1);
+  keepTimeRange(d.joints, t0, t1);
+  keepTimeRange(d.rgbd, t0, t1);
+  keepTimeRange(d.stereo, t0, t1);
 }
 
 }  // namespace pfslam

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "io/carmen_loader.h"
+#include "io/dataset_cache.h"
 #include "io/ece276a_loader.h"
 #include "io/kaist_loader.h"
 #include "io/thor_loader.h"
@@ -15,6 +16,7 @@ LoaderRegistry LoaderRegistry::withFileLoaders() {
   r.add(std::make_unique<Ece276aLoader>());
   r.add(std::make_unique<ThorLoader>());
   r.add(std::make_unique<KaistLoader>());
+  r.add(std::make_unique<DatasetCacheLoader>());
   return r;
 }
 

@@ -13,7 +13,8 @@ namespace pfslam {
 
 class LoaderRegistry {
  public:
-  // A registry holding the file loaders of io/ (CARMEN, ECE276A, THOR, KAIST).
+  // A registry holding the file loaders of io/ (CARMEN, ECE276A, THOR, KAIST, and the
+  // dataset cache of io/dataset_cache.h).
   static LoaderRegistry withFileLoaders();
 
   void add(std::unique_ptr<Loader> loader);

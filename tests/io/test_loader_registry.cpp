@@ -26,12 +26,12 @@ class TestLoaderRegistry : public QObject {
     std::vector<std::string> names;
     for (const auto& l : builtinLoaders().loaders()) names.push_back(l->name());
     // The simulator is registered like the file loaders (datasets/open_dataset.h).
-    QCOMPARE(names, (std::vector<std::string>{"carmen", "ece276a", "thor", "kaist", "sim"}));
+    QCOMPARE(names, (std::vector<std::string>{"carmen", "ece276a", "thor", "kaist", "cache", "sim"}));
     QVERIFY(builtinLoaders().byName("thor") != nullptr);
     QCOMPARE(builtinLoaders().find("demo:7"), builtinLoaders().byName("sim"));
     QCOMPARE(builtinLoaders().find("sim:fast-turns:2"), builtinLoaders().byName("sim"));
     // io's own registry holds only the file loaders.
-    QCOMPARE(LoaderRegistry::withFileLoaders().loaders().size(), std::size_t{4});
+    QCOMPARE(LoaderRegistry::withFileLoaders().loaders().size(), std::size_t{5});
     QVERIFY(LoaderRegistry::withFileLoaders().find("demo:7") == nullptr);
     QVERIFY(builtinLoaders().byName("nope") == nullptr);
   }

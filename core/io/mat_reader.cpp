@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include "common/error.h"
 #include "io/quoted_path.h"
+#include "io/unpack_limit.h"
 
 namespace pfslam {
 namespace {
@@ -61,6 +63,74 @@ void checkV5Elements(const std::filesystem::path& path) {
     offset += 8 + padded;
   }
   std::fclose(f);
+}
+
+constexpr std::size_t kNoLimit = std::numeric_limits<std::size_t>::max();
+
+std::size_t saturatingMul(std::size_t a, std::size_t b) {
+  std::size_t r = 0;
+  return __builtin_mul_overflow(a, b, &r) ? kNoLimit : r;
+}
+
+std::size_t saturatingAdd(std::size_t a, std::size_t b) {
+  std::size_t r = 0;
+  return __builtin_add_overflow(a, b, &r) ? kNoLimit : r;
+}
+
+std::size_t elementCount(const matvar_t* var) {
+  std::size_t n = 1;
+  for (int r = 0; r < var->rank; ++r) n = saturatingMul(n, var->dims[r]);
+  return n;
+}
+
+std::string dimsText(const matvar_t* var) {
+  std::string s;
+  for (int r = 0; r < var->rank; ++r) s += (r > 0 ? " x " : "") + std::to_string(var->dims[r]);
+  return s;
+}
+
+// The fewest bytes a file needs to hold what a variable's header declares (its
+// dimensions, as Mat_VarReadInfo reads them, before any data is allocated): one byte per
+// numeric, char or logical element (MATLAB may store doubles as miUINT8), one 8-byte tag
+// per struct field or cell element, and their own contents, recursively. libmatio
+// allocates elements × class size before it reads, so a bound on this bounds its
+// allocation to 8x. Saturates at SIZE_MAX; nesting deeper than 32 is refused.
+// (Sparse, function and object classes are sized by libmatio from their sub-elements.)
+std::size_t declaredMinBytes(matvar_t* var, int depth, const std::string& where) {
+  if (depth > 32) throw DataError(where + ": structs or cells nested more than 32 deep");
+  const std::size_t n = elementCount(var);
+  switch (var->class_type) {
+    case MAT_C_STRUCT: {
+      const std::size_t fields = Mat_VarGetNumberOfFields(var);
+      std::size_t bytes = saturatingMul(saturatingMul(n, fields), 8);
+      if (bytes == kNoLimit || var->data == nullptr) return bytes;
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t f = 0; f < fields; ++f) {
+          matvar_t* field = Mat_VarGetStructFieldByIndex(var, f, i);
+          if (field != nullptr)
+            bytes = saturatingAdd(bytes, declaredMinBytes(field, depth + 1, where));
+        }
+      }
+      return bytes;
+    }
+    case MAT_C_CELL: {
+      std::size_t bytes = saturatingMul(n, 8);
+      if (bytes == kNoLimit || var->data == nullptr) return bytes;
+      for (std::size_t i = 0; i < n; ++i) {
+        matvar_t* cell = Mat_VarGetCell(var, static_cast<int>(i));
+        if (cell != nullptr) bytes = saturatingAdd(bytes, declaredMinBytes(cell, depth + 1, where));
+      }
+      return bytes;
+    }
+    case MAT_C_EMPTY:   // an empty field or cell: a bare tag
+    case MAT_C_SPARSE:  // libmatio sizes these from their sub-elements' byte counts
+    case MAT_C_FUNCTION:
+    case MAT_C_OBJECT:
+    case MAT_C_OPAQUE:
+      return 0;
+    default:
+      return var->isComplex ? saturatingMul(n, 2) : n;
+  }
 }
 
 }  // namespace
@@ -122,6 +192,7 @@ MatFile::MatFile(const std::filesystem::path& path) : path_(path) {
   silenceMatioOnce();
   mat_ = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (mat_ == nullptr) throw DataError(quotedPath(path) + ": not a readable MATLAB .mat file");
+  fileBytes_ = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
   if (Mat_GetVersion(mat_) == MAT_FT_MAT5) {
     try {
       checkV5Elements(path);
@@ -147,7 +218,30 @@ bool MatFile::contains(const std::string& name) const {
   return true;
 }
 
+void MatFile::checkDeclaredSize(const std::string& name) const {
+  matvar_t* info = Mat_VarReadInfo(mat_, name.c_str());
+  if (info == nullptr) return;  // Mat_VarRead below reports it
+  const std::unique_ptr<matvar_t, void (*)(matvar_t*)> owned(info, Mat_VarFree);
+  const std::size_t need = declaredMinBytes(info, 0, where(name));
+  // An uncompressed v5 variable lies inside the file; a compressed one (v5 miCOMPRESSED,
+  // v7.3 HDF5) may unpack to at most the unpack limit (io/unpack_limit.h).
+  const bool plain =
+      Mat_GetVersion(mat_) == MAT_FT_MAT5 && info->compression == MAT_COMPRESSION_NONE;
+  const UnpackLimit limit = unpackLimit();
+  const std::size_t room = plain ? fileBytes_ : limit.capFor(fileBytes_);
+  if (need <= room) return;
+  const std::string declared =
+      where(name) + ": declares dimensions " + dimsText(info) + " (at least " +
+      (need == kNoLimit ? std::string("2^64") : std::to_string(need)) + " bytes)";
+  if (plain) {
+    throw DataError(declared + " but the file holds " + std::to_string(fileBytes_) +
+                    " bytes (corrupt or truncated header?)");
+  }
+  throw DataError(declared + ", which " + limit.describe(fileBytes_));
+}
+
 std::shared_ptr<matvar_t> MatFile::read(const std::string& name) const {
+  checkDeclaredSize(name);  // before libmatio allocates what the header declares
   matvar_t* var = Mat_VarRead(mat_, name.c_str());
   if (var == nullptr) {
     throw DataError(where(name) + ": absent or unreadable (truncated or corrupt file?)");

@@ -32,7 +32,9 @@ class MatFile {
   MatFile& operator=(const MatFile&) = delete;
 
   // Reads variable `name` fully; throws DataError naming file and variable when it is
-  // absent or unreadable (truncated/corrupt).
+  // absent or unreadable (truncated/corrupt), or when its declared dimensions need more
+  // bytes than the file holds (or, compressed, may unpack to) — checked before libmatio
+  // allocates them.
   std::shared_ptr<matvar_t> read(const std::string& name) const;
   bool contains(const std::string& name) const;
   // "'<file>' variable '<name>'" for messages.
@@ -40,8 +42,11 @@ class MatFile {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void checkDeclaredSize(const std::string& name) const;
+
   std::filesystem::path path_;
   _mat_t* mat_ = nullptr;
+  std::size_t fileBytes_ = 0;
 };
 
 }  // namespace pfslam

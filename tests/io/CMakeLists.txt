@@ -6,7 +6,7 @@ pfslam_add_test(test_npz_reader SOURCES test_npz_reader.cpp
 pfslam_add_test(test_ece276a_loader SOURCES test_ece276a_loader.cpp
   LIBS pfslam_io PkgConfig::LIBZIP opencv_imgcodecs LABELS io TIMEOUT 60)
 pfslam_add_test(test_thor_loader SOURCES test_thor_loader.cpp
-  LIBS pfslam_io PkgConfig::MATIO LABELS io TIMEOUT 60)
+  LIBS pfslam_io PkgConfig::MATIO ZLIB::ZLIB LABELS io TIMEOUT 60)
 pfslam_add_test(test_kaist_loader SOURCES test_kaist_loader.cpp
   LIBS pfslam_io opencv_imgcodecs LABELS io TIMEOUT 60)
 pfslam_add_test(test_loader_registry SOURCES test_loader_registry.cpp

@@ -3,7 +3,9 @@
 #include <QtTest>
 
 #include <matio.h>
+#include <zlib.h>
 
+#include <cstring>
 #include <numbers>
 
 #include "io/loader_registry.h"
@@ -53,7 +55,8 @@ void writeLidar(const std::filesystem::path& p, const std::vector<LidarElement>&
 }
 
 void writeJoint(const std::filesystem::path& p, const std::vector<double>& ts,
-                const std::vector<double>& yaw, const std::vector<double>& pitch) {
+                const std::vector<double>& yaw, const std::vector<double>& pitch,
+                matio_compression compression = MAT_COMPRESSION_ZLIB) {
   mat_t* mat = Mat_CreateVer(p.c_str(), nullptr, MAT_FT_MAT5);
   std::vector<double> angles;  // 2×N column-major
   for (std::size_t k = 0; k < ts.size(); ++k) {
@@ -62,8 +65,8 @@ void writeJoint(const std::filesystem::path& p, const std::vector<double>& ts,
   }
   matvar_t* a = doubles("head_angles", 2, ts.size(), angles);
   matvar_t* t = doubles("ts", 1, ts.size(), ts);
-  Mat_VarWrite(mat, a, MAT_COMPRESSION_ZLIB);
-  Mat_VarWrite(mat, t, MAT_COMPRESSION_ZLIB);
+  Mat_VarWrite(mat, a, compression);
+  Mat_VarWrite(mat, t, compression);
   Mat_VarFree(a);
   Mat_VarFree(t);
   Mat_Close(mat);
@@ -73,6 +76,50 @@ std::vector<LidarElement> threeScans() {
   return {{10.0, rampScan(1.0), {0.0, 0.0, 0.0}},
           {10.1, rampScan(2.0), {0.5, 0.0, 0.1}},
           {10.2, rampScan(3.0), {0.25, -0.5, -0.3}}};
+}
+
+// The dimensions sub-element of a rows × cols array as MAT v5 stores it (little-endian
+// miINT32 tag, 8 bytes, then the two int32).
+std::string dimsElement(std::uint32_t rows, std::uint32_t cols) {
+  const std::uint32_t words[4] = {5, 8, rows, cols};
+  return {reinterpret_cast<const char*>(words), sizeof(words)};
+}
+
+// Replaces every `from` by `to` (same length) in the MAT v5 file `bytes`, also inside
+// its compressed (miCOMPRESSED, type 15) elements, which are inflated, patched and
+// deflated again; returns how many were replaced.
+int patchMat(std::string& bytes, const std::string& from, const std::string& to) {
+  int n = 0;
+  const auto patch = [&](std::string& s) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1), ++n)
+      s.replace(at, to.size(), to);
+  };
+  std::string out = bytes.substr(0, 128);
+  for (std::size_t offset = 128; offset + 8 <= bytes.size();) {
+    std::uint32_t tag[2];
+    std::memcpy(tag, bytes.data() + offset, 8);
+    std::string body = bytes.substr(offset + 8, tag[0] == 15 ? tag[1] : (tag[1] + 7) / 8 * 8);
+    offset += 8 + body.size();
+    if (tag[0] == 15) {
+      std::string plain(1 << 16, '\0');
+      uLongf plainSize = plain.size();
+      uncompress(reinterpret_cast<Bytef*>(plain.data()), &plainSize,
+                 reinterpret_cast<const Bytef*>(body.data()), body.size());
+      plain.resize(plainSize);
+      patch(plain);
+      std::string packed(compressBound(plain.size()), '\0');
+      uLongf packedSize = packed.size();
+      compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize,
+               reinterpret_cast<const Bytef*>(plain.data()), plain.size());
+      body = packed.substr(0, packedSize);
+      tag[1] = static_cast<std::uint32_t>(body.size());
+    } else {
+      patch(body);
+    }
+    out.append(reinterpret_cast<const char*>(tag), 8).append(body);
+  }
+  bytes = out;
+  return n;
 }
 
 Dataset load(const std::filesystem::path& p) {
@@ -158,6 +205,41 @@ class TestThorLoader : public QObject {
     std::filesystem::remove(tmp / "train_lidar2.mat");
     writeJoint(tmp / "train_joint2.mat", {1.0, 0.5}, {0, 0}, {0, 0});
     PFSLAM_EXPECT_DATA_ERROR(load(tmp.path()), "train_joint2.mat", "'ts'", "time stamp 1");
+  }
+  // fuzz_mat's crash input (tests/io/fuzz_regressions/mat_huge_dims.mat, 402 bytes):
+  // 'head_angles' declares 1811939330 × 3 doubles. Before: libmatio allocated the
+  // 43.5 GB (0xa20000030 bytes) it declares before reading (ASan: out of memory); after:
+  // a DataError naming the variable, the dimensions and the file size, nothing allocated.
+  void fuzzCrashHugeDimensions() {
+    const auto input =
+        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
+        "tests/io/fuzz_regressions/mat_huge_dims.mat";
+    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
+    TempDir tmp;
+    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
+    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat", "'head_angles'",
+                             "declares dimensions 1811939330 x 3", "file holds 402 bytes");
+  }
+  // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
+  // whose head_angles header is patched to declare far more than the file holds (or may
+  // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.
+  void declaredDimensionsBeyondTheFile() {
+    TempDir tmp;
+    for (const matio_compression c : {MAT_COMPRESSION_NONE, MAT_COMPRESSION_ZLIB}) {
+      const auto file = tmp / "train_joint1.mat";
+      writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, c);
+      QCOMPARE(load(file).joints.size(), std::size_t(3));
+      std::string bytes = readBytes(file);
+      QCOMPARE(patchMat(bytes, dimsElement(2, 3), dimsElement(2, 100000000)), 1);
+      writeText(file, bytes);
+      if (c == MAT_COMPRESSION_NONE) {
+        PFSLAM_EXPECT_DATA_ERROR(load(file), "'head_angles'", "declares dimensions 2 x 100000000",
+                                 "at least 200000000 bytes", "but the file holds");
+      } else {
+        PFSLAM_EXPECT_DATA_ERROR(load(file), "'head_angles'", "declares dimensions 2 x 100000000",
+                                 "unpacks to more than", "--max-unpack-ratio");
+      }
+    }
   }
   void truncatedAndMissing() {
     TempDir tmp;

@@ -2,6 +2,7 @@
 // or against a reference trajectory (ATE after SE(2) alignment, RPE).
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "common/error.h"
@@ -20,13 +21,26 @@ struct EvalArgs {
   std::size_t delta = 1;
 };
 
+// A TUM file with no pose cannot be scored (DataError naming it, exit 2).
+std::vector<TimedPose> readPoses(const std::string& file, const char* role) {
+  auto poses = readTumTrajectory(file);
+  if (poses.empty()) throw DataError(file + ": the " + std::string(role) + " holds no pose");
+  return poses;
+}
+
 int evalCommand(const EvalArgs& a) {
   if (a.relations.empty() == a.reference.empty()) {
     throw ConfigError("eval: give exactly one of --relations FILE or --reference TRAJ");
   }
-  const auto trajectory = readTumTrajectory(a.trajectory);
+  const auto trajectory = readPoses(a.trajectory, "trajectory");
   if (!a.relations.empty()) {
     const RelationsError e = evaluateRelations(trajectory, readRelations(a.relations), a.tolerance);
+    if (e.scored == 0) {
+      std::ostringstream msg;
+      msg << a.relations << ": none of its " << e.unmatched << " relations has both time stamps "
+          << "within --tolerance " << a.tolerance << " s of a pose of " << a.trajectory;
+      throw DataError(msg.str());
+    }
     std::cout << "relations scored " << e.scored << ", unmatched " << e.unmatched << "\n"
               << "translation " << e.translation.mean << " ± " << e.translation.std << " m\n"
               << "rotation " << e.rotation.mean << " ± " << e.rotation.std << " deg\n"
@@ -34,17 +48,23 @@ int evalCommand(const EvalArgs& a) {
               << " m²\n"
               << "rotation² " << e.rotationSquared.mean << " ± " << e.rotationSquared.std
               << " deg²\n";
-    return e.scored > 0 ? 0 : 1;
+    return 0;
   }
   const TrajectoryError e =
-      compareTrajectories(trajectory, readTumTrajectory(a.reference), a.delta, a.tolerance);
+      compareTrajectories(trajectory, readPoses(a.reference, "reference"), a.delta, a.tolerance);
+  if (e.pairs == 0) {  // nothing to score: an error, not "ATE rmse 0 m"
+    std::ostringstream msg;
+    msg << a.trajectory << ": no pose has a time stamp within --tolerance " << a.tolerance
+        << " s of one in the reference " << a.reference;
+    throw DataError(msg.str());
+  }
   std::cout << "pairs " << e.pairs << "\n"
             << "ATE rmse " << e.ateRmse << " m, mean " << e.ate.mean << " ± " << e.ate.std << " m\n"
             << "RPE (delta " << a.delta << ") trans rmse " << e.rpeTransRmse << " m, rot rmse "
             << e.rpeRotRmseDeg << " deg\n"
             << "alignment " << e.alignment.x << ' ' << e.alignment.y << ' ' << e.alignment.theta
             << "\n";
-  return e.pairs > 0 ? 0 : 1;
+  return 0;
 }
 
 }  // namespace

@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/run_figures_option.h"
@@ -210,7 +212,28 @@ struct Phase {
   const char* what = "parsing the arguments";
 };
 
+// --start: finite seconds >= 0; --end: seconds >= 0 (inf: the end), after the start.
+// Checked before loading; a window past the data is refused by the loaders.
+void checkTimeWindow(const RunArgs& a) {
+  const auto check = [](const char* flag, const std::optional<double>& t, bool infOk) {
+    if (t && !(*t >= 0.0 && (std::isfinite(*t) || infOk))) {
+      std::ostringstream msg;
+      msg << flag << ' ' << *t << ": expected a finite number of seconds >= 0 from the first "
+          << "time stamp";
+      throw ConfigError(msg.str());
+    }
+  };
+  check("--start", a.start, false);
+  check("--end", a.end, true);
+  if (a.start && a.end && !(*a.start < *a.end)) {
+    std::ostringstream msg;
+    msg << "--start " << *a.start << " --end " << *a.end << ": expected start < end";
+    throw ConfigError(msg.str());
+  }
+}
+
 int runCommand(const RunArgs& a, Phase& phase) {
+  checkTimeWindow(a);
   const std::vector<std::string> engineNamesToRun = engineList(a.engine);  // before loading
   RunFolder folder(a.out, a.force);  // before loading: --out must be usable
   const std::filesystem::path out = folder.staging();

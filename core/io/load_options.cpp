@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "common/error.h"
 
@@ -35,8 +36,9 @@ void validateLoadOptions(const LoadOptions& o) {
   if (o.flaserFovDeg && !(*o.flaserFovDeg > 0.0 && *o.flaserFovDeg <= 360.0)) {
     throw DataError("load option FLASER field of view: expected (0, 360] degrees");
   }
-  if (!(o.timeBegin <= o.timeEnd) || o.timeBegin < 0.0) {
-    throw DataError("load option time range: expected 0 <= begin <= end (seconds from start)");
+  if (!(o.timeBegin <= o.timeEnd) || o.timeBegin < 0.0 || !std::isfinite(o.timeBegin)) {
+    throw DataError(
+        "load option time range: expected 0 <= begin <= end, begin finite (seconds from start)");
   }
 }
 
@@ -50,7 +52,18 @@ void applyLoadOptions(Dataset& d, const LoadOptions& o) {
   if (o.timeBegin > 0.0 || std::isfinite(o.timeEnd)) {
     const double start = d.startTime();
     const double t0 = start + o.timeBegin, t1 = start + o.timeEnd;
+    const std::size_t scans = d.scans.size();
+    double lastScan = 0.0;
+    for (const Scan& s : d.scans) lastScan = std::max(lastScan, s.t - start);
     keepTimeRange(d.scans, t0, t1);
+    // A window that leaves a LiDAR dataset without scans is a mistake, not an empty run.
+    if (scans > 0 && d.scans.empty()) {
+      std::ostringstream msg;
+      msg << "time range " << o.timeBegin << " to " << o.timeEnd
+          << " s after the first time stamp holds none of the " << scans << " scans (they end at "
+          << lastScan << " s)";
+      throw DataError(msg.str());
+    }
     keepTimeRange(d.wheelTicks, t0, t1);
     keepTimeRange(d.imu, t0, t1);
     keepTimeRange(d.fog, t0, t1);

@@ -19,6 +19,10 @@ endif()
 pfslam_add_test(test_cli_limits SOURCES test_cli_limits.cpp LIBS pfslam_common Qt6::Core
   LABELS app TIMEOUT 300)
 add_dependencies(test_cli_limits pfslam)
+# Bad arguments to run/eval (--start, empty references, --set) exit 2 with a message.
+pfslam_add_test(test_cli_input_errors SOURCES test_cli_input_errors.cpp LIBS Qt6::Core
+  LABELS app TIMEOUT 300)
+add_dependencies(test_cli_input_errors pfslam)
 pfslam_add_test(test_run_kill SOURCES test_run_kill.cpp
   LIBS pfslam_common nlohmann_json::nlohmann_json LABELS app TIMEOUT 300)
 add_dependencies(test_run_kill pfslam)

@@ -1,6 +1,6 @@
 #pragma once
 // Test helper: runs the built `pfslam` CLI ($PFSLAM_BINARY_DIR/app/pfslam) as a child
-// process and returns its exit code and stderr.
+// process and returns its exit code, stderr and stdout.
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -14,6 +14,7 @@ inline QString cliPath() {
 struct CliResult {
   int exitCode = -1;  // -1: crashed, killed or timed out
   QString errors;     // stderr
+  QString output;     // stdout
 };
 
 inline CliResult runCli(const QStringList& args, int timeoutMs = 110000) {
@@ -26,6 +27,7 @@ inline CliResult runCli(const QStringList& args, int timeoutMs = 110000) {
     return r;
   }
   r.errors = QString::fromUtf8(p.readAllStandardError());
+  r.output = QString::fromUtf8(p.readAllStandardOutput());
   r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
   return r;
 }

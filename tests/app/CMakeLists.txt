@@ -31,4 +31,7 @@ add_dependencies(test_run_kill pfslam)
 if(PFSLAM_BUILD_GUI)
   pfslam_add_test(test_gui_soak SOURCES test_gui_soak.cpp LIBS pfslam_widgets
     LABELS app soak TIMEOUT 900 GL)
+  # One test function runs every round: Qt Test's own watchdog (300 s by default) would
+  # end it under a loaded machine before ctest's TIMEOUT does.
+  set_property(TEST test_gui_soak APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=870000)
 endif()

@@ -1,11 +1,13 @@
 // GUI soak (label soak; issue 16): PFSLAM_SOAK_ITERATIONS (default 24; CI may raise it to 100)
-// rounds of {change a parameter mid-run, restart, cancel (pause), step, export a
+// rounds of {run, cancel (pause), change a parameter mid-run, restart, step, export a
 // figure, switch engines, open another dataset} on the built-in demo worlds, then
-// close. Asserts: every round's frames arrive and its figure is written; RSS after the
-// loop within 10 % of RSS after the first rounds (no leak); no VTK error or warning
-// text (vtkStringOutputWindow); and the final run's trajectory identical to a clean
-// run with the same options in a fresh window. The export step exercises the figure
-// export → restart path that crashed (workbench "Crash fix:" commit).
+// close. Deterministic: the parameter change, restart and step act on a paused run, so
+// no round races the run at full speed (the worker handles commands in order), and the
+// waits are on the session's own run and event counters, never on time. Asserts: every round's
+// frames arrive and its figure is written; RSS after the loop within 10 % of RSS after the first
+// rounds (no leak); no VTK error or warning text (vtkStringOutputWindow); and the final run's
+// trajectory identical to a clean run with the same options in a fresh window. The export step
+// exercises the figure export → restart path that crashed (workbench "Crash fix:" commit).
 #include <QtTest>
 
 #include <QSignalSpy>
@@ -53,18 +55,6 @@ bool waitForFrame(MainWindow& w, const std::function<bool(const RunFrame&)>& rea
       kWaitMs);
 }
 
-// The latest frame once no newer one has arrived for 300 ms (the worker is paused).
-RunFramePtr settledFrame(MainWindow& w) {
-  RunFramePtr f = w.session().latestFrame();
-  for (int waited = 0; waited < kWaitMs; waited += 300) {
-    QTest::qWait(300);
-    const RunFramePtr now = w.session().latestFrame();
-    if (now == f) return f;
-    f = now;
-  }
-  return f;
-}
-
 // Opens `path` ("demo", "demo:2") and waits for it and its first frame.
 bool openAndWait(MainWindow& w, const QString& path) {
   QSignalSpy opened(&w.session(), &SessionController::datasetOpened);
@@ -73,10 +63,13 @@ bool openAndWait(MainWindow& w, const QString& path) {
          waitForFrame(w, [](const RunFrame& f) { return f.pf && f.total > 0; });
 }
 
-void setParticles(MainWindow& w, int n) {
+// Sets the particle count; true when it changed (a new run starts).
+bool setParticles(MainWindow& w, int n) {
   auto* box = qobject_cast<QSpinBox*>(w.parametersPanel()->field("filter.particles"));
-  QVERIFY(box);
+  if (box == nullptr) qFatal("no filter.particles field");
+  const bool changed = box->value() != n;
   box->setValue(n);
+  return changed;
 }
 
 // Opens `dataset`, sets the particles, runs to the end; the primary trajectory.
@@ -112,29 +105,45 @@ class TestGuiSoak : public QObject {
     double rssWarm = 0.0;
     for (int i = 0; i < n; ++i) {
       MainWindow& w = *window;
-      if (!w.session().running()) w.actions().runPause->trigger();  // run
-      QVERIFY2(waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done > 5; }),
+      // Run (explicitly, not the run/pause toggle: the window's running state arrives
+      // by a queued signal) until the run has moved 5 events past where it was.
+      const std::size_t from = w.session().latestFrame() ? w.session().latestFrame()->done : 0;
+      QSignalSpy runningChanged(&w.session(), &SessionController::runningChanged);
+      w.session().run();
+      QVERIFY2(QTest::qWaitFor([&] { return !runningChanged.isEmpty(); }, kWaitMs) &&
+                   waitForFrame(w, [&](const RunFrame& f) { return f.pf && f.done > from + 5; }),
                qPrintable(QString("round %1: no frames").arg(i)));
-      setParticles(w, 20 + i % 3);  // mid-run: restarts
-      w.actions().restart->trigger();
-      QVERIFY(waitForFrame(w, [](const RunFrame& f) { return f.pf && f.done > 0; }));
-      if (w.session().running()) w.actions().runPause->trigger();  // cancel
+      // Cancel (pause) first, so that what follows cannot race the run to its end: the
+      // worker handles the queued commands in order, and a paused run does not move.
+      w.session().pause();
       QVERIFY(QTest::qWaitFor([&] { return !w.session().running(); }, kWaitMs));
-      // The frame of the paused run: frames reach the window through a coalescing timer,
-      // so the latest one may still be from before the restart until no new one comes.
-      const std::size_t before = settledFrame(w)->pf->scansProcessed;
-      w.actions().step->trigger();
-      const bool stepped =
-          waitForFrame(w, [&](const RunFrame& f) { return f.pf->scansProcessed > before; });
-      const RunFramePtr after = w.session().latestFrame();
-      QVERIFY2(stepped, qPrintable(QString("round %1: step did nothing (scans %2 before, %3 "
-                                           "after; event %4 of %5; running %6)")
-                                       .arg(i)
-                                       .arg(before)
-                                       .arg(after->pf->scansProcessed)
-                                       .arg(after->done)
-                                       .arg(after->total)
-                                       .arg(w.session().running())));
+      const std::size_t runs = w.session().runsStarted();
+      // Mid-run (paused at event > 5): a new run from event 0, then a restart of it.
+      const std::size_t expected = runs + (setParticles(w, 20 + (i + 1) % 3) ? 2 : 1);
+      w.actions().restart->trigger();
+      // Both new runs start paused at event 0; the previous run's frames were past
+      // event 5, so a frame at event 0 after both started is the restarted run's.
+      QVERIFY2(QTest::qWaitFor(
+                   [&] {
+                     const RunFramePtr f = w.session().latestFrame();
+                     return w.session().runsStarted() >= expected && f && f->pf && f->done == 0;
+                   },
+                   kWaitMs),
+               qPrintable(QString("round %1: no restarted run (runs %2 → %3)")
+                              .arg(i)
+                              .arg(runs)
+                              .arg(w.session().runsStarted())));
+      QVERIFY(!w.session().running());
+      w.actions().step->trigger();  // one filter step: to the end of the first scan update
+      QVERIFY2(waitForFrame(w, [](const RunFrame& f) { return f.done > 0; }),
+               qPrintable(QString("round %1: step did nothing").arg(i)));
+      const RunFramePtr stepped = w.session().latestFrame();
+      QVERIFY2(stepped->pf->scansProcessed == 1 && stepped->done < stepped->total,
+               qPrintable(QString("round %1: step gave %2 scans at event %3 of %4")
+                              .arg(i)
+                              .arg(stepped->pf->scansProcessed)
+                              .arg(stepped->done)
+                              .arg(stepped->total)));
       FigureRequest figure;
       figure.width = 400;
       figure.height = 300;

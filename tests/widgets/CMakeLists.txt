@@ -16,7 +16,7 @@ pfslam_add_test(test_sweeps_panel SOURCES test_sweeps_panel.cpp
 # Issue 15 defect 1: export → restart → run → export, five times, on the main window;
 # the map view keeps its pixels (also run under ASan).
 pfslam_add_test(test_export_restart SOURCES test_export_restart.cpp
-  LIBS pfslam_widgets opencv_imgcodecs opencv_imgproc LABELS widgets racy TIMEOUT 600 GL)
+  LIBS pfslam_widgets opencv_imgcodecs opencv_imgproc LABELS widgets TIMEOUT 600 GL)
 # Issue 15: fit side by side, fit on open, follow, one-key shortcuts in number fields,
 # the plots' time cursor and click-to-seek.
 pfslam_add_test(test_workbench_views SOURCES test_workbench_views.cpp

@@ -68,6 +68,9 @@ class TestExportRestart : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return window.session().latestFrame() != nullptr; }, kWaitMs));
     window.session().setSpeed(0.0);  // as fast as possible
     QSignalSpy finished(&window.session(), &SessionController::runFinished);
+    // Runs to the end and waits until the view shows the run's last frame in full: the
+    // view's own frame is the last event and its grid upload is not deferred (a frame
+    // that arrives while the run streams shows its grid up to kGridRefreshMs later).
     auto runToEnd = [&] {
       const int before = finished.count();
       window.actions().runPause->trigger();
@@ -75,23 +78,14 @@ class TestExportRestart : public QObject {
              QTest::qWaitFor(
                  [&] {
                    const RunFramePtr f = window.mapView()->frame();
-                   return f && f->done == f->total;
+                   return f && f->done == f->total && !window.mapView()->gridPending();
                  },
                  kWaitMs);
     };
-    auto shown = [&] {
-      QTest::qWait(4 * SessionController::kRepaintMs);
-      return window.mapView()->viewWidget()->grabImage();
-    };
+    // grabImage renders the scenes as they are now.
+    auto shown = [&] { return window.mapView()->viewWidget()->grabImage(); };
     QVERIFY(runToEnd());
-    // The reference is the view once it stops changing (the last grid upload of a run
-    // can land a repaint after the final frame).
-    QImage reference = shown();
-    for (int k = 0; k < 20; ++k) {
-      const QImage again = shown();
-      if (again == reference) break;
-      reference = again;
-    }
+    const QImage reference = shown();
     QVERIFY(!reference.isNull());
     for (int cycle = 0; cycle < 5; ++cycle) {
       FigureRequest request;

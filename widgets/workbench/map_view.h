@@ -61,6 +61,9 @@ class MapView : public QWidget {
   SceneInput drInput() const;
   const SceneOptions& sceneOptions() const { return options_; }
   RunFramePtr frame() const { return frame_; }
+  // True while the newest frame's grid waits for its deferred upload (kGridRefreshMs):
+  // until then the view shows the previous grid under the newest trajectories.
+  bool gridPending() const { return gridTimer_.isActive(); }
 
   VtkViewWidget* viewWidget() const;
   // Cursor readout and measure tool over the view.

@@ -20,6 +20,7 @@ std::optional<std::pair<double, double>> timeWindow(const Dataset& dataset,
                                                     const LoadOptions& options);
 
 // Drops the records of every stream outside [t0, t1] (absolute dataset time, seconds).
+// Throws DataError when that leaves a dataset that had scans without any.
 void keepTimeWindow(Dataset& dataset, double t0, double t1);
 
 // Validates options before loading (same rules as above), naming the option.

@@ -6,7 +6,8 @@ add_library(pfslam_cli_lib STATIC
   cli/run_figures_option.cpp
   cli/eval_command.cpp
   cli/sim_command.cpp
-  cli/sweep_command.cpp)
+  cli/sweep_command.cpp
+  cli/options_command.cpp)
 target_include_directories(pfslam_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfslam_cli_lib PUBLIC pfslam_core CLI11::CLI11
   PRIVATE pfslam_sim_export pfslam_sweep pfslam_warnings)

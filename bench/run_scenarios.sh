@@ -5,7 +5,7 @@
 # Builds nothing: PFSLAM_BIN points at the pfslam executable (default build/release);
 # PFSLAM_ENGINES lists the engines (default "dr,pf,rbpf"); PFSLAM_SEEDS the seeds
 # (default "1"); PFSLAM_SCENARIOS the scenarios (default all four).
-# Usage: bench/run_scenarios.sh [extra pfslam run arguments, e.g. --set rbpf.particles=50]
+# Usage: bench/run_scenarios.sh [extra pfslam run arguments, e.g. --set rbpf.filter.particles=50]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="${PFSLAM_BIN:-$here/build/release/app/pfslam}"

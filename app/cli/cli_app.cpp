@@ -19,6 +19,7 @@ void registerCommands(CLI::App& app, int& exitCode) {
   registerEvalCommand(app, exitCode);
   registerSimCommand(app, exitCode);
   registerSweepCommand(app, exitCode);
+  registerOptionsCommand(app, exitCode);
 }
 
 int reportError(const char* what, int status) {

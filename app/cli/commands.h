@@ -13,4 +13,5 @@ void registerEvalCommand(CLI::App& app, int& exitCode);  // eval_command.cpp
 void registerSimCommand(CLI::App& app, int& exitCode);   // sim_command.cpp
 void registerInfoCommand(CLI::App& app, int& exitCode);  // info_command.cpp
 void registerSweepCommand(CLI::App& app, int& exitCode);  // sweep_command.cpp
+void registerOptionsCommand(CLI::App& app, int& exitCode);  // options_command.cpp
 }  // namespace pfslam::cli

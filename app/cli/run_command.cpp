@@ -29,6 +29,7 @@
 #include "slam/memory_estimate.h"
 #include "slam/run_report.h"
 #include "slam/run_session.h"
+#include "slam/preset_migration.h"
 #include "slam/slam_options.h"
 #include "texture/texture_export.h"
 
@@ -73,19 +74,25 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
-SlamOptions resolveOptions(const RunArgs& a, const Dataset& d, std::string& presetName) {
+// The preset, its renamed keys migrated (one warning each on stderr), then --particles,
+// --seed and --set applied; errors name the preset file or the assignment.
+SlamOptions resolveOptions(const RunArgs& a, const Dataset& d,
+                           const std::vector<std::string>& engines, std::string& presetName) {
   presetName = a.preset.empty() ? presetForFormat(d.format) : a.preset;
   const auto file = findPreset(presetName);
   nlohmann::json doc = readPresetDocument(file);
   try {
+    for (const auto& w : migratePresetDocument(doc))
+      std::cerr << "pfslam: warning: " << file.string() << ": " << w << '\n';
     (void)parseSlamOptions(doc);  // the preset alone: its errors name the file
   } catch (const ConfigError& e) {
     throw ConfigError(file.string() + ": " + e.what());
   }
   std::vector<std::string> assignments = a.overrides;
-  if (a.particles) {  // both particle filters: the reports' ("filter") and "rbpf"
-    assignments.push_back("filter.particles=" + std::to_string(*a.particles));
-    assignments.push_back("rbpf.particles=" + std::to_string(*a.particles));
+  for (const auto& engine : engines) {  // one key per engine run that has particles
+    const std::string key = engineParticlesKey(engine);
+    if (a.particles && !key.empty())
+      assignments.push_back(key + "=" + std::to_string(*a.particles));
   }
   if (a.seed) assignments.push_back("seed=" + std::to_string(*a.seed));
   for (const auto& assignment : assignments) applyOverride(doc, assignment);
@@ -221,7 +228,7 @@ int runCommand(const RunArgs& a, Phase& phase) {
   auto dataset = std::make_shared<Dataset>(openDataset(a.dataset, load));
   checkLaserUsable(*dataset);  // a laser the engines cannot use: refused with the count
   std::string presetName;
-  const SlamOptions options = resolveOptions(a, *dataset, presetName);
+  const SlamOptions options = resolveOptions(a, *dataset, engineNamesToRun, presetName);
   const std::vector<std::string> runnable = enginesFor(engineNamesToRun, *dataset);
   checkMemory(a, options, runnable, *dataset);
   phase.what = "creating the engines";
@@ -259,9 +266,12 @@ void registerRunCommand(CLI::App& app, int& exitCode) {
   run->add_option("dataset", args->dataset, "Dataset file/folder, or \"demo\"")->required();
   run->add_option("--preset", args->preset,
                   "Preset name or JSON file (default: the dataset family's)");
-  run->add_option("--set", args->overrides, "Override an option: key.path=value (repeatable)");
+  run->add_option("--set", args->overrides,
+                  "Override an option: key.path=value (repeatable; `pfslam options` lists "
+                  "every key with its type, range and default)");
   run->add_option("--particles", args->particles,
-                  "Number of particles of pf and rbpf (filter.particles, rbpf.particles)");
+                  "Number of particles of the engines run: pf's filter.particles, rbpf's "
+                  "rbpf.filter.particles");
   run->add_option("--seed", args->seed, "Random seed");
   run->add_option("--engine", args->engine,
                   "Engines to run: pf, dr, rbpf, a comma-separated list of them (pf,rbpf), "

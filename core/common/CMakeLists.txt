@@ -3,7 +3,8 @@ add_library(pfslam_common STATIC
   data_locator.cpp
   atomic_file.cpp
   run_folder.cpp
-  version.cpp)
+  version.cpp
+  option_schema.cpp)
 target_include_directories(pfslam_common PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_features(pfslam_common PUBLIC cxx_std_20)
 target_compile_definitions(pfslam_common PRIVATE

@@ -1,26 +1,22 @@
 #include "filter/filter_options.h"
 
-#include "common/json_fields.h"
-
 namespace pfslam {
 
-void parseFilterOptions(JsonFields& f, FilterOptions& o) {
-  f.read("particles", o.particles);
-  f.read("resampleRatio", o.resampleRatio);
-  f.readEnum("resampler", o.resampler,
-             {{"stratified", ResampleMethod::Stratified},
-              {"systematic", ResampleMethod::Systematic},
-              {"multinomial", ResampleMethod::Multinomial}});
-  f.requireRange("particles", static_cast<double>(o.particles), 1, FilterOptions::kMaxParticles);
-  if (!(o.resampleRatio >= 0.0 && o.resampleRatio <= 1.0))
-    f.fail("resampleRatio", "expected a value in [0, 1]");
+const OptionTable<FilterOptions>& filterOptionTable() {
+  static const OptionTable<FilterOptions> table = [] {
+    OptionTable<FilterOptions> t;
+    t.add("particles", &FilterOptions::particles, "", closedRange(1, FilterOptions::kMaxParticles),
+          "Number of particles N; each step costs proportionally more");
+    t.add("resampleRatio", &FilterOptions::resampleRatio, "× N", closedRange(0, 1),
+          "Resample when N_eff = 1/Σw² falls below this fraction of N (0 = never, 1 = always)");
+    t.choice("resampler", &FilterOptions::resampler, {"stratified", "systematic", "multinomial"},
+             "How particles are redrawn in proportion to their weights (stratified and "
+             "systematic: one uniform per stratum)");
+    return t;
+  }();
+  return table;
 }
 
-nlohmann::json toJson(const FilterOptions& o) {
-  static const char* names[] = {"stratified", "systematic", "multinomial"};
-  return {{"particles", o.particles},
-          {"resampleRatio", o.resampleRatio},
-          {"resampler", names[static_cast<int>(o.resampler)]}};
-}
+nlohmann::json toJson(const FilterOptions& o) { return filterOptionTable().toJson(o); }
 
 }  // namespace pfslam

@@ -3,7 +3,7 @@
 // resample when N_eff falls below a fraction of N).
 #include <cstddef>
 
-#include <nlohmann/json_fwd.hpp>
+#include "common/option_schema.h"
 
 namespace pfslam {
 
@@ -18,8 +18,8 @@ struct FilterOptions {
   ResampleMethod resampler = ResampleMethod::Stratified;
 };
 
-class JsonFields;
-void parseFilterOptions(JsonFields& fields, FilterOptions& options);
+// The schema rows of FilterOptions (keys relative to the "filter" object).
+const OptionTable<FilterOptions>& filterOptionTable();
 nlohmann::json toJson(const FilterOptions& options);
 
 }  // namespace pfslam

@@ -2,7 +2,7 @@
 // Occupancy-grid and scan-preparation options (reports 000–004).
 #include <cmath>
 
-#include <nlohmann/json_fwd.hpp>
+#include "common/option_schema.h"
 
 namespace pfslam {
 
@@ -46,9 +46,9 @@ struct ScanOptions {
   double groundHeight = 0.1;
 };
 
-class JsonFields;
-void parseMappingOptions(JsonFields& fields, MappingOptions& options);
-void parseScanOptions(JsonFields& fields, ScanOptions& options);
+// The schema rows (keys relative to the "mapping" and "scan" objects).
+const OptionTable<MappingOptions>& mappingOptionTable();
+const OptionTable<ScanOptions>& scanOptionTable();
 nlohmann::json toJson(const MappingOptions& options);
 nlohmann::json toJson(const ScanOptions& options);
 

@@ -8,7 +8,7 @@
 //    Probabilistic Robotics, 2005, §5.4, sample_motion_model_odometry): the increment
 //    is split into rot1, trans, rot2 with variances α1·rot² + α2·trans² (rotations)
 //    and α3·trans² + α4·(rot1² + rot2²) (translation).
-#include <nlohmann/json_fwd.hpp>
+#include "common/option_schema.h"
 
 namespace pfslam {
 
@@ -26,8 +26,8 @@ struct MotionOptions {
   double stationaryRotation = 1e-4;     // rad
 };
 
-class JsonFields;
-void parseMotionOptions(JsonFields& fields, MotionOptions& options);
+// The schema rows (keys relative to the "motion" object).
+const OptionTable<MotionOptions>& motionOptionTable();
 nlohmann::json toJson(const MotionOptions& options);
 
 }  // namespace pfslam

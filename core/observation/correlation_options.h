@@ -2,8 +2,7 @@
 // Laser-grid correlation options (reports 000–004: the scan's endpoints, placed by a
 // particle's pose, are compared with the map over a 9×9 cell neighbourhood and a few yaw
 // offsets; the particle moves to the best one; weights by softmax of the scores).
-#include <nlohmann/json_fwd.hpp>
-
+#include "common/option_schema.h"
 #include "observation/branch_bound_matcher.h"
 
 namespace pfslam {
@@ -50,8 +49,8 @@ struct CorrelationOptions {
   WideMatchOptions wide;
 };
 
-class JsonFields;
-void parseCorrelationOptions(JsonFields& fields, CorrelationOptions& options);
+// The schema rows (keys relative to the "correlation" object).
+const OptionTable<CorrelationOptions>& correlationOptionTable();
 nlohmann::json toJson(const CorrelationOptions& options);
 
 }  // namespace pfslam

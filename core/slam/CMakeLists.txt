@@ -1,5 +1,7 @@
 add_library(pfslam_slam STATIC
   slam_options.cpp
+  preset_migration.cpp
+  options_reference.cpp
   engine_map.cpp
   dead_reckoning_engine.cpp
   particle_slam_engine.cpp

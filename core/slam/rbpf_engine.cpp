@@ -39,7 +39,7 @@ RbpfEngine::~RbpfEngine() = default;
 
 void RbpfEngine::reset(DatasetPtr dataset) {
   dataset_ = std::move(dataset);
-  particles_.assign(rbpf_.particles,
+  particles_.assign(rbpf_.filter.particles,
                     RbpfParticle{Pose2{}, 0.0, TiledGrid(rbpf_.gridParams()), nullptr});
   scan_.clear();
   scans_.clear();
@@ -51,7 +51,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   best_ = 0;
   last_ = StepStats{};
   image_.reset();
-  texture_.reset(options_.texture, rbpf_.resolution, dataset_);
+  texture_.reset(options_.texture, rbpf_.mapping.resolution, dataset_);
 }
 
 StepStats RbpfEngine::step(const Event& event) {
@@ -126,7 +126,8 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
 }
 
 bool RbpfEngine::updateDue(double t) const {
-  if (travelled_ >= rbpf_.linearUpdate || turned_ >= rbpf_.angularUpdate) return true;
+  if (travelled_ >= rbpf_.mapping.updateDistance || turned_ >= rbpf_.mapping.updateAngle)
+    return true;
   if (rbpf_.temporalUpdate > 0.0 && t - lastUpdateT_ >= rbpf_.temporalUpdate) return true;
   if (rbpf_.maxTurnRate > 0.0 && !scans_.empty()) {
     const ScanRecord& previous = scans_.back();
@@ -208,7 +209,7 @@ void RbpfEngine::resample(std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
   const std::vector<double> weights = normalisedWeights();
   stats.neff = effectiveSampleSize(weights);
-  if (stats.neff < rbpf_.resampleThreshold * static_cast<double>(particles_.size())) {
+  if (stats.neff < rbpf_.filter.resampleRatio * static_cast<double>(particles_.size())) {
     RandomStream random(options_.seed, step, particles_.size());
     std::vector<std::size_t> drawn;
     resampleIndices(weights, particles_.size(), ResampleMethod::Stratified, random, drawn);
@@ -264,7 +265,7 @@ SnapshotPtr RbpfEngine::snapshot() const {
   const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), best_};
   if (!image_ || imageKey_ != key) {
     image_ = std::make_shared<const GridImage>(
-        best.map.toImage(rbpf_.occupiedThreshold, rbpf_.freeThreshold));
+        best.map.toImage(rbpf_.mapping.occupiedThreshold, rbpf_.mapping.freeThreshold));
     imageKey_ = key;
   }
   s->grid = image_;

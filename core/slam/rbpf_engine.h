@@ -4,13 +4,13 @@
 // Rao-Blackwellized particle filters", IEEE T-RO 2007):
 //  - every particle carries its own map (mapping/tiled_grid.h, copy-on-write tiles) and
 //    path (rbpf_particle.h);
-//  - odometry is accumulated noise-free; the filter updates only after linearUpdate
-//    metres or angularUpdate radians of odometry (or temporalUpdate seconds, or at a
+//  - odometry is accumulated noise-free; the filter updates only after mapping.updateDistance
+//    metres or mapping.updateAngle radians of odometry (or temporalUpdate seconds, or at a
 //    turn faster than maxTurnRate); then, for every particle in parallel
 //    (TBB, random stream per (seed, step, particle)), the improved proposal
 //    (rbpf_proposal.h) draws its pose and its weight is multiplied by η^weightGain, and
 //    the scan is integrated into its map at that pose;
-//  - selective resampling when N_eff = 1/Σw² < resampleThreshold · N;
+//  - selective resampling when N_eff = 1/Σw² < filter.resampleRatio · N;
 //  - every scan gets a pose: the best particle's pose at the last update composed with
 //    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
 //    against the best particle's map (one match per scan, not per particle; the map is

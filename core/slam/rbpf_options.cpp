@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include "common/json_fields.h"
-#include "mapping/mapping_options.h"
+#include "observation/wide_match_options.h"
 
 namespace pfslam {
 namespace {
@@ -12,173 +11,123 @@ float logit(double p) {
   return static_cast<float>(std::log(p / (1.0 - p)));
 }
 
-void parseMatch(JsonFields& f, ScanRefinerOptions& m) {
-  f.read("searchHalfCells", m.searchHalfCells);
-  f.read("searchStep", m.searchStep);
-  f.read("searchYawHalfSteps", m.searchYawHalfSteps);
-  f.read("searchYawStep", m.searchYawStep);
-  f.read("iterations", m.iterations);
-  f.read("matchBeamStride", m.beamStride);
-  f.read("minMatchedFraction", m.minMatchedFraction);
-  if (m.searchHalfCells < 0 || m.searchHalfCells > 20)
-    f.fail("searchHalfCells", "expected an integer in [0, 20]");
-  if (m.searchYawHalfSteps < 0 || m.searchYawHalfSteps > 20)
-    f.fail("searchYawHalfSteps", "expected an integer in [0, 20]");
-  f.requirePositive("searchStep", m.searchStep);
-  f.requireNonNegative("searchYawStep", m.searchYawStep);
-  f.requireRange("iterations", m.iterations, 0, 1000);
-  f.requireRange("matchBeamStride", m.beamStride, 1, ScanOptions::kMaxBeamStride);
-  if (!(m.minMatchedFraction >= 0.0 && m.minMatchedFraction <= 1.0))
-    f.fail("minMatchedFraction", "expected a number in [0, 1]");
+// The nested components as rbpf uses them: the filter without a resampler choice
+// (stratified, rbpf_engine.cpp) and at most 10,000 particles (each holds a map); the grid
+// without the dense grid's size keys; the odometry noise as GMapping's linear model.
+NestRule filterRule() {
+  return {{"particles", "resampleRatio"}, 0, [](OptionInfo& i) {
+            if (i.key == "filter.particles") i.bounds = closedRange(1, 10000);
+          }};
+}
+NestRule mappingRule() {
+  return {{"resolution", "logOddsHit", "logOddsMiss", "logOddsMin", "logOddsMax",
+           "occupiedThreshold", "freeThreshold", "updateDistance", "updateAngle"},
+          0,
+          [](OptionInfo& i) {
+            if (i.key == "mapping.updateDistance")
+              i.help = "The filter updates once the odometry travelled this far [linearUpdate]";
+            if (i.key == "mapping.updateAngle")
+              i.help = "… or turned this much since the last update [angularUpdate]";
+          }};
+}
+NestRule motionRule() {
+  return {{"sigmaX", "sigmaTheta", "alpha1", "alpha2", "alpha3", "alpha4"}, 0,
+          [](OptionInfo& i) {
+            const std::string k = i.key.substr(i.key.find('.') + 1);
+            if (k == "sigmaX") i.help = "Position noise σ_xy at zero motion, both axes [sigmaXY0]";
+            if (k == "sigmaTheta") i.help = "Heading noise σ_θ at zero motion";
+            if (k == "alpha1") i.unit = "rad/rad", i.help = "σ_θ per radian turned [stt]";
+            if (k == "alpha2") i.unit = "rad/m", i.help = "σ_θ per metre travelled [str]";
+            if (k == "alpha3") i.unit = "m/m", i.help = "σ_xy per metre travelled [srr]";
+            if (k == "alpha4") i.unit = "m/rad", i.help = "σ_xy per radian turned [srt]";
+          }};
 }
 
-void parseWide(JsonFields& f, RbpfOptions& o) {
-  f.read("wideMatch", o.wideMatch);
-  f.read("wideMatchBelow", o.wideMatchBelow);
-  f.read("wideMinScore", o.wideMinScore);
-  f.read("wideLinearWindow", o.wide.linearWindow);
-  f.read("wideAngularWindow", o.wide.angularWindow);
-  f.read("wideAngularStep", o.wide.angularStep);
-  if (!(o.wideMatchBelow >= 0.0 && o.wideMatchBelow <= 1.0))
-    f.fail("wideMatchBelow", "expected a number in [0, 1]");
-  if (!(o.wideMinScore >= 0.0 && o.wideMinScore <= 1.0))
-    f.fail("wideMinScore", "expected a number in [0, 1]");
-  if (!(o.wide.linearWindow > 0.0 && o.wide.linearWindow <= 5.0))
-    f.fail("wideLinearWindow", "expected metres in (0, 5]");
-  if (!(o.wide.angularWindow > 0.0 && o.wide.angularWindow <= 3.1416))
-    f.fail("wideAngularWindow", "expected radians in (0, pi]");
-  f.requireNonNegative("wideAngularStep", o.wide.angularStep);
+void addMatchRows(OptionTable<RbpfOptions>& t) {
+  const auto m = [](auto member) {
+    return [member](auto& o) -> auto& { return o.match.*member; };
+  };
+  using S = ScanRefinerOptions;
+  t.add("searchHalfCells", m(&S::searchHalfCells), "steps", closedRange(0, 20),
+        "Correlative search: translations −k … k steps per axis [kernelSize]");
+  t.add("searchStep", m(&S::searchStep), "m", positive(), "Translation step [lstep]");
+  t.add("searchYawHalfSteps", m(&S::searchYawHalfSteps), "steps", closedRange(0, 20),
+        "Yaw offsets −j … j");
+  t.add("searchYawStep", m(&S::searchYawStep), "rad", nonNegative(), "Yaw step [astep]");
+  t.add("iterations", m(&S::iterations), "", closedRange(0, 1000),
+        "Gauss–Newton iterations at most");
+  t.add("matchBeamStride", m(&S::beamStride), "", closedRange(1, ScanOptions::kMaxBeamStride),
+        "Use every n-th endpoint for matching");
+  t.add("minMatchedFraction", m(&S::minMatchedFraction), "", closedRange(0, 1),
+        "A match explaining fewer endpoints falls back to odometry");
+}
+
+void addProposalRows(OptionTable<RbpfOptions>& t) {
+  using R = RbpfOptions;
+  t.add("sampleHalfSteps", &R::sampleHalfSteps, "steps", closedRange(0, 5),
+        "Improved proposal: poses on a (2k+1)³ lattice around the match");
+  t.add("sampleStepXY", &R::sampleStepXY, "m", positive(), "Lattice step in x, y [llsamplestep]");
+  t.add("sampleStepTheta", &R::sampleStepTheta, "rad", positive(),
+        "Lattice step in yaw [lasamplestep]");
+  t.add("minSigmaXY", &R::minSigmaXY, "m", positive(), "Smallest σ of the fitted Gaussian in x, y");
+  t.add("minSigmaTheta", &R::minSigmaTheta, "rad", positive(), "Smallest σ in yaw");
+  t.add("hessianCovariance", &R::hessianCovariance, "", unbounded(),
+        "Draw from (H + Σ_odo⁻¹)⁻¹ at the match instead of the lattice's spread");
+  t.add("weightGain", &R::weightGain, "", nonNegative(),
+        "Log weights grow by this times log η, the proposal's normaliser [1/(ogain·N)]");
+}
+
+void addOwnRows(OptionTable<RbpfOptions>& t) {
+  using R = RbpfOptions;
+  t.add("temporalUpdate", &R::temporalUpdate, "s", nonNegative(),
+        "Also update after this much time since the last update (0 = off)");
+  t.add("maxTurnRate", &R::maxTurnRate, "rad/s", nonNegative(),
+        "Also update at a scan turning faster than this (0 = off)");
+  t.add("refineIntermediate", &R::refineIntermediate, "", unbounded(),
+        "Scans between updates: refine their odometry pose on the best particle's map");
+  t.add("maxUrange", &R::maxUrange, "m", closedRange(1e-3, MappingOptions::kMaxSide),
+        "Beams up to this range are hits; longer ones only clear free space [maxUrange]");
+  t.add("sigma", &R::sigma, "m", positive(), "Endpoint σ of the likelihood field [sigma]");
+  t.add("maxDistance", &R::maxDistance, "m", positive(),
+        "Truncation of the distance transform, in [resolution, 15·resolution]");
+  t.add("matchPriorGain", &R::matchPriorGain, "", nonNegative(),
+        "Weight of the odometry prior in scan matching (0 = none)");
 }
 
 }  // namespace
 
+const OptionTable<RbpfOptions>& rbpfOptionTable() {
+  static const OptionTable<RbpfOptions> table = [] {
+    OptionTable<RbpfOptions> t;
+    t.nest("filter", &RbpfOptions::filter, filterOptionTable(), filterRule());
+    t.nest("mapping", &RbpfOptions::mapping, mappingOptionTable(), mappingRule());
+    t.nest("motion", &RbpfOptions::motion, motionOptionTable(), motionRule());
+    addOwnRows(t);
+    addMatchRows(t);
+    addWideMatchRows(t);
+    addProposalRows(t);
+    t.check([](const RbpfOptions& o, const OptionFail& fail) {
+      const double r = o.mapping.resolution;
+      if (!(o.maxDistance >= r && o.maxDistance <= 15.0 * r))
+        fail("maxDistance", "expected a number in [resolution, 15·resolution]");
+    });
+    return t;
+  }();
+  return table;
+}
+
 TiledGridParams RbpfOptions::gridParams() const {
   TiledGridParams p;
-  p.resolution = resolution;
-  p.logOddsHit = static_cast<float>(logOddsHit);
-  p.logOddsMiss = static_cast<float>(logOddsMiss);
-  p.logOddsMin = static_cast<float>(logOddsMin);
-  p.logOddsMax = static_cast<float>(logOddsMax);
-  p.occupiedLogOdds = logit(occupiedThreshold);
+  p.resolution = mapping.resolution;
+  p.logOddsHit = static_cast<float>(mapping.logOddsHit);
+  p.logOddsMiss = static_cast<float>(mapping.logOddsMiss);
+  p.logOddsMin = static_cast<float>(mapping.logOddsMin);
+  p.logOddsMax = static_cast<float>(mapping.logOddsMax);
+  p.occupiedLogOdds = logit(mapping.occupiedThreshold);
   p.maxDistance = maxDistance;
   return p;
 }
 
-void parseRbpfOptions(JsonFields& f, RbpfOptions& o) {
-  f.read("particles", o.particles);
-  f.read("linearUpdate", o.linearUpdate);
-  f.read("angularUpdate", o.angularUpdate);
-  f.read("temporalUpdate", o.temporalUpdate);
-  f.read("maxTurnRate", o.maxTurnRate);
-  f.requireNonNegative("temporalUpdate", o.temporalUpdate);
-  f.requireNonNegative("maxTurnRate", o.maxTurnRate);
-  f.read("resampleThreshold", o.resampleThreshold);
-  f.read("refineIntermediate", o.refineIntermediate);
-  f.read("resolution", o.resolution);
-  f.read("maxUrange", o.maxUrange);
-  f.read("logOddsHit", o.logOddsHit);
-  f.read("logOddsMiss", o.logOddsMiss);
-  f.read("logOddsMin", o.logOddsMin);
-  f.read("logOddsMax", o.logOddsMax);
-  f.read("occupiedThreshold", o.occupiedThreshold);
-  f.read("freeThreshold", o.freeThreshold);
-  f.read("sigma", o.sigma);
-  f.read("maxDistance", o.maxDistance);
-  parseMatch(f, o.match);
-  f.read("matchPriorGain", o.matchPriorGain);
-  f.requireNonNegative("matchPriorGain", o.matchPriorGain);
-  parseWide(f, o);
-  f.read("sampleHalfSteps", o.sampleHalfSteps);
-  f.read("sampleStepXY", o.sampleStepXY);
-  f.read("sampleStepTheta", o.sampleStepTheta);
-  f.read("minSigmaXY", o.minSigmaXY);
-  f.read("minSigmaTheta", o.minSigmaTheta);
-  f.read("hessianCovariance", o.hessianCovariance);
-  for (auto [key, value] : {std::pair{"srr", &o.srr},
-                            {"srt", &o.srt},
-                            {"str", &o.str},
-                            {"stt", &o.stt},
-                            {"sigmaXY0", &o.sigmaXY0},
-                            {"sigmaTheta0", &o.sigmaTheta0}}) {
-    f.read(key, *value);
-    f.requireNonNegative(key, *value);
-  }
-  f.read("weightGain", o.weightGain);
-  if (o.particles < 1 || o.particles > 10000)
-    f.fail("particles", "expected an integer in [1, 10000]");
-  f.requireNonNegative("linearUpdate", o.linearUpdate);
-  f.requireNonNegative("angularUpdate", o.angularUpdate);
-  if (!(o.resampleThreshold >= 0.0 && o.resampleThreshold <= 1.0))
-    f.fail("resampleThreshold", "expected a number in [0, 1]");
-  f.requireRange("resolution", o.resolution, MappingOptions::kMinResolution,
-                 MappingOptions::kMaxResolution);
-  f.requireRange("maxUrange", o.maxUrange, 1e-3, MappingOptions::kMaxSide);
-  f.requirePositive("logOddsHit", o.logOddsHit);
-  f.requireNonNegative("logOddsMiss", o.logOddsMiss);
-  if (!(o.logOddsMin < 0.0 && o.logOddsMax > 0.0))
-    f.fail("logOddsMin", "expected logOddsMin < 0 < logOddsMax");
-  if (!(o.occupiedThreshold > 0.5 && o.occupiedThreshold < 1.0))
-    f.fail("occupiedThreshold", "expected a number in (0.5, 1)");
-  if (!(o.freeThreshold > 0.0 && o.freeThreshold < 0.5))
-    f.fail("freeThreshold", "expected a number in (0, 0.5)");
-  f.requirePositive("sigma", o.sigma);
-  if (!(o.maxDistance >= o.resolution && o.maxDistance <= 15.0 * o.resolution))
-    f.fail("maxDistance", "expected a number in [resolution, 15·resolution]");
-  if (o.sampleHalfSteps < 0 || o.sampleHalfSteps > 5)
-    f.fail("sampleHalfSteps", "expected an integer in [0, 5]");
-  f.requirePositive("sampleStepXY", o.sampleStepXY);
-  f.requirePositive("sampleStepTheta", o.sampleStepTheta);
-  f.requirePositive("minSigmaXY", o.minSigmaXY);
-  f.requirePositive("minSigmaTheta", o.minSigmaTheta);
-  f.requireNonNegative("weightGain", o.weightGain);
-}
-
-nlohmann::json toJson(const RbpfOptions& o) {
-  const ScanRefinerOptions& m = o.match;
-  return {{"particles", o.particles},
-          {"linearUpdate", o.linearUpdate},
-          {"angularUpdate", o.angularUpdate},
-          {"temporalUpdate", o.temporalUpdate},
-          {"maxTurnRate", o.maxTurnRate},
-          {"resampleThreshold", o.resampleThreshold},
-          {"refineIntermediate", o.refineIntermediate},
-          {"resolution", o.resolution},
-          {"maxUrange", o.maxUrange},
-          {"logOddsHit", o.logOddsHit},
-          {"logOddsMiss", o.logOddsMiss},
-          {"logOddsMin", o.logOddsMin},
-          {"logOddsMax", o.logOddsMax},
-          {"occupiedThreshold", o.occupiedThreshold},
-          {"freeThreshold", o.freeThreshold},
-          {"sigma", o.sigma},
-          {"maxDistance", o.maxDistance},
-          {"searchHalfCells", m.searchHalfCells},
-          {"searchStep", m.searchStep},
-          {"searchYawHalfSteps", m.searchYawHalfSteps},
-          {"searchYawStep", m.searchYawStep},
-          {"iterations", m.iterations},
-          {"matchBeamStride", m.beamStride},
-          {"minMatchedFraction", m.minMatchedFraction},
-          {"matchPriorGain", o.matchPriorGain},
-          {"wideMatch", o.wideMatch},
-          {"wideMatchBelow", o.wideMatchBelow},
-          {"wideMinScore", o.wideMinScore},
-          {"wideLinearWindow", o.wide.linearWindow},
-          {"wideAngularWindow", o.wide.angularWindow},
-          {"wideAngularStep", o.wide.angularStep},
-          {"sampleHalfSteps", o.sampleHalfSteps},
-          {"sampleStepXY", o.sampleStepXY},
-          {"sampleStepTheta", o.sampleStepTheta},
-          {"minSigmaXY", o.minSigmaXY},
-          {"minSigmaTheta", o.minSigmaTheta},
-          {"hessianCovariance", o.hessianCovariance},
-          {"srr", o.srr},
-          {"srt", o.srt},
-          {"str", o.str},
-          {"stt", o.stt},
-          {"sigmaXY0", o.sigmaXY0},
-          {"sigmaTheta0", o.sigmaTheta0},
-          {"weightGain", o.weightGain}};
-}
+nlohmann::json toJson(const RbpfOptions& o) { return rbpfOptionTable().toJson(o); }
 
 }  // namespace pfslam

@@ -5,21 +5,41 @@
 // parameter names are given in brackets). Read from the preset's "rbpf" object.
 #include <cstddef>
 
-#include <nlohmann/json_fwd.hpp>
-
+#include "filter/filter_options.h"
+#include "mapping/mapping_options.h"
 #include "mapping/tiled_grid.h"
+#include "motion/motion_options.h"
 #include "observation/branch_bound_matcher.h"
 #include "observation/scan_refiner.h"
 
 namespace pfslam {
 
 struct RbpfOptions {
-  std::size_t particles = 30;
-  // The filter updates once the odometry has travelled linearUpdate metres or turned
-  // angularUpdate radians since the last update [linearUpdate, angularUpdate]; the scans
-  // between are placed by odometry from the last update.
-  double linearUpdate = 0.5;
-  double angularUpdate = 0.25;
+  // The shared components, nested (one name per concept, DESIGN.md, Configuration):
+  //  - filter: particles and the selective-resampling ratio (resample when
+  //    N_eff = 1/Σw² < resampleRatio · N) [particles, resampleThreshold];
+  //  - mapping: the per-particle maps (log-odds, tiled copy-on-write) [delta,
+  //    occupancy thresholds], and the update gate: the filter updates once the odometry
+  //    has travelled updateDistance metres or turned updateAngle radians since the last
+  //    update [linearUpdate, angularUpdate]; the scans between are placed by odometry
+  //    from the last update;
+  //  - motion: the odometry noise, standard deviations growing linearly with the motion
+  //    since the last update [srr, srt, str, stt]: σ_xy = alpha3·|Δt| + alpha4·|Δθ| +
+  //    sigmaX (metres, both axes), σ_θ = alpha2·|Δt| + alpha1·|Δθ| + sigmaTheta (radians).
+  FilterOptions filter{.particles = 30, .resampleRatio = 0.5};
+  MappingOptions mapping{.resolution = 0.05,
+                         .logOddsHit = 1.3862943611198906,
+                         .logOddsMiss = 0.4,
+                         .logOddsMin = -5.545177444479562,
+                         .logOddsMax = 5.545177444479562,
+                         .updateDistance = 0.5,
+                         .updateAngle = 0.25};
+  MotionOptions motion{.sigmaX = 0.01,
+                       .sigmaTheta = 0.005,
+                       .alpha1 = 0.2,
+                       .alpha2 = 0.1,
+                       .alpha3 = 0.1,
+                       .alpha4 = 0.1};
   // Adaptive updates: also update once temporalUpdate seconds have passed since the last
   // update [temporalUpdate] (0 = off), and at every scan whose odometry turn rate since
   // the previous scan exceeds maxTurnRate radians per second (0 = off), so that during
@@ -27,19 +47,10 @@ struct RbpfOptions {
   // instead of after angularUpdate radians of unchecked odometry.
   double temporalUpdate = 0.0;
   double maxTurnRate = 0.0;
-  double resampleThreshold = 0.5;  // resample when N_eff < resampleThreshold · N
   // Scans between updates: refine their odometry pose against the best particle's map.
   bool refineIntermediate = true;
 
-  // Per-particle maps (log-odds, tiled copy-on-write).
-  double resolution = 0.05;  // metres per cell [delta], 1 mm … 10 m (hard bound)
   double maxUrange = 20.0;   // metres: beams are hits up to this range, longer ones only clear
-  double logOddsHit = 1.3862943611198906;
-  double logOddsMiss = 0.4;
-  double logOddsMin = -5.545177444479562;
-  double logOddsMax = 5.545177444479562;
-  double occupiedThreshold = 0.65;  // probability above which a cell counts as occupied
-  double freeThreshold = 0.35;      // for the snapshot's thresholded view
 
   // Likelihood field: endpoint standard deviation (metres) [sigma] and the distance
   // transform's truncation (metres).
@@ -78,16 +89,6 @@ struct RbpfOptions {
   // tight. false = the lattice covariance (GMapping).
   bool hessianCovariance = false;
 
-  // Odometry noise, standard deviations growing linearly with the motion since the last
-  // update [srr, srt, str, stt]: σ_xy = srr·|Δt| + srt·|Δθ| + sigmaXY0 (metres),
-  // σ_θ = str·|Δt| + stt·|Δθ| + sigmaTheta0 (radians).
-  double srr = 0.1;
-  double srt = 0.1;
-  double str = 0.1;
-  double stt = 0.2;
-  double sigmaXY0 = 0.01;
-  double sigmaTheta0 = 0.005;
-
   // Log weights grow by weightGain · log η (η: the proposal's normaliser), a smoothing of
   // the likelihood so that weights do not collapse on one particle [1/(ogain·N)].
   double weightGain = 0.01;
@@ -95,8 +96,8 @@ struct RbpfOptions {
   TiledGridParams gridParams() const;
 };
 
-class JsonFields;
-void parseRbpfOptions(JsonFields& fields, RbpfOptions& options);
+// The schema rows (keys relative to the "rbpf" object).
+const OptionTable<RbpfOptions>& rbpfOptionTable();
 nlohmann::json toJson(const RbpfOptions& options);
 
 }  // namespace pfslam

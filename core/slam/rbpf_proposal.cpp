@@ -62,7 +62,8 @@ void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f
 
 Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
   const double t = std::hypot(u.x, u.y), r = std::abs(wrapAngle(u.theta));
-  return {o.srr * t + o.srt * r + o.sigmaXY0, o.str * t + o.stt * r + o.sigmaTheta0};
+  const MotionOptions& m = o.motion;  // GMapping's linear model (rbpf_options.h)
+  return {m.alpha3 * t + m.alpha4 * r + m.sigmaX, m.alpha2 * t + m.alpha1 * r + m.sigmaTheta};
 }
 
 ProposalResult improvedProposal(const LikelihoodField& field,

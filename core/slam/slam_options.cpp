@@ -2,79 +2,25 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "common/atomic_file.h"
-#include "common/json_fields.h"
+#include "slam/preset_migration.h"
 
 namespace pfslam {
+namespace {
 
-SlamOptions parseSlamOptions(const nlohmann::json& document) {
-  SlamOptions o;
-  JsonFields root(document, "");
-  std::string description;
-  root.read("description", description);
-  root.read("seed", o.seed);
-  const auto section = [&](const char* key, auto parse) {
-    JsonFields f = root.child(key);
-    parse(f);
-    f.finish();
-  };
-  section("filter", [&](JsonFields& f) { parseFilterOptions(f, o.filter); });
-  section("motion", [&](JsonFields& f) { parseMotionOptions(f, o.motion); });
-  section("scan", [&](JsonFields& f) { parseScanOptions(f, o.scan); });
-  section("mapping", [&](JsonFields& f) { parseMappingOptions(f, o.mapping); });
-  section("correlation", [&](JsonFields& f) { parseCorrelationOptions(f, o.correlation); });
-  section("texture", [&](JsonFields& f) { parseTextureOptions(f, o.texture); });
-  section("rbpf", [&](JsonFields& f) { parseRbpfOptions(f, o.rbpf); });
-  o.texture.resolution = o.mapping.resolution;
-  root.finish();
-  return o;
-}
-
-nlohmann::json toJson(const SlamOptions& o) {
-  return {{"seed", o.seed},
-          {"filter", toJson(o.filter)},
-          {"motion", toJson(o.motion)},
-          {"scan", toJson(o.scan)},
-          {"mapping", toJson(o.mapping)},
-          {"correlation", toJson(o.correlation)},
-          {"texture", toJson(o.texture)},
-          {"rbpf", toJson(o.rbpf)}};
-}
-
-nlohmann::json readPresetDocument(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string() + ": cannot open the preset");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(file.string() + ": invalid JSON: " + e.what());
+// Warnings go to `out` when given, to stderr otherwise (every caller sees them).
+void reportWarnings(const std::vector<std::string>& warnings, std::vector<std::string>* out) {
+  for (const auto& w : warnings) {
+    if (out) out->push_back(w);
+    else std::cerr << "pfslam: warning: " << w << '\n';
   }
 }
 
-SlamOptions loadSlamOptions(const std::filesystem::path& file) {
-  const nlohmann::json document = readPresetDocument(file);
-  try {
-    return parseSlamOptions(document);
-  } catch (const ConfigError& e) {
-    throw ConfigError(file.string() + ": " + e.what());
-  }
-}
-
-void saveSlamOptions(const std::filesystem::path& file, const SlamOptions& options) {
-  writeFileAtomically(file, [&](std::ostream& out) { out << toJson(options).dump(2) << '\n'; });
-}
-
-void applyOverride(nlohmann::json& document, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw ConfigError("--set " + assignment + ": expected key.path=value");
-  }
-  const std::string path = assignment.substr(0, eq);
-  const std::string text = assignment.substr(eq + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
-  if (value.is_discarded()) value = text;
+void setOptionValue(nlohmann::json& document, const std::string& path,
+                    const nlohmann::json& value) {
   nlohmann::json* node = &document;
   std::stringstream keys(path);
   std::string key, walked;
@@ -87,6 +33,88 @@ void applyOverride(nlohmann::json& document, const std::string& assignment) {
   }
   if (!node->is_object()) throw ConfigError(path + ": expected an object above the key");
   (*node)[key] = value;
+}
+
+}  // namespace
+
+const OptionTable<SlamOptions>& slamOptionTable() {
+  static const OptionTable<SlamOptions> table = [] {
+    using S = SlamOptions;
+    OptionTable<S> t;
+    t.add("seed", &S::seed, "", unbounded(),
+          "Random streams derive from (seed, step, particle): a seeded run is repeatable");
+    t.usedBy(kEnginePf | kEngineRbpf);
+    t.nest("filter", &S::filter, filterOptionTable(), {{}, kEnginePf, {}});
+    t.nest("motion", &S::motion, motionOptionTable(), {{}, kEnginePf, {}});
+    t.nest("scan", &S::scan, scanOptionTable(), {{}, kEngineDr | kEnginePf | kEngineRbpf, {}});
+    t.nest("mapping", &S::mapping, mappingOptionTable(), {{}, kEngineDr | kEnginePf, {}});
+    t.nest("correlation", &S::correlation, correlationOptionTable(), {{}, kEnginePf, {}});
+    t.nest("texture", &S::texture, textureOptionTable(), {{}, kEnginePf | kEngineRbpf, {}});
+    t.nest("rbpf", &S::rbpf, rbpfOptionTable(), {{}, kEngineRbpf, {}});
+    return t;
+  }();
+  return table;
+}
+
+SlamOptions parseSlamOptions(const nlohmann::json& document, std::vector<std::string>* warnings) {
+  if (!document.is_object()) throw ConfigError("options: expected an object");
+  nlohmann::json doc = document;
+  const std::vector<std::string> renamed = migratePresetDocument(doc);
+  reportWarnings(renamed, warnings);
+  if (const auto it = doc.find("description"); it != doc.end()) {
+    if (!it->is_string()) throw ConfigError("description: expected a string");
+    doc.erase(it);  // free text, not an option
+  }
+  SlamOptions o;
+  slamOptionTable().parse(doc, o);
+  o.texture.resolution = o.mapping.resolution;
+  return o;
+}
+
+nlohmann::json toJson(const SlamOptions& o) { return slamOptionTable().toJson(o); }
+
+nlohmann::json readPresetDocument(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string() + ": cannot open the preset");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(file.string() + ": invalid JSON: " + e.what());
+  }
+}
+
+SlamOptions loadSlamOptions(const std::filesystem::path& file,
+                            std::vector<std::string>* warnings) {
+  const nlohmann::json document = readPresetDocument(file);
+  try {
+    std::vector<std::string> renamed;
+    SlamOptions o = parseSlamOptions(document, &renamed);
+    for (auto& w : renamed) w = file.string() + ": " + w;
+    reportWarnings(renamed, warnings);
+    return o;
+  } catch (const ConfigError& e) {
+    throw ConfigError(file.string() + ": " + e.what());
+  }
+}
+
+void saveSlamOptions(const std::filesystem::path& file, const SlamOptions& options) {
+  writeFileAtomically(file, [&](std::ostream& out) { out << toJson(options).dump(2) << '\n'; });
+}
+
+void applyOverride(nlohmann::json& document, const std::string& assignment,
+                   std::vector<std::string>* warnings) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + assignment + ": expected key.path=value");
+  }
+  const std::string text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;
+  std::vector<std::string> renamed;
+  for (const std::string& path : renamedOptionKey(assignment.substr(0, eq), &renamed))
+    setOptionValue(document, path, value);
+  for (auto& w : renamed) w = "--set " + assignment + ": " + w;
+  reportWarnings(renamed, warnings);
 }
 
 std::vector<std::filesystem::path> presetSearchPath() {
@@ -113,6 +141,24 @@ std::filesystem::path findPreset(const std::string& nameOrPath) {
     looked.append(1, ' ').append(dir.string());
   }
   throw ConfigError("preset " + nameOrPath + ": not found (looked in" + looked + ")");
+}
+
+std::size_t engineParticles(const SlamOptions& o, const std::string& engine) {
+  if (engine == "rbpf") return o.rbpf.filter.particles;
+  return engine == "pf" ? o.filter.particles : 0;
+}
+
+std::string engineParticlesKey(const std::string& engine) {
+  if (engine == "rbpf") return "rbpf.filter.particles";
+  return engine == "pf" ? "filter.particles" : "";
+}
+
+const MappingOptions& engineMapping(const SlamOptions& o, const std::string& engine) {
+  return engine == "rbpf" ? o.rbpf.mapping : o.mapping;
+}
+
+MappingOptions& engineMapping(SlamOptions& o, const std::string& engine) {
+  return engine == "rbpf" ? o.rbpf.mapping : o.mapping;
 }
 
 std::string presetForFormat(const std::string& format) {

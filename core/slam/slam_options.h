@@ -29,22 +29,40 @@ struct SlamOptions {
   RbpfOptions rbpf;        // the "rbpf" engine (slam/rbpf_options.h)
 };
 
+// The schema of every option (common/option_schema.h): the component tables nested under
+// "filter", "motion", "scan", "mapping", "correlation", "texture", "rbpf", with the engines
+// that use each row.
+const OptionTable<SlamOptions>& slamOptionTable();
+
 // Parses a preset document ({"seed", "filter", "motion", "scan", "mapping",
-// "correlation", "texture", "rbpf"}, every section optional; "description" is free text). Throws
-// ConfigError.
-SlamOptions parseSlamOptions(const nlohmann::json& document);
+// "correlation", "texture", "rbpf"}, every section optional; "description" is free text).
+// Renamed keys of older presets are migrated (slam/preset_migration.h), one warning
+// each, appended to `warnings` (or written to stderr when null). Throws ConfigError.
+SlamOptions parseSlamOptions(const nlohmann::json& document,
+                             std::vector<std::string>* warnings = nullptr);
 nlohmann::json toJson(const SlamOptions& options);
 
 // Reads a preset file. Throws ConfigError naming the file for unreadable or invalid JSON.
 nlohmann::json readPresetDocument(const std::filesystem::path& file);
-SlamOptions loadSlamOptions(const std::filesystem::path& file);
+SlamOptions loadSlamOptions(const std::filesystem::path& file,
+                            std::vector<std::string>* warnings = nullptr);
 // Writes the options as a preset file (atomically).
 void saveSlamOptions(const std::filesystem::path& file, const SlamOptions& options);
 
 // Applies "a.b.c=value" to the document: value is parsed as JSON (number, true/false,
-// quoted string, …) and taken as a plain string otherwise. Throws ConfigError when the
+// quoted string, …) and taken as a plain string otherwise; a renamed key is written to
+// its new name with a warning (as parseSlamOptions). Throws ConfigError when the
 // assignment has no '=' or a path element is not an object.
-void applyOverride(nlohmann::json& document, const std::string& assignment);
+void applyOverride(nlohmann::json& document, const std::string& assignment,
+                   std::vector<std::string>* warnings = nullptr);
+
+// What an engine ("dr", "pf", "rbpf") reads of the shared components: its particle
+// count (0 for dr) and the key holding it ("" for dr), and its grid's options (rbpf:
+// rbpf.mapping; dr and pf: mapping).
+std::size_t engineParticles(const SlamOptions& options, const std::string& engine);
+std::string engineParticlesKey(const std::string& engine);
+const MappingOptions& engineMapping(const SlamOptions& options, const std::string& engine);
+MappingOptions& engineMapping(SlamOptions& options, const std::string& engine);
 
 // Folders searched for named presets: $PFSLAM_PRESETS_DIR, the source tree's
 // resources/presets, <exe>/../share/pfslam/presets, the install prefix's share folder.

@@ -1,68 +1,52 @@
 #include "texture/texture_options.h"
 
-#include <nlohmann/json.hpp>
-
-#include "common/json_fields.h"
-
 namespace pfslam {
 namespace {
 
-void validate(JsonFields& f, const TextureOptions& o) {
-  if (!(o.floorHeightMin < o.floorHeightMax)) {
-    f.fail("floorHeightMin", "expected floorHeightMin < floorHeightMax (metres)");
-  }
-  if (!(o.minDepth >= 0.0 && o.minDepth < o.maxDepth)) {
-    f.fail("minDepth", "expected 0 <= minDepth < maxDepth (metres)");
-  }
-  if (o.pixelStride < 1) f.fail("pixelStride", "expected an integer >= 1");
-  if (!(o.stereoScale > 0.0 && o.stereoScale <= 1.0)) {
-    f.fail("stereoScale", "expected a number in (0, 1]");
-  }
-  if (o.stereoNumDisparities < 16 || o.stereoNumDisparities % 16 != 0) {
-    f.fail("stereoNumDisparities", "expected a positive multiple of 16");
-  }
-  if (o.stereoBlockSize < 1 || o.stereoBlockSize % 2 == 0) {
-    f.fail("stereoBlockSize", "expected an odd integer >= 1");
-  }
-  if (o.stereoMatcher == TextureOptions::StereoMatcher::Bm && o.stereoBlockSize < 5) {
-    f.fail("stereoBlockSize", "expected an odd integer >= 5 for the block matcher");
-  }
-  if (!(o.growMargin >= 0.0)) f.fail("growMargin", "expected a non-negative number (metres)");
+void checkTexture(const TextureOptions& o, const OptionFail& fail) {
+  if (!(o.floorHeightMin < o.floorHeightMax))
+    fail("floorHeightMin", "expected floorHeightMin < floorHeightMax (metres)");
+  if (!(o.minDepth < o.maxDepth)) fail("minDepth", "expected 0 <= minDepth < maxDepth (metres)");
+  if (o.stereoNumDisparities % 16 != 0)
+    fail("stereoNumDisparities", "expected a positive multiple of 16");
+  if (o.stereoBlockSize % 2 == 0) fail("stereoBlockSize", "expected an odd integer >= 1");
+  if (o.stereoMatcher == TextureOptions::StereoMatcher::Bm && o.stereoBlockSize < 5)
+    fail("stereoBlockSize", "expected an odd integer >= 5 for the block matcher");
 }
 
 }  // namespace
 
-void parseTextureOptions(JsonFields& f, TextureOptions& o) {
-  using Blend = TextureOptions::Blend;
-  using Matcher = TextureOptions::StereoMatcher;
-  f.read("enabled", o.enabled);
-  f.read("floorHeightMax", o.floorHeightMax);
-  f.read("floorHeightMin", o.floorHeightMin);
-  f.read("maxDepth", o.maxDepth);
-  f.read("minDepth", o.minDepth);
-  f.readEnum("blend", o.blend, {{"runningMean", Blend::RunningMean}, {"latest", Blend::Latest}});
-  f.readEnum("stereoMatcher", o.stereoMatcher, {{"sgbm", Matcher::Sgbm}, {"bm", Matcher::Bm}});
-  f.read("pixelStride", o.pixelStride);
-  f.read("stereoScale", o.stereoScale);
-  f.read("stereoNumDisparities", o.stereoNumDisparities);
-  f.read("stereoBlockSize", o.stereoBlockSize);
-  f.read("growMargin", o.growMargin);
-  validate(f, o);
+const OptionTable<TextureOptions>& textureOptionTable() {
+  static const OptionTable<TextureOptions> table = [] {
+    using T = TextureOptions;
+    OptionTable<T> t;
+    t.add("enabled", &T::enabled, "", unbounded(), "Colour the floor cells from camera frames");
+    t.add("floorHeightMax", &T::floorHeightMax, "m", unbounded(),
+          "Points below this body height are floor");
+    t.add("floorHeightMin", &T::floorHeightMin, "m", unbounded(),
+          "Points below this body height are discarded as noise");
+    t.add("maxDepth", &T::maxDepth, "m", unbounded(), "Farther points along the optical axis are discarded");
+    t.add("minDepth", &T::minDepth, "m", nonNegative(), "Nearer points are discarded (Kinect minimum range)");
+    t.choice("blend", &T::blend, {"runningMean", "latest"},
+             "A cell's colour: the running mean of its samples or the latest one");
+    t.choice("stereoMatcher", &T::stereoMatcher, {"sgbm", "bm"},
+             "Stereo disparity: semi-global (cv::StereoSGBM) or block matching (cv::StereoBM)");
+    t.add("pixelStride", &T::pixelStride, "px", closedRange(1, 1e6),
+          "Use every n-th pixel in each direction");
+    t.add("stereoScale", &T::stereoScale, "", openClosed(0, 1),
+          "Rectified stereo images are scaled by this before matching");
+    t.add("stereoNumDisparities", &T::stereoNumDisparities, "px", closedRange(16, 1e6),
+          "Disparity search range in scaled pixels (a multiple of 16)");
+    t.add("stereoBlockSize", &T::stereoBlockSize, "px", closedRange(1, 255),
+          "Matching block size, odd (SGBM 1–11, BM 5–255)");
+    t.add("growMargin", &T::growMargin, "m", nonNegative(),
+          "Added around new points when the texture grid grows");
+    t.check(checkTexture);
+    return t;
+  }();
+  return table;
 }
 
-nlohmann::json toJson(const TextureOptions& o) {
-  return {{"enabled", o.enabled},
-          {"floorHeightMax", o.floorHeightMax},
-          {"floorHeightMin", o.floorHeightMin},
-          {"maxDepth", o.maxDepth},
-          {"minDepth", o.minDepth},
-          {"blend", o.blend == TextureOptions::Blend::Latest ? "latest" : "runningMean"},
-          {"stereoMatcher", o.stereoMatcher == TextureOptions::StereoMatcher::Bm ? "bm" : "sgbm"},
-          {"pixelStride", o.pixelStride},
-          {"stereoScale", o.stereoScale},
-          {"stereoNumDisparities", o.stereoNumDisparities},
-          {"stereoBlockSize", o.stereoBlockSize},
-          {"growMargin", o.growMargin}};
-}
+nlohmann::json toJson(const TextureOptions& o) { return textureOptionTable().toJson(o); }
 
 }  // namespace pfslam

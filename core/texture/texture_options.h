@@ -1,7 +1,7 @@
 #pragma once
 // Texture-mapping options (reports 002, 004): which image points count as floor, how
 // colours are blended per cell, and how stereo disparity is computed.
-#include <nlohmann/json_fwd.hpp>
+#include "common/option_schema.h"
 
 namespace pfslam {
 
@@ -28,10 +28,8 @@ struct TextureOptions {
   double growMargin = 5.0;  // metres added around new points when the grid grows
 };
 
-class JsonFields;
-// Reads the keys of one "texture" object into `options` (unknown keys are left to
-// fields.finish()); throws ConfigError naming the key for a value out of range.
-void parseTextureOptions(JsonFields& fields, TextureOptions& options);
+// The schema rows (keys relative to the "texture" object; resolution is not one of them).
+const OptionTable<TextureOptions>& textureOptionTable();
 nlohmann::json toJson(const TextureOptions& options);
 
 }  // namespace pfslam

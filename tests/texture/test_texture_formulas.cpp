@@ -10,7 +10,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.h"
-#include "common/json_fields.h"
 #include "support/temp_dir.h"
 #include "texture/kinect_model.h"
 #include "texture/texture_export.h"
@@ -204,26 +203,20 @@ class TestTextureFormulas : public QObject {
   void parsesOptions() {
     TextureOptions o;
     const nlohmann::json j{{"blend", "latest"}, {"pixelStride", 4}, {"maxDepth", 12.5}};
-    JsonFields f(j, "texture");  // keeps a reference to j
-    parseTextureOptions(f, o);
-    f.finish();
+    textureOptionTable().parse(j, o, "texture");
     QVERIFY(o.blend == TextureOptions::Blend::Latest);
     QCOMPARE(o.pixelStride, 4);
     QVERIFY(near(o.maxDepth, 12.5));
     TextureOptions back;
     const nlohmann::json written = toJson(o);
-    JsonFields again(written, "texture");
-    parseTextureOptions(again, back);
-    again.finish();
+    textureOptionTable().parse(written, back, "texture");
     QVERIFY(back.blend == o.blend && back.pixelStride == 4 && near(back.maxDepth, 12.5));
   }
 
   void rejectsBadOptions() {
     const auto parse = [](const nlohmann::json& j) {
       TextureOptions o;
-      JsonFields f(j, "texture");
-      parseTextureOptions(f, o);
-      f.finish();
+      textureOptionTable().parse(j, o, "texture");
     };
     const auto message = [&](const nlohmann::json& j) -> std::string {
       try {

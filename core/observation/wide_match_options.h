@@ -1,0 +1,26 @@
+#pragma once
+// The schema rows of wide-window recovery (branch_bound_matcher.h), declared once for
+// every engine that offers it (the "correlation" and "rbpf" objects hold them at their own
+// level): any options struct with members wideMatch, wideMatchBelow, wideMinScore and
+// `WideMatchOptions wide`.
+#include "common/option_schema.h"
+
+namespace pfslam {
+
+template <class T>
+void addWideMatchRows(OptionTable<T>& t) {
+  t.add("wideMatch", &T::wideMatch, "", unbounded(),
+        "Branch-and-bound search over a wide window when the local match explains too little");
+  t.add("wideMatchBelow", &T::wideMatchBelow, "", closedRange(0, 1),
+        "Search wide when fewer than this fraction of endpoints lie on or next to the map");
+  t.add("wideMinScore", &T::wideMinScore, "", closedRange(0, 1),
+        "Accept the wide match only when its mean endpoint score reaches this");
+  t.add("wideLinearWindow", [](auto& o) -> auto& { return o.wide.linearWindow; }, "m",
+        openClosed(0, 5), "Half-width of the wide search's translation window");
+  t.add("wideAngularWindow", [](auto& o) -> auto& { return o.wide.angularWindow; }, "rad",
+        openClosed(0, 3.1416), "Half-width of the wide search's yaw window");
+  t.add("wideAngularStep", [](auto& o) -> auto& { return o.wide.angularStep; }, "rad",
+        nonNegative(), "Yaw step of the wide search (0 = from the resolution, Hess 2016)");
+}
+
+}  // namespace pfslam

@@ -44,6 +44,7 @@ add_library(pfslam_widgets STATIC
   panels/display_panel.cpp
   panels/parameters_panel.cpp
   panels/parameters_panel_rbpf.cpp
+  panels/option_fields.cpp
   panels/playback_panel.cpp
   panels/sweeps_panel.cpp
   plots/plots_panel.cpp

@@ -83,7 +83,7 @@ std::string optionsMarkdown() {
   out << "# Options reference\n\n"
          "Generated from the option schema (core/slam/slam_options.cpp: slamOptionTable(), the\n"
          "component tables in core/*/\\*_options.cpp) by `pfslam options --markdown`; do not\n"
-         "edit by hand (test_options_reference fails when this file is out of date).\n"
+         "edit by hand (test_option_schema fails when this file is out of date).\n"
          "Keys are paths in a preset (resources/presets/*.json) and in `pfslam run --set\n"
          "key=value`. Ranges are hard bounds: a value outside is an error naming the key.\n";
   std::string current = "\x01";

@@ -12,6 +12,9 @@ pfslam_add_test(test_engine_map SOURCES test_engine_map.cpp
 pfslam_add_test(test_slam_options SOURCES test_slam_options.cpp
   LIBS pfslam_slam LABELS slam TIMEOUT 60)
 target_compile_definitions(test_slam_options PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
+pfslam_add_test(test_option_schema SOURCES test_option_schema.cpp
+  LIBS pfslam_slam LABELS slam TIMEOUT 60)
+target_compile_definitions(test_option_schema PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 pfslam_add_test(test_result_writers SOURCES test_result_writers.cpp
   LIBS pfslam_io pfslam_eval LABELS slam TIMEOUT 60)
 pfslam_add_test(test_slam_engines SOURCES test_slam_engines.cpp

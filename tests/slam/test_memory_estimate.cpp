@@ -54,9 +54,9 @@ class TestMemoryEstimate : public QObject {
     QCOMPARE(e.driving().option, std::string("filter.particles"));
     QCOMPARE(e.driving().bytes, 160e9);
     o.filter.particles = 100;
-    o.rbpf.particles = 10000;
+    o.rbpf.filter.particles = 10000;
     QCOMPARE(estimateRunMemory(o, {"rbpf"}, syntheticDataset()).driving().option,
-             std::string("rbpf.particles"));
+             std::string("rbpf.filter.particles"));
   }
 
   void byteSizesParseAndFormat() {

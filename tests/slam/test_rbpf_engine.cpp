@@ -49,8 +49,12 @@ class TestRbpfEngine : public QObject {
     QCOMPARE(parseError(R"({"rbpf": {"sigma": 0}})"),
              std::string("rbpf.sigma: expected a positive number"));
     QCOMPARE(parseError(R"({"rbpf": {"sigmaa": 0.05}})"), std::string("rbpf.sigmaa: unknown key"));
-    QCOMPARE(parseError(R"({"rbpf": {"particles": "many"}})"),
-             std::string("rbpf.particles: expected a non-negative integer"));
+    QCOMPARE(parseError(R"({"rbpf": {"filter": {"particles": "many"}}})"),
+             std::string("rbpf.filter.particles: expected a non-negative integer"));
+    QCOMPARE(parseError(R"({"rbpf": {"filter": {"particles": 10001}}})"),
+             std::string("rbpf.filter.particles: expected a value in [1, 10000], got 10001"));
+    QCOMPARE(parseError(R"({"rbpf": {"filter": {"resampler": "systematic"}}})"),
+             std::string("rbpf.filter.resampler: unknown key"));  // rbpf: stratified only
     QCOMPARE(parseError(R"({"rbpf": {"matchBeamStride": 0}})"),
              std::string("rbpf.matchBeamStride: expected a value in [1, 10000], got 0"));
     SlamOptions o;
@@ -72,8 +76,8 @@ class TestRbpfEngine : public QObject {
   }
   void particlesShareMapTilesAfterResampling() {
     SlamOptions o = demoOptions();
-    o.rbpf.particles = 20;
-    o.rbpf.resampleThreshold = 1.0;  // resample at every update
+    o.rbpf.filter.particles = 20;
+    o.rbpf.filter.resampleRatio = 1.0;  // resample at every update
     RbpfEngine engine(o);
     engine.reset(dataset_);
     bool resampled = false;
@@ -109,8 +113,8 @@ class TestRbpfEngine : public QObject {
     // Distance and angle thresholds out of reach: only the first scan updates, unless the
     // time since the last update or the turn rate between scans forces one.
     SlamOptions o = demoOptions();
-    o.rbpf.particles = 4;
-    o.rbpf.linearUpdate = o.rbpf.angularUpdate = 1e9;
+    o.rbpf.filter.particles = 4;
+    o.rbpf.mapping.updateDistance = o.rbpf.mapping.updateAngle = 1e9;
     const auto updates = [&](const SlamOptions& options) {
       RbpfEngine engine(options);
       engine.reset(dataset_);

@@ -170,18 +170,18 @@ class TestPanels : public QObject {
     ParametersPanel panel;
     panel.show();
     QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
-    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.particles"));
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
     QVERIFY(particles);
     QVERIFY(!particles->toolTip().isEmpty());
     typeInto(particles, "42");
-    QCOMPARE(panel.options().rbpf.particles, std::size_t{42});
+    QCOMPARE(panel.options().rbpf.filter.particles, std::size_t{42});
     QCOMPARE(panel.options().filter.particles, SlamOptions{}.filter.particles);
     QCOMPARE(spy.last().at(1).toBool(), true);
-    auto* turn = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.angularUpdate"));
+    auto* turn = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.mapping.updateAngle"));
     QVERIFY(turn);
     QCOMPARE(turn->suffix(), QString(" °"));
     turn->setValue(90.0);
-    QVERIFY(std::abs(panel.options().rbpf.angularUpdate - 3.14159265358979 / 2.0) < 1e-9);
+    QVERIFY(std::abs(panel.options().rbpf.mapping.updateAngle - 3.14159265358979 / 2.0) < 1e-9);
   }
 
   // Scrolling the form over a field that has no focus leaves its value (and the run) alone.

@@ -1,9 +1,10 @@
 #pragma once
 // ParametersPanel: the SLAM options as a form — particles and resampling, motion noise
 // (σ and α1–α4), laser-grid correlation, the occupancy grid, texture and the "rbpf"
-// engine's options — each field with its unit,
-// range and an explanatory tooltip; presets (load, save as, reset to default) through
-// slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
+// engine's options — each field with the unit, range and help of its row in the option
+// schema (slamOptionTable(); panels/option_fields.h); an edit is parsed like a preset
+// and refused with the parser's message when invalid; presets (load, save as, reset to
+// default) through slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
 // (the run restarts); the occupied/free thresholds only change the thresholded view
 // and the exported map and emit optionsChanged(…, false).
 // Fields whose value differs from the preset shown are marked (bold label, a reset
@@ -26,8 +27,7 @@ class QSpinBox;
 
 namespace pfslam {
 
-struct DoubleFieldSpec;
-struct IntFieldSpec;
+struct OptionLook;
 
 class ParametersPanel : public QWidget {
   Q_OBJECT
@@ -73,20 +73,19 @@ class ParametersPanel : public QWidget {
   void presetApplied();
   // A preset action failed (message names the file and the problem).
   void presetError(const QString& message);
+  // An edit was refused by the option parser (the message names the key); the form
+  // shows the value still in force.
+  void editRejected(const QString& message);
 
  private:
-  using DoubleRef = std::function<double&(SlamOptions&)>;
-  using IntGet = std::function<long long(const SlamOptions&)>;
-  using IntSet = std::function<void(SlamOptions&, long long)>;
-  void addDouble(QFormLayout* form, const QString& key, const QString& label,
-                 const DoubleFieldSpec& spec, DoubleRef ref, bool restart = true,
-                 double displayScale = 1.0);
-  void addInt(QFormLayout* form, const QString& key, const QString& label, const IntFieldSpec& spec,
-              IntGet get, IntSet set);
-  void addChoice(QFormLayout* form, const QString& key, const QString& label,
-                 const QStringList& items, const QString& tooltip,
-                 std::function<int(const SlamOptions&)> get,
-                 std::function<void(SlamOptions&, int)> set);
+  // A field for the schema's option `key` (range, unit, tooltip from its row); edits go
+  // through applyEdit. `restart` = false for display-only options.
+  void addOption(QFormLayout* form, const char* key, const QString& label,
+                 const OptionLook& look, bool restart = true);
+  // Parses the form with `value` for `option` as a preset would be parsed: valid → kept
+  // and optionsChanged; invalid → the parser's message shown (editRejected), not applied.
+  void applyEdit(const OptionField<SlamOptions>& option, const nlohmann::json& value,
+                 bool restart);
   QWidget* buildPresetRow();
   QWidget* buildFilterGroup();
   QWidget* buildMotionGroup();
@@ -117,6 +116,7 @@ class ParametersPanel : public QWidget {
   QString defaultPreset_ = "default";
   QString presetName_;
   QLabel* source_ = nullptr;
+  QLabel* error_ = nullptr;  // the parser's message for a refused edit
   QLabel* particleCost_ = nullptr;              // setCostText(), under filter.particles
   QLabel* gridCost_ = nullptr;                  // setCostText(), under mapping.resolution
   std::vector<std::function<void()>> loaders_;  // push options_ into each field

@@ -221,6 +221,8 @@ void MainWindow::connectPanels() {
   });
   connect(parametersPanel_, &ParametersPanel::presetError, this,
           [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+  connect(parametersPanel_, &ParametersPanel::editRejected, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 8000); });
   connect(displayPanel_, &DisplayPanel::sceneOptionsChanged, mapView_, &MapView::setSceneOptions);
   connect(displayPanel_, &DisplayPanel::sideBySideChanged, actions_.sideBySide,
           &QAction::setChecked);
@@ -339,8 +341,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
     if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
       unavailable.emplace_back(QString::fromStdString(name), QString::fromStdString(reason));
   displayPanel_->setUnavailableEngines(unavailable);
-  mapView_->setThresholds(settings_.slam.mapping.occupiedThreshold,
-                          settings_.slam.mapping.freeThreshold);
+  showThresholds();
   plotsPanel_->setRelations(opened.relations, opened.relationsFile);
   if (!opened.warning.isEmpty()) statusBar()->showMessage(opened.warning, 10000);
   if (!kept.isEmpty()) {
@@ -399,6 +400,13 @@ void MainWindow::onParametersChanged(bool restartNeeded) {
   const MappingOptions& m = parametersPanel_->options().mapping;
   settings_.slam.mapping.occupiedThreshold = m.occupiedThreshold;
   settings_.slam.mapping.freeThreshold = m.freeThreshold;
+  showThresholds();
+}
+
+// The thresholds of the engine shown (rbpf: rbpf.mapping.*; dr, pf: mapping.*), the
+// same its own map image uses.
+void MainWindow::showThresholds() {
+  const MappingOptions& m = engineMapping(settings_.slam, settings_.primaryEngine);
   mapView_->setThresholds(m.occupiedThreshold, m.freeThreshold);
 }
 
@@ -429,8 +437,7 @@ void MainWindow::showRunCost() {
 void MainWindow::applySettings() {
   settings_.slam = parametersPanel_->options();
   datasetPanel_->applyTo(settings_);
-  mapView_->setThresholds(settings_.slam.mapping.occupiedThreshold,
-                          settings_.slam.mapping.freeThreshold);
+  showThresholds();
   session_->setSettings(settings_);
 }
 

@@ -104,6 +104,7 @@ class MainWindow : public QMainWindow {
   bool acceptRunCost();
   void showRunCost();
   void applySettings();
+  void showThresholds();  // the shown engine's occupancy thresholds → the map view
   void showError(const QString& title, const QString& message);
   // Where the open dialogs start: the folder of the last dataset opened.
   QString lastDataFolder() const;

@@ -38,8 +38,9 @@ void MainWindow::writeMapFiles(const QString& pgm) {
   if (!frame || !frame->pf || !frame->pf->grid)
     throw Error(pgm.toStdString() + ": there is no map yet (run at least one step)");
   GridImage grid = *frame->pf->grid;  // with the thresholds set in the Parameters panel
-  grid.occupiedThreshold = settings_.slam.mapping.occupiedThreshold;
-  grid.freeThreshold = settings_.slam.mapping.freeThreshold;
+  const MappingOptions& m = engineMapping(settings_.slam, settings_.primaryEngine);
+  grid.occupiedThreshold = m.occupiedThreshold;
+  grid.freeThreshold = m.freeThreshold;
   const QFileInfo info(pgm);
   const QString yaml = info.dir().filePath(info.completeBaseName() + ".yaml");
   writeMap(pgm.toStdString(), yaml.toStdString(), grid);

@@ -22,7 +22,7 @@ double stepCost(const RunSettings& s) {
     const auto& c = s.slam.correlation;
     const double window = (2.0 * c.windowHalfCells + 1.0) * (2.0 * c.windowHalfCells + 1.0);
     if (e == "pf") cost += static_cast<double>(s.slam.filter.particles) * window * c.yawOffsets;
-    if (e == "rbpf") cost += static_cast<double>(s.slam.rbpf.particles) * 100.0;
+    if (e == "rbpf") cost += static_cast<double>(s.slam.rbpf.filter.particles) * 100.0;
   }
   return cost;
 }

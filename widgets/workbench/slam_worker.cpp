@@ -168,7 +168,7 @@ void SlamWorker::beginRun(PreparedRun prepared) {
   history_->clear(std::max<std::size_t>(1, session_->events().size() / kTargetRecorded));
   pending_ = std::make_shared<StepBatch>();
   pending_->restart = true;
-  pending_->particleCount = settings_.slam.filter.particles;
+  pending_->particleCount = engineParticles(settings_.slam, settings_.primaryEngine);
   history_->add(frameNow());  // step 0: the state before the first event
   restartPacing();
   publish(true);
@@ -318,7 +318,7 @@ void SlamWorker::flushStats() {
   if (pending_->pf.empty() && !pending_->restart) return;
   emit statsAvailable(pending_);
   pending_ = std::make_shared<StepBatch>();
-  pending_->particleCount = settings_.slam.filter.particles;
+  pending_->particleCount = engineParticles(settings_.slam, settings_.primaryEngine);
 }
 
 void SlamWorker::publish(bool force) {

@@ -19,6 +19,10 @@ endif()
 pfslam_add_test(test_cli_limits SOURCES test_cli_limits.cpp LIBS pfslam_common Qt6::Core
   LABELS app TIMEOUT 300)
 add_dependencies(test_cli_limits pfslam)
+pfslam_add_test(test_cli_options SOURCES test_cli_options.cpp
+  LIBS pfslam_common nlohmann_json::nlohmann_json Qt6::Core LABELS app TIMEOUT 120)
+target_compile_definitions(test_cli_options PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_options pfslam)
 pfslam_add_test(test_run_kill SOURCES test_run_kill.cpp
   LIBS pfslam_common nlohmann_json::nlohmann_json LABELS app TIMEOUT 300)
 add_dependencies(test_run_kill pfslam)

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -235,6 +236,47 @@ class TestPanels : public QObject {
     QCOMPARE(temperature->value(), before);
     QCOMPARE(score->currentIndex(), index);
     QCOMPARE(spy.size(), 0);
+  }
+
+  // Issue 13: ranges, units and tooltips come from the option schema, and an edit goes
+  // through the parser: refused with its message (naming the key), not applied.
+  void fieldsReadTheSchemaAndEditsAreValidated() {
+    ParametersPanel panel;
+    panel.show();
+    auto* window = qobject_cast<QSpinBox*>(panel.field("correlation.windowHalfCells"));
+    QVERIFY(window);
+    QCOMPARE(window->maximum(), 24);  // the parser's bound (the form had its own, 20)
+    QVERIFY(window->toolTip().contains("Key: correlation.windowHalfCells"));
+    QVERIFY(window->toolTip().contains("Used by: pf"));
+    auto* rbpfParticles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
+    QCOMPARE(rbpfParticles->maximum(), 10000);
+    QVERIFY(rbpfParticles->toolTip().contains("Used by: rbpf"));
+
+    QSignalSpy changed(&panel, &ParametersPanel::optionsChanged);
+    QSignalSpy rejected(&panel, &ParametersPanel::editRejected);
+    auto* temperature = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.temperature"));
+    const double before = panel.options().correlation.temperature;
+    typeInto(temperature, "0");  // the schema: > 0
+    QCOMPARE(changed.size(), 0);
+    QCOMPARE(rejected.size(), 1);
+    QCOMPARE(rejected.last().at(0).toString(),
+             QString("correlation.temperature: expected a positive number"));
+    auto* error = panel.findChild<QLabel*>("parameters.error");
+    QVERIFY(error && error->isVisible());
+    QCOMPARE(error->text(), rejected.last().at(0).toString());
+    QCOMPARE(panel.options().correlation.temperature, before);
+    QCOMPARE(temperature->value(), before);  // the form shows the value in force
+    // A check across fields: free above occupied is refused too.
+    auto* free = qobject_cast<QDoubleSpinBox*>(panel.field("mapping.freeThreshold"));
+    typeInto(free, "0.9");
+    QCOMPARE(rejected.size(), 2);
+    QVERIFY(rejected.last().at(0).toString().startsWith("mapping.occupiedThreshold:"));
+    QCOMPARE(panel.options().mapping.freeThreshold, SlamOptions{}.mapping.freeThreshold);
+    // A valid edit clears the message and is applied.
+    typeInto(temperature, "2.5");
+    QCOMPARE(panel.options().correlation.temperature, 2.5);
+    QVERIFY(!error->isVisible());
+    QCOMPARE(changed.size(), 1);
   }
 };
 

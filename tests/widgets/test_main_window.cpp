@@ -11,6 +11,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QLabel>
@@ -287,6 +288,34 @@ class TestMainWindow : public QObject {
     // Choosing the main engine as its own comparison is no comparison.
     comparison->setCurrentIndex(comparison->findData("pf"));
     QCOMPARE(window.displayPanel()->comparisonEngine(), QString());
+  }
+
+  // Issue 13: with rbpf shown, the N_eff axis is sized from rbpf's particles (it was
+  // filter.particles, 100, for rbpf's 30) and the view thresholds from rbpf.mapping (the
+  // rbpf map image's own; it was mapping.*).
+  void rbpfShownUsesRbpfsOwnOptions() {
+    MainWindow window(noDataset());
+    window.show();
+    window.openPath(qpath(log_));
+    QVERIFY(waitForDataset(window, qpath(log_)));
+    auto* occupied = qobject_cast<QDoubleSpinBox*>(
+        window.parametersPanel()->field("rbpf.mapping.occupiedThreshold"));
+    QVERIFY(occupied);
+    occupied->setValue(0.8);  // restarts the run
+    QComboBox* primary = window.displayPanel()->primaryEngineBox();
+    QComboBox* comparison = window.displayPanel()->comparisonEngineBox();
+    comparison->setCurrentIndex(comparison->findData(QString()));
+    primary->setCurrentIndex(primary->findData("rbpf"));
+    QVERIFY(waitForFrame(window, [](const RunFrame& f) { return f.pf && f.pf->engine == "rbpf"; }));
+    QVERIFY(stepUpdates(window, 3));
+    const SlamOptions& o = window.settings().slam;
+    QVERIFY(o.rbpf.filter.particles != o.filter.particles);
+    QVERIFY(QTest::qWaitFor([&] { return window.session().pfHistory().particleCount > 0; }, kWaitMs));
+    QCOMPARE(window.session().pfHistory().particleCount, o.rbpf.filter.particles);
+    QCOMPARE(o.rbpf.mapping.occupiedThreshold, 0.8);
+    QCOMPARE(window.mapView()->sceneOptions().occupiedThreshold, 0.8);
+    QCOMPARE(window.mapView()->sceneOptions().freeThreshold, o.rbpf.mapping.freeThreshold);
+    QVERIFY(o.mapping.occupiedThreshold != 0.8);
   }
 
   void startsSideBySideWhenAsked() {

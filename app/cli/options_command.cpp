@@ -18,9 +18,12 @@ void registerOptionsCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--markdown", *markdown, "print the options reference (docs/options.md)")
       ->excludes(jsonFlag);
   cmd->callback([json, markdown, &exitCode] {
-    if (*json) std::cout << optionsJson().dump(2) << '\n';
-    else if (*markdown) std::cout << optionsMarkdown();
-    else std::cout << optionsText();
+    if (*json)
+      std::cout << optionsJson().dump(2) << '\n';
+    else if (*markdown)
+      std::cout << optionsMarkdown();
+    else
+      std::cout << optionsText();
     exitCode = 0;
   });
 }

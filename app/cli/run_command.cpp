@@ -27,9 +27,9 @@
 #include "io/trajectory_io.h"
 #include "slam/engine_factory.h"
 #include "slam/memory_estimate.h"
+#include "slam/preset_migration.h"
 #include "slam/run_report.h"
 #include "slam/run_session.h"
-#include "slam/preset_migration.h"
 #include "slam/slam_options.h"
 #include "texture/texture_export.h"
 

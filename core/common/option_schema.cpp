@@ -70,17 +70,22 @@ std::string checkOptionValue(const OptionInfo& info, const nlohmann::json& value
   }
   const std::string range = optionBoundsText(info);
   return (range.starts_with("[") || range.starts_with("(") ? "expected a value in "
-                                                            : "expected a value ") +
+                                                           : "expected a value ") +
          range + ", got " + optionNumberText(v);
 }
 
 const char* optionTypeName(OptionType type) {
   switch (type) {
-    case OptionType::Integer: return "integer";
-    case OptionType::Count: return "count";
-    case OptionType::Number: return "number";
-    case OptionType::Boolean: return "boolean";
-    case OptionType::Choice: return "choice";
+    case OptionType::Integer:
+      return "integer";
+    case OptionType::Count:
+      return "count";
+    case OptionType::Number:
+      return "number";
+    case OptionType::Boolean:
+      return "boolean";
+    case OptionType::Choice:
+      return "choice";
   }
   return "";
 }

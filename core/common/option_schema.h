@@ -34,11 +34,21 @@ struct OptionBounds {
   bool minOpen = false;
   bool maxOpen = false;
 };
-inline OptionBounds unbounded() { return {}; }
-inline OptionBounds closedRange(double lo, double hi) { return {lo, hi, false, false}; }
-inline OptionBounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
-inline OptionBounds nonNegative() { return {0.0, std::numeric_limits<double>::infinity()}; }
-inline OptionBounds openClosed(double lo, double hi) { return {lo, hi, true, false}; }
+inline OptionBounds unbounded() {
+  return {};
+}
+inline OptionBounds closedRange(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+inline OptionBounds positive() {
+  return {0.0, std::numeric_limits<double>::infinity(), true};
+}
+inline OptionBounds nonNegative() {
+  return {0.0, std::numeric_limits<double>::infinity()};
+}
+inline OptionBounds openClosed(double lo, double hi) {
+  return {lo, hi, true, false};
+}
 
 struct OptionInfo {
   std::string key;  // path in the preset document, "filter.particles"
@@ -148,9 +158,8 @@ class OptionTable {
     }
     for (const auto& c : sub.checks()) {
       checks_.push_back([ref, c, prefix](const T& o, const OptionFail& fail) {
-        c(std::invoke(ref, o), [&](const std::string& key, const std::string& what) {
-          fail(join(prefix, key), what);
-        });
+        c(std::invoke(ref, o),
+          [&](const std::string& key, const std::string& what) { fail(join(prefix, key), what); });
       });
     }
     return *this;
@@ -205,10 +214,14 @@ class OptionTable {
  private:
   template <class V>
   static constexpr OptionType typeOf() {
-    if constexpr (std::is_same_v<V, bool>) return OptionType::Boolean;
-    else if constexpr (std::is_floating_point_v<V>) return OptionType::Number;
-    else if constexpr (std::is_unsigned_v<V>) return OptionType::Count;
-    else return OptionType::Integer;
+    if constexpr (std::is_same_v<V, bool>)
+      return OptionType::Boolean;
+    else if constexpr (std::is_floating_point_v<V>)
+      return OptionType::Number;
+    else if constexpr (std::is_unsigned_v<V>)
+      return OptionType::Count;
+    else
+      return OptionType::Integer;
   }
   static nlohmann::json::json_pointer pointer(std::string key) {
     for (char& c : key)

@@ -5,7 +5,8 @@ namespace pfslam {
 const OptionTable<FilterOptions>& filterOptionTable() {
   static const OptionTable<FilterOptions> table = [] {
     OptionTable<FilterOptions> t;
-    t.add("particles", &FilterOptions::particles, "particles", closedRange(1, FilterOptions::kMaxParticles),
+    t.add("particles", &FilterOptions::particles, "particles",
+          closedRange(1, FilterOptions::kMaxParticles),
           "Number of particles N; each step costs proportionally more");
     t.add("resampleRatio", &FilterOptions::resampleRatio, "× N", closedRange(0, 1),
           "Resample when N_eff = 1/Σw² falls below this fraction of N (0 = never, 1 = always)");
@@ -17,6 +18,8 @@ const OptionTable<FilterOptions>& filterOptionTable() {
   return table;
 }
 
-nlohmann::json toJson(const FilterOptions& o) { return filterOptionTable().toJson(o); }
+nlohmann::json toJson(const FilterOptions& o) {
+  return filterOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

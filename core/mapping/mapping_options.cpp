@@ -7,8 +7,8 @@ const OptionBounds kProbability{0.0, 1.0, true, true};
 
 void addGridRows(OptionTable<MappingOptions>& t) {
   using M = MappingOptions;
-  t.add("resolution", &M::resolution, "m",
-        closedRange(M::kMinResolution, M::kMaxResolution), "Side of one grid cell");
+  t.add("resolution", &M::resolution, "m", closedRange(M::kMinResolution, M::kMaxResolution),
+        "Side of one grid cell");
   t.add("initialSize", &M::initialSize, "m", closedRange(M::kMinResolution, M::kMaxSide),
         "Side of the square grid at the start (at least one cell)");
   t.add("growMargin", &M::growMargin, "m", closedRange(0, M::kMaxSide),
@@ -72,7 +72,11 @@ const OptionTable<ScanOptions>& scanOptionTable() {
   return table;
 }
 
-nlohmann::json toJson(const MappingOptions& o) { return mappingOptionTable().toJson(o); }
-nlohmann::json toJson(const ScanOptions& o) { return scanOptionTable().toJson(o); }
+nlohmann::json toJson(const MappingOptions& o) {
+  return mappingOptionTable().toJson(o);
+}
+nlohmann::json toJson(const ScanOptions& o) {
+  return scanOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

@@ -23,6 +23,8 @@ const OptionTable<MotionOptions>& motionOptionTable() {
   return table;
 }
 
-nlohmann::json toJson(const MotionOptions& o) { return motionOptionTable().toJson(o); }
+nlohmann::json toJson(const MotionOptions& o) {
+  return motionOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

@@ -30,6 +30,8 @@ const OptionTable<CorrelationOptions>& correlationOptionTable() {
   return table;
 }
 
-nlohmann::json toJson(const CorrelationOptions& o) { return correlationOptionTable().toJson(o); }
+nlohmann::json toJson(const CorrelationOptions& o) {
+  return correlationOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

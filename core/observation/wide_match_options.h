@@ -15,12 +15,15 @@ void addWideMatchRows(OptionTable<T>& t) {
         "Search wide when fewer than this fraction of endpoints lie on or next to the map");
   t.add("wideMinScore", &T::wideMinScore, "", closedRange(0, 1),
         "Accept the wide match only when its mean endpoint score reaches this");
-  t.add("wideLinearWindow", [](auto& o) -> auto& { return o.wide.linearWindow; }, "m",
-        openClosed(0, 5), "Half-width of the wide search's translation window");
-  t.add("wideAngularWindow", [](auto& o) -> auto& { return o.wide.angularWindow; }, "rad",
-        openClosed(0, 3.1416), "Half-width of the wide search's yaw window");
-  t.add("wideAngularStep", [](auto& o) -> auto& { return o.wide.angularStep; }, "rad",
-        nonNegative(), "Yaw step of the wide search (0 = from the resolution, Hess 2016)");
+  t.add(
+      "wideLinearWindow", [](auto& o) -> auto& { return o.wide.linearWindow; }, "m",
+      openClosed(0, 5), "Half-width of the wide search's translation window");
+  t.add(
+      "wideAngularWindow", [](auto& o) -> auto& { return o.wide.angularWindow; }, "rad",
+      openClosed(0, 3.1416), "Half-width of the wide search's yaw window");
+  t.add(
+      "wideAngularStep", [](auto& o) -> auto& { return o.wide.angularStep; }, "rad", nonNegative(),
+      "Yaw step of the wide search (0 = from the resolution, Hess 2016)");
 }
 
 }  // namespace pfslam

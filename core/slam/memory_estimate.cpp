@@ -49,13 +49,15 @@ void addRbpf(MemoryEstimate& e, const SlamOptions& o, double range) {
   const double side = sideCells(std::max(o.mapping.initialSize, 2.0 * reach), r.mapping.resolution);
   const double tiles = std::ceil(side / kTileSide) * std::ceil(side / kTileSide);
   // One scan writes about the tiles of a half disc of radius maxUrange.
-  const double scanCells = std::numbers::pi * reach * reach / 2.0 / (r.mapping.resolution * r.mapping.resolution);
+  const double scanCells =
+      std::numbers::pi * reach * reach / 2.0 / (r.mapping.resolution * r.mapping.resolution);
   const double scanTiles = std::min(tiles, std::ceil(scanCells / (kTileSide * kTileSide)) + 1.0);
   const double n = static_cast<double>(r.filter.particles);
   e.items.push_back(
       {"rbpf shared map (" + cellsText(side) + ")", "rbpf.mapping.resolution", tiles * kTileBytes});
-  e.items.push_back({"rbpf per-particle maps (" + std::to_string(r.filter.particles) + " particles)",
-                     "rbpf.filter.particles", n * (tiles * kTablePointerBytes + scanTiles * kTileBytes)});
+  e.items.push_back(
+      {"rbpf per-particle maps (" + std::to_string(r.filter.particles) + " particles)",
+       "rbpf.filter.particles", n * (tiles * kTablePointerBytes + scanTiles * kTileBytes)});
 }
 
 }  // namespace

@@ -43,12 +43,9 @@ const char* sectionTitle(const std::string& name) {
 nlohmann::json optionsJson() {
   nlohmann::json out = nlohmann::json::array();
   for (const OptionInfo& info : slamOptionTable().infos()) {
-    nlohmann::json row{{"key", info.key},
-                       {"type", optionTypeName(info.type)},
-                       {"unit", info.unit},
-                       {"default", info.defaultValue},
-                       {"help", info.help},
-                       {"engines", nlohmann::json::array()}};
+    nlohmann::json row{{"key", info.key},   {"type", optionTypeName(info.type)},
+                       {"unit", info.unit}, {"default", info.defaultValue},
+                       {"help", info.help}, {"engines", nlohmann::json::array()}};
     for (const char* e : {"dr", "pf", "rbpf"})
       if (optionEngineNames(info.engines).find(e) != std::string::npos) row["engines"].push_back(e);
     if (info.type == OptionType::Choice) row["choices"] = info.choices;

@@ -68,8 +68,7 @@ std::vector<std::string> migratePresetDocument(nlohmann::json& document) {
       if (!document.contains(target.parent_pointer()) ||
           !document.at(target.parent_pointer()).is_object()) {
         if (document.contains(target.parent_pointer())) {
-          throw ConfigError(target.parent_pointer().to_string().substr(1) +
-                            ": expected an object");
+          throw ConfigError(target.parent_pointer().to_string().substr(1) + ": expected an object");
         }
         document[target.parent_pointer()] = nlohmann::json::object();
       }

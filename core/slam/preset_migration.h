@@ -11,8 +11,8 @@
 namespace pfslam {
 
 struct RenamedKey {
-  const char* from;                // "rbpf.linearUpdate"
-  std::vector<const char*> to;     // {"rbpf.mapping.updateDistance"}
+  const char* from;             // "rbpf.linearUpdate"
+  std::vector<const char*> to;  // {"rbpf.mapping.updateDistance"}
 };
 const std::vector<RenamedKey>& renamedOptionKeys();
 

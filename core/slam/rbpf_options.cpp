@@ -31,8 +31,7 @@ NestRule mappingRule() {
           }};
 }
 NestRule motionRule() {
-  return {{"sigmaX", "sigmaTheta", "alpha1", "alpha2", "alpha3", "alpha4"}, 0,
-          [](OptionInfo& i) {
+  return {{"sigmaX", "sigmaTheta", "alpha1", "alpha2", "alpha3", "alpha4"}, 0, [](OptionInfo& i) {
             const std::string k = i.key.substr(i.key.find('.') + 1);
             if (k == "sigmaX") i.help = "Position noise σ_xy at zero motion, both axes [sigmaXY0]";
             if (k == "sigmaTheta") i.help = "Heading noise σ_θ at zero motion";
@@ -45,7 +44,9 @@ NestRule motionRule() {
 
 void addMatchRows(OptionTable<RbpfOptions>& t) {
   const auto m = [](auto member) {
-    return [member](auto& o) -> auto& { return o.match.*member; };
+    return [member](auto& o) -> auto& {
+      return o.match.*member;
+    };
   };
   using S = ScanRefinerOptions;
   t.add("searchHalfCells", m(&S::searchHalfCells), "steps", closedRange(0, 20),
@@ -128,6 +129,8 @@ TiledGridParams RbpfOptions::gridParams() const {
   return p;
 }
 
-nlohmann::json toJson(const RbpfOptions& o) { return rbpfOptionTable().toJson(o); }
+nlohmann::json toJson(const RbpfOptions& o) {
+  return rbpfOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

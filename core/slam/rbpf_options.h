@@ -50,7 +50,7 @@ struct RbpfOptions {
   // Scans between updates: refine their odometry pose against the best particle's map.
   bool refineIntermediate = true;
 
-  double maxUrange = 20.0;   // metres: beams are hits up to this range, longer ones only clear
+  double maxUrange = 20.0;  // metres: beams are hits up to this range, longer ones only clear
 
   // Likelihood field: endpoint standard deviation (metres) [sigma] and the distance
   // transform's truncation (metres).

@@ -14,8 +14,10 @@ namespace {
 // Warnings go to `out` when given, to stderr otherwise (every caller sees them).
 void reportWarnings(const std::vector<std::string>& warnings, std::vector<std::string>* out) {
   for (const auto& w : warnings) {
-    if (out) out->push_back(w);
-    else std::cerr << "pfslam: warning: " << w << '\n';
+    if (out)
+      out->push_back(w);
+    else
+      std::cerr << "pfslam: warning: " << w << '\n';
   }
 }
 
@@ -71,7 +73,9 @@ SlamOptions parseSlamOptions(const nlohmann::json& document, std::vector<std::st
   return o;
 }
 
-nlohmann::json toJson(const SlamOptions& o) { return slamOptionTable().toJson(o); }
+nlohmann::json toJson(const SlamOptions& o) {
+  return slamOptionTable().toJson(o);
+}
 
 nlohmann::json readPresetDocument(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -83,8 +87,7 @@ nlohmann::json readPresetDocument(const std::filesystem::path& file) {
   }
 }
 
-SlamOptions loadSlamOptions(const std::filesystem::path& file,
-                            std::vector<std::string>* warnings) {
+SlamOptions loadSlamOptions(const std::filesystem::path& file, std::vector<std::string>* warnings) {
   const nlohmann::json document = readPresetDocument(file);
   try {
     std::vector<std::string> renamed;

@@ -25,8 +25,10 @@ const OptionTable<TextureOptions>& textureOptionTable() {
           "Points below this body height are floor");
     t.add("floorHeightMin", &T::floorHeightMin, "m", unbounded(),
           "Points below this body height are discarded as noise");
-    t.add("maxDepth", &T::maxDepth, "m", unbounded(), "Farther points along the optical axis are discarded");
-    t.add("minDepth", &T::minDepth, "m", nonNegative(), "Nearer points are discarded (Kinect minimum range)");
+    t.add("maxDepth", &T::maxDepth, "m", unbounded(),
+          "Farther points along the optical axis are discarded");
+    t.add("minDepth", &T::minDepth, "m", nonNegative(),
+          "Nearer points are discarded (Kinect minimum range)");
     t.choice("blend", &T::blend, {"runningMean", "latest"},
              "A cell's colour: the running mean of its samples or the latest one");
     t.choice("stereoMatcher", &T::stereoMatcher, {"sgbm", "bm"},
@@ -47,6 +49,8 @@ const OptionTable<TextureOptions>& textureOptionTable() {
   return table;
 }
 
-nlohmann::json toJson(const TextureOptions& o) { return textureOptionTable().toJson(o); }
+nlohmann::json toJson(const TextureOptions& o) {
+  return textureOptionTable().toJson(o);
+}
 
 }  // namespace pfslam

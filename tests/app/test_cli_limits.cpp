@@ -64,9 +64,10 @@ class TestCliLimits : public QObject {
                                   "mapping.resolution=0.002", "--max-memory", "500M"}),  // ≈ 3 GB
                           "would need about", "--max-memory 500.0 MB", "mapping.resolution",
                           "grid");
-    PFSLAM_EXPECT_REFUSED(runCli({"run", "demo", "--quiet", "--out", str(tmp / "out"), "--engine",
-                                  "rbpf", "--set", "rbpf.filter.particles=10000", "--max-memory", "1G"}),
-                          "rbpf.filter.particles");
+    PFSLAM_EXPECT_REFUSED(
+        runCli({"run", "demo", "--quiet", "--out", str(tmp / "out"), "--engine", "rbpf", "--set",
+                "rbpf.filter.particles=10000", "--max-memory", "1G"}),
+        "rbpf.filter.particles");
     PFSLAM_EXPECT_REFUSED(
         runCli({"run", "demo", "--out", str(tmp / "out"), "--max-memory", "lots"}),
         "--max-memory lots");

@@ -27,8 +27,8 @@ nlohmann::json readJson(const fs::path& file) {
 }
 
 nlohmann::json parametersOfRun(const fs::path& out, const QStringList& extra) {
-  QStringList args{"run", "demo", "--quiet", "--end", "3", "--out",
-                   QString::fromStdString(out.string())};
+  QStringList args{
+      "run", "demo", "--quiet", "--end", "3", "--out", QString::fromStdString(out.string())};
   const auto r = runCli(args + extra);
   if (r.exitCode != 0) qWarning("%s", qPrintable(r.errors));
   return r.exitCode == 0 ? readJson(out / "report.json")["parameters"] : nlohmann::json();
@@ -82,19 +82,19 @@ class TestCliOptions : public QObject {
     QCOMPARE(pf["filter"]["particles"].get<int>(), 9);
     QCOMPARE(pf["rbpf"]["filter"]["particles"].get<int>(), rbpfPreset);
     // pf alone may have more particles than rbpf's bound (10,000): rbpf's key is not set.
-    const auto r = runCli({"run", "demo", "--quiet", "--end", "0.5", "--engine", "pf",
-                           "--particles", "20000", "--out",
-                           QString::fromStdString((tmp / "many").string())});
+    const auto r =
+        runCli({"run", "demo", "--quiet", "--end", "0.5", "--engine", "pf", "--particles", "20000",
+                "--out", QString::fromStdString((tmp / "many").string())});
     QVERIFY2(r.exitCode == 0, qPrintable(r.errors));
   }
   void oldKeysWarnOnceAndApply() {
     test::TempDir tmp;
     const auto out = QString::fromStdString((tmp / "old").string());
-    const auto r = runCli({"run", "demo", "--quiet", "--end", "3", "--engine", "rbpf", "--set",
-                           "rbpf.particles=5", "--preset",
-                           QString::fromStdString(
-                               (kSource / "tests/data/presets-previous/demo.json").string()),
-                           "--out", out});
+    const auto r = runCli(
+        {"run", "demo", "--quiet", "--end", "3", "--engine", "rbpf", "--set", "rbpf.particles=5",
+         "--preset",
+         QString::fromStdString((kSource / "tests/data/presets-previous/demo.json").string()),
+         "--out", out});
     QVERIFY2(r.exitCode == 0, qPrintable(r.errors));
     QCOMPARE(r.errors.count("rbpf.particles is now rbpf.filter.particles"), 2);  // preset, --set
     QCOMPARE(r.errors.count("rbpf.linearUpdate is now rbpf.mapping.updateDistance"), 1);

@@ -24,8 +24,10 @@ const std::filesystem::path kSource = PFSLAM_SOURCE_DIR_FOR_TESTS;
 void flatten(const nlohmann::json& j, const std::string& path, std::set<std::string>& out) {
   for (const auto& item : j.items()) {
     const std::string key = path.empty() ? item.key() : path + "." + item.key();
-    if (item.value().is_object()) flatten(item.value(), key, out);
-    else out.insert(key);
+    if (item.value().is_object())
+      flatten(item.value(), key, out);
+    else
+      out.insert(key);
   }
 }
 
@@ -125,8 +127,8 @@ class TestOptionSchema : public QObject {
     QCOMPARE(warnings.size(), std::size_t{1});
     QVERIFY(warnings[0].find("rbpf.mapping.updateDistance") != std::string::npos);
     QCOMPARE(parseSlamOptions(doc).rbpf.mapping.updateDistance, 0.2);
-    const auto both = nlohmann::json::parse(
-        R"({"rbpf": {"particles": 5, "filter": {"particles": 6}}})");
+    const auto both =
+        nlohmann::json::parse(R"({"rbpf": {"particles": 5, "filter": {"particles": 6}}})");
     QVERIFY(parseError(both.dump()).find("rbpf.particles: renamed to rbpf.filter.particles") == 0);
   }
   void engineHelpersPickTheEnginesOwnOptions() {

@@ -310,7 +310,8 @@ class TestMainWindow : public QObject {
     QVERIFY(stepUpdates(window, 3));
     const SlamOptions& o = window.settings().slam;
     QVERIFY(o.rbpf.filter.particles != o.filter.particles);
-    QVERIFY(QTest::qWaitFor([&] { return window.session().pfHistory().particleCount > 0; }, kWaitMs));
+    QVERIFY(
+        QTest::qWaitFor([&] { return window.session().pfHistory().particleCount > 0; }, kWaitMs));
     QCOMPARE(window.session().pfHistory().particleCount, o.rbpf.filter.particles);
     QCOMPARE(o.rbpf.mapping.occupiedThreshold, 0.8);
     QCOMPARE(window.mapView()->sceneOptions().occupiedThreshold, 0.8);

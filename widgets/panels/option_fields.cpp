@@ -15,8 +15,12 @@ namespace {
 
 constexpr double kGuiLimit = 1e9;  // spin-box end where the schema has none
 
-bool isAngle(const OptionInfo& info) { return info.unit == "rad"; }
-double scaleOf(const OptionInfo& info) { return isAngle(info) ? 180.0 / std::numbers::pi : 1.0; }
+bool isAngle(const OptionInfo& info) {
+  return info.unit == "rad";
+}
+double scaleOf(const OptionInfo& info) {
+  return isAngle(info) ? 180.0 / std::numbers::pi : 1.0;
+}
 
 QString suffixOf(const OptionInfo& info) {
   if (isAngle(info)) return QString::fromUtf8(" °");
@@ -29,7 +33,9 @@ double lowEnd(const OptionInfo& info) {
 double highEnd(const OptionInfo& info) {
   return std::isfinite(info.bounds.max) ? info.bounds.max * scaleOf(info) : kGuiLimit;
 }
-int intEnd(double v) { return static_cast<int>(std::clamp(v, double(INT_MIN), double(INT_MAX))); }
+int intEnd(double v) {
+  return static_cast<int>(std::clamp(v, double(INT_MIN), double(INT_MAX)));
+}
 
 }  // namespace
 
@@ -42,7 +48,8 @@ QString optionTooltip(const OptionInfo& info) {
   if (const std::string range = optionBoundsText(shown); !range.empty())
     tip += "\n" + QObject::tr("Range: %1%2").arg(QString::fromStdString(range), suffixOf(info));
   if (isAngle(info)) tip += "\n" + QObject::tr("Shown in degrees, stored in radians");
-  tip += "\n" + QObject::tr("Used by: %1").arg(QString::fromStdString(optionEngineNames(info.engines)));
+  tip += "\n" +
+         QObject::tr("Used by: %1").arg(QString::fromStdString(optionEngineNames(info.engines)));
   tip += "\n" + QObject::tr("Key: %1").arg(QString::fromStdString(info.key));
   return tip;
 }
@@ -50,14 +57,14 @@ QString optionTooltip(const OptionInfo& info) {
 QWidget* makeOptionField(const OptionInfo& info, const OptionLook& look, QWidget* parent) {
   QWidget* field = nullptr;
   if (info.type == OptionType::Number) {
-    field = makeDoubleField({lowEnd(info), highEnd(info), look.step, look.decimals,
-                             suffixOf(info), QString()},
-                            0.0, parent);
+    field = makeDoubleField(
+        {lowEnd(info), highEnd(info), look.step, look.decimals, suffixOf(info), QString()}, 0.0,
+        parent);
   } else if (info.type == OptionType::Integer || info.type == OptionType::Count) {
     const double lo = info.type == OptionType::Count ? std::max(0.0, lowEnd(info)) : lowEnd(info);
-    field = makeIntField({intEnd(lo), intEnd(highEnd(info)), std::max(1, int(look.step)),
-                          suffixOf(info), QString()},
-                         0, parent);
+    field = makeIntField(
+        {intEnd(lo), intEnd(highEnd(info)), std::max(1, int(look.step)), suffixOf(info), QString()},
+        0, parent);
   } else {
     auto* box = new QComboBox(parent);
     QStringList items = look.labels;

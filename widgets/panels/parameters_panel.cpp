@@ -189,14 +189,13 @@ void ParametersPanel::addOption(QFormLayout* form, const char* key, const QStrin
   const OptionField<SlamOptions>* option = slamOptionTable().find(key);
   if (!option) throw std::logic_error(std::string("no option ") + key + " in the schema");
   QWidget* field = makeOptionField(option->info, look, this);
-  addTracked(form, label,
-             {QString::fromUtf8(key), field, nullptr, nullptr, restart,
-              [option](const SlamOptions& a, const SlamOptions& b) {
-                return option->get(a) == option->get(b);
-              },
-              [option](SlamOptions& to, const SlamOptions& from) {
-                option->set(to, option->get(from));
-              }});
+  addTracked(
+      form, label,
+      {QString::fromUtf8(key), field, nullptr, nullptr, restart,
+       [option](const SlamOptions& a, const SlamOptions& b) {
+         return option->get(a) == option->get(b);
+       },
+       [option](SlamOptions& to, const SlamOptions& from) { option->set(to, option->get(from)); }});
   onOptionEdited(field, this, [this, option, field, restart] {
     applyEdit(*option, optionFieldValue(field, option->info), restart);
   });
@@ -204,8 +203,8 @@ void ParametersPanel::addOption(QFormLayout* form, const char* key, const QStrin
       [this, option, field] { showOptionValue(field, option->info, option->get(options_)); });
 }
 
-void ParametersPanel::applyEdit(const OptionField<SlamOptions>& option,
-                                const nlohmann::json& value, bool restart) {
+void ParametersPanel::applyEdit(const OptionField<SlamOptions>& option, const nlohmann::json& value,
+                                bool restart) {
   // The same validation as a preset or --set: the whole form parsed with the new value.
   nlohmann::json document = toJson(options_);
   std::string pointer = "/" + option.info.key;

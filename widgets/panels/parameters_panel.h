@@ -4,9 +4,9 @@
 // engine's options — each field with the unit, range and help of its row in the option
 // schema (slamOptionTable(); panels/option_fields.h); an edit is parsed like a preset
 // and refused with the parser's message when invalid; presets (load, save as, reset to
-// default) through slam's JSON functions. Fields that alter the estimate emit optionsChanged(…, true)
-// (the run restarts); the occupied/free thresholds only change the thresholded view
-// and the exported map and emit optionsChanged(…, false).
+// default) through slam's JSON functions. Fields that alter the estimate emit
+// optionsChanged(…, true) (the run restarts); the occupied/free thresholds only change
+// the thresholded view and the exported map and emit optionsChanged(…, false).
 // Fields whose value differs from the preset shown are marked (bold label, a reset
 // button beside the field that restores the preset's value); a new dataset's preset
 // keeps the user's edits on top of it (setPresetKeepingEdits), shown as
@@ -80,12 +80,11 @@ class ParametersPanel : public QWidget {
  private:
   // A field for the schema's option `key` (range, unit, tooltip from its row); edits go
   // through applyEdit. `restart` = false for display-only options.
-  void addOption(QFormLayout* form, const char* key, const QString& label,
-                 const OptionLook& look, bool restart = true);
+  void addOption(QFormLayout* form, const char* key, const QString& label, const OptionLook& look,
+                 bool restart = true);
   // Parses the form with `value` for `option` as a preset would be parsed: valid → kept
   // and optionsChanged; invalid → the parser's message shown (editRejected), not applied.
-  void applyEdit(const OptionField<SlamOptions>& option, const nlohmann::json& value,
-                 bool restart);
+  void applyEdit(const OptionField<SlamOptions>& option, const nlohmann::json& value, bool restart);
   QWidget* buildPresetRow();
   QWidget* buildFilterGroup();
   QWidget* buildMotionGroup();
@@ -116,7 +115,7 @@ class ParametersPanel : public QWidget {
   QString defaultPreset_ = "default";
   QString presetName_;
   QLabel* source_ = nullptr;
-  QLabel* error_ = nullptr;  // the parser's message for a refused edit
+  QLabel* error_ = nullptr;                     // the parser's message for a refused edit
   QLabel* particleCost_ = nullptr;              // setCostText(), under filter.particles
   QLabel* gridCost_ = nullptr;                  // setCostText(), under mapping.resolution
   std::vector<std::function<void()>> loaders_;  // push options_ into each field

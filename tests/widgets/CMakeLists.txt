@@ -5,6 +5,7 @@ pfslam_add_test(test_frame_mailbox SOURCES test_frame_mailbox.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 60)
 pfslam_add_test(test_panels SOURCES test_panels.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 120 GL)
+target_compile_definitions(test_panels PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 # The main window on a CARMEN log written by the test: drag and drop, saved geometry and
 # recent list, preset on open, relations, engine choice, closing mid-run (also the
 # suite run under ASan: see tests/widgets/lsan.supp).

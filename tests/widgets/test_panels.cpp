@@ -11,6 +11,7 @@
 #include <QSpinBox>
 #include <QWheelEvent>
 
+#include <filesystem>
 #include <fstream>
 
 #include "common/error.h"
@@ -277,6 +278,24 @@ class TestPanels : public QObject {
     QCOMPARE(panel.options().correlation.temperature, 2.5);
     QVERIFY(!error->isVisible());
     QCOMPARE(changed.size(), 1);
+  }
+
+  // A preset of the previous release loads in the form as its migrated successor does,
+  // and says which keys were renamed.
+  void olderPresetLoadsWithItsRenamedKeysSaid() {
+    const std::filesystem::path source = PFSLAM_SOURCE_DIR_FOR_TESTS;
+    ParametersPanel panel;
+    QSignalSpy said(&panel, &ParametersPanel::presetError);
+    panel.loadPreset(
+        QString::fromStdString((source / "tests/data/presets-previous/demo.json").string()));
+    QCOMPARE(said.size(), 1);
+    const QString message = said.last().at(0).toString();
+    QVERIFY(message.contains("rbpf.linearUpdate is now rbpf.mapping.updateDistance"));
+    QVERIFY(message.contains("rbpf.stt is now rbpf.motion.alpha1"));
+    const SlamOptions migrated = loadSlamOptions(source / "resources/presets/demo.json");
+    QCOMPARE(toJson(panel.options()).dump(), toJson(migrated).dump());
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
+    QCOMPARE(particles->value(), static_cast<int>(migrated.rbpf.filter.particles));
   }
 };
 

@@ -316,9 +316,13 @@ void ParametersPanel::setOptions(const SlamOptions& options, const QString& sour
 }
 
 void ParametersPanel::loadPreset(const QString& file) {
-  setOptions(loadSlamOptions(file.toStdString()), QFileInfo(file).fileName());
+  std::vector<std::string> renamed;  // keys of an older preset, migrated: said, not fatal
+  setOptions(loadSlamOptions(file.toStdString(), &renamed), QFileInfo(file).fileName());
   emit presetApplied();
   changed(true);
+  QStringList warnings;
+  for (const auto& w : renamed) warnings << QString::fromStdString(w);
+  if (!warnings.isEmpty()) emit presetError(warnings.join("; "));
 }
 
 void ParametersPanel::savePreset(const QString& file) const {

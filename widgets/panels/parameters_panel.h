@@ -50,7 +50,8 @@ class ParametersPanel : public QWidget {
   // The preset's options the form started from (edits excluded).
   const SlamOptions& presetOptions() const { return preset_; }
 
-  // Loads a preset file into the form and emits optionsChanged; throws ConfigError.
+  // Loads a preset file into the form and emits optionsChanged; throws ConfigError. The
+  // renamed keys of an older preset are migrated and said through presetError.
   void loadPreset(const QString& file);
   // Writes the form as a preset file (atomically); throws on failure.
   void savePreset(const QString& file) const;

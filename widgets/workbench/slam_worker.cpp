@@ -121,8 +121,11 @@ RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
   settings.timeEnd = std::numeric_limits<double>::infinity();
   try {
     const auto file = findPreset(presetForFormat(dataset.format));
-    settings.slam = loadSlamOptions(file);
+    std::vector<std::string> renamed;  // keys of an older preset, migrated
+    settings.slam = loadSlamOptions(file, &renamed);
     preset = QString::fromStdString(file.filename().string());
+    for (const auto& w : renamed)
+      warning += (warning.isEmpty() ? "" : "; ") + QString::fromStdString(w);
   } catch (const std::exception& e) {
     settings.slam = SlamOptions{};
     preset.clear();

@@ -4,6 +4,9 @@ pfslam_add_test(test_engine_map SOURCES test_engine_map.cpp
 pfslam_add_test(test_slam_options SOURCES test_slam_options.cpp
   LIBS pfslam_slam LABELS slam TIMEOUT 60)
 target_compile_definitions(test_slam_options PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
+pfslam_add_test(test_option_schema SOURCES test_option_schema.cpp
+  LIBS pfslam_slam LABELS slam TIMEOUT 60)
+target_compile_definitions(test_option_schema PRIVATE PFSLAM_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 pfslam_add_test(test_slam_engines SOURCES test_slam_engines.cpp
   LIBS pfslam_slam pfslam_sim TBB::tbb LABELS slam TIMEOUT 180)
 pfslam_add_test(test_e2e_sim SOURCES test_e2e_sim.cpp

@@ -5,11 +5,13 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QWheelEvent>
 
+#include <filesystem>
 #include <fstream>
 
 #include "common/error.h"
@@ -170,18 +172,18 @@ class TestPanels : public QObject {
     ParametersPanel panel;
     panel.show();
     QSignalSpy spy(&panel, &ParametersPanel::optionsChanged);
-    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.particles"));
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
     QVERIFY(particles);
     QVERIFY(!particles->toolTip().isEmpty());
     typeInto(particles, "42");
-    QCOMPARE(panel.options().rbpf.particles, std::size_t{42});
+    QCOMPARE(panel.options().rbpf.filter.particles, std::size_t{42});
     QCOMPARE(panel.options().filter.particles, SlamOptions{}.filter.particles);
     QCOMPARE(spy.last().at(1).toBool(), true);
-    auto* turn = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.angularUpdate"));
+    auto* turn = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.mapping.updateAngle"));
     QVERIFY(turn);
     QCOMPARE(turn->suffix(), QString(" °"));
     turn->setValue(90.0);
-    QVERIFY(std::abs(panel.options().rbpf.angularUpdate - 3.14159265358979 / 2.0) < 1e-9);
+    QVERIFY(std::abs(panel.options().rbpf.mapping.updateAngle - 3.14159265358979 / 2.0) < 1e-9);
   }
 
   // Scrolling the form over a field that has no focus leaves its value (and the run) alone.
@@ -235,6 +237,65 @@ class TestPanels : public QObject {
     QCOMPARE(temperature->value(), before);
     QCOMPARE(score->currentIndex(), index);
     QCOMPARE(spy.size(), 0);
+  }
+
+  // Issue 13: ranges, units and tooltips come from the option schema, and an edit goes
+  // through the parser: refused with its message (naming the key), not applied.
+  void fieldsReadTheSchemaAndEditsAreValidated() {
+    ParametersPanel panel;
+    panel.show();
+    auto* window = qobject_cast<QSpinBox*>(panel.field("correlation.windowHalfCells"));
+    QVERIFY(window);
+    QCOMPARE(window->maximum(), 24);  // the parser's bound (the form had its own, 20)
+    QVERIFY(window->toolTip().contains("Key: correlation.windowHalfCells"));
+    QVERIFY(window->toolTip().contains("Used by: pf"));
+    auto* rbpfParticles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
+    QCOMPARE(rbpfParticles->maximum(), 10000);
+    QVERIFY(rbpfParticles->toolTip().contains("Used by: rbpf"));
+
+    QSignalSpy changed(&panel, &ParametersPanel::optionsChanged);
+    QSignalSpy rejected(&panel, &ParametersPanel::editRejected);
+    auto* temperature = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.temperature"));
+    const double before = panel.options().correlation.temperature;
+    typeInto(temperature, "0");  // the schema: > 0
+    QCOMPARE(changed.size(), 0);
+    QCOMPARE(rejected.size(), 1);
+    QCOMPARE(rejected.last().at(0).toString(),
+             QString("correlation.temperature: expected a positive number"));
+    auto* error = panel.findChild<QLabel*>("parameters.error");
+    QVERIFY(error && error->isVisible());
+    QCOMPARE(error->text(), rejected.last().at(0).toString());
+    QCOMPARE(panel.options().correlation.temperature, before);
+    QCOMPARE(temperature->value(), before);  // the form shows the value in force
+    // A check across fields: free above occupied is refused too.
+    auto* free = qobject_cast<QDoubleSpinBox*>(panel.field("mapping.freeThreshold"));
+    typeInto(free, "0.9");
+    QCOMPARE(rejected.size(), 2);
+    QVERIFY(rejected.last().at(0).toString().startsWith("mapping.occupiedThreshold:"));
+    QCOMPARE(panel.options().mapping.freeThreshold, SlamOptions{}.mapping.freeThreshold);
+    // A valid edit clears the message and is applied.
+    typeInto(temperature, "2.5");
+    QCOMPARE(panel.options().correlation.temperature, 2.5);
+    QVERIFY(!error->isVisible());
+    QCOMPARE(changed.size(), 1);
+  }
+
+  // A preset of the previous release loads in the form as its migrated successor does,
+  // and says which keys were renamed.
+  void olderPresetLoadsWithItsRenamedKeysSaid() {
+    const std::filesystem::path source = PFSLAM_SOURCE_DIR_FOR_TESTS;
+    ParametersPanel panel;
+    QSignalSpy said(&panel, &ParametersPanel::presetError);
+    panel.loadPreset(
+        QString::fromStdString((source / "tests/data/presets-previous/demo.json").string()));
+    QCOMPARE(said.size(), 1);
+    const QString message = said.last().at(0).toString();
+    QVERIFY(message.contains("rbpf.linearUpdate is now rbpf.mapping.updateDistance"));
+    QVERIFY(message.contains("rbpf.stt is now rbpf.motion.alpha1"));
+    const SlamOptions migrated = loadSlamOptions(source / "resources/presets/demo.json");
+    QCOMPARE(toJson(panel.options()).dump(), toJson(migrated).dump());
+    auto* particles = qobject_cast<QSpinBox*>(panel.field("rbpf.filter.particles"));
+    QCOMPARE(particles->value(), static_cast<int>(migrated.rbpf.filter.particles));
   }
 };
 

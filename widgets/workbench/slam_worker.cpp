@@ -121,8 +121,11 @@ RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
   settings.timeEnd = std::numeric_limits<double>::infinity();
   try {
     const auto file = findPreset(presetForFormat(dataset.format));
-    settings.slam = loadSlamOptions(file);
+    std::vector<std::string> renamed;  // keys of an older preset, migrated
+    settings.slam = loadSlamOptions(file, &renamed);
     preset = QString::fromStdString(file.filename().string());
+    for (const auto& w : renamed)
+      warning += (warning.isEmpty() ? "" : "; ") + QString::fromStdString(w);
   } catch (const std::exception& e) {
     settings.slam = SlamOptions{};
     preset.clear();
@@ -168,7 +171,7 @@ void SlamWorker::beginRun(PreparedRun prepared) {
   history_->clear(std::max<std::size_t>(1, session_->events().size() / kTargetRecorded));
   pending_ = std::make_shared<StepBatch>();
   pending_->restart = true;
-  pending_->particleCount = settings_.slam.filter.particles;
+  pending_->particleCount = engineParticles(settings_.slam, settings_.primaryEngine);
   history_->add(frameNow());  // step 0: the state before the first event
   restartPacing();
   publish(true);
@@ -318,7 +321,7 @@ void SlamWorker::flushStats() {
   if (pending_->primary.empty() && !pending_->restart) return;
   emit statsAvailable(pending_);
   pending_ = std::make_shared<StepBatch>();
-  pending_->particleCount = settings_.slam.filter.particles;
+  pending_->particleCount = engineParticles(settings_.slam, settings_.primaryEngine);
 }
 
 void SlamWorker::publish(bool force) {

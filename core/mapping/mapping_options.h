@@ -26,7 +26,7 @@ struct MappingOptions {
   // 2007; report 002 skips stationary steps): a scan is integrated only once the pose
   // has moved ≥ updateDistance (m) or turned ≥ updateAngle (rad) since the last
   // integrated scan; the first scan is always integrated. A 0 disables that criterion;
-  // both 0 = every scan (the reports' behaviour).
+  // both 0 = every scan is integrated.
   double updateDistance = 0.0;
   double updateAngle = 0.0;
 };
@@ -38,7 +38,7 @@ struct ScanOptions {
   static constexpr int kMaxBeamStride = 10000;
   int beamStride = 1;  // use every n-th beam (decimation), 1 … kMaxBeamStride
   // Beams with no return clear free space along the ray up to this distance (metres);
-  // 0 skips them (the reports' choice).
+  // 0 skips them: only beams with a return update the map.
   double noReturnClearDistance = 0.0;
   // Humanoid head (THOR): drop points whose world height is at or below groundHeight
   // (metres) after rotating them by head pitch and neck yaw.

@@ -27,14 +27,14 @@ struct CorrelationOptions {
   // Motion prior on the shift: the score of a hypothesis is reduced by
   // shiftPenalty · (dx² + dy²) (dx, dy in cells) + yawPenalty · dyaw² (dyaw in yaw steps),
   // so that along directions the scan does not constrain (corridors) particles are not
-  // dragged across the window by noise in a flat correlation. 0 = the reports' plain
-  // maximum.
+  // dragged across the window by noise in a flat correlation. 0 = no prior: the plain
+  // maximum of the correlation.
   double shiftPenalty = 0.0;
   double yawPenalty = 0.0;
   // Sub-cell refinement of the best offset: a parabola fit of the (penalised) score
   // through the best cell and its neighbours in x, y and yaw moves the particle to the
   // fitted peak (up to ±½ cell, ±½ yaw step) instead of the lattice point. false = the
-  // reports' whole-cell shift.
+  // particle moves by whole cells and yaw steps to the best lattice point.
   bool subCellRefine = false;
   // Wide-window recovery of the cloud (branch_bound_matcher.h): when, after the local
   // match, fewer than wideMatchBelow of the best particle's endpoints lie on or next to

@@ -1,5 +1,6 @@
 #pragma once
-// ParticleSlamEngine ("pf"): the reports' particle-filter SLAM (reports 000–004).
+// ParticleSlamEngine ("pf"): particle-filter SLAM with one shared map (the method of the
+// ECE276A course reports 000–004):
 //  - predict: every particle composes the noisy motion increment (motion/motion_model.h)
 //    drawn from its own random stream (seed, step, particle index);
 //  - update: laser-grid correlation of the scan against the map for every particle (in

@@ -240,7 +240,7 @@ class TestCorrelation : public QObject {
     QVERIFY(fineError < 0.5 * plainError);
   }
   void refinementOffIsTheWholeCellMatch() {
-    // The default (off) keeps the reports' lattice pose exactly.
+    // The default (off) keeps the best lattice pose exactly (whole cells and yaw steps).
     const Pose2 truth{0.3125, -0.2125, 0.2};
     Room room = makeRoom(truth);
     CorrelationOptions o;

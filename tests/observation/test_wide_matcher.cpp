@@ -134,7 +134,7 @@ class TestWideMatcher : public QObject {
     QVERIFY(angleError(refined.pose.theta, truth.theta) < 0.005);
   }
   void findsThePoseOnThePfMap() {
-    // The pf engine's dense occupancy grid (smoothed raster scores): the reports' 9×9-cell,
+    // The pf engine's dense occupancy grid (smoothed raster scores): the pf engine's 9×9-cell,
     // ±1° correlation window cannot reach a pose 0.9 m and 26° off; the wide search does.
     const auto world = test::room();
     OccupancyGrid grid;

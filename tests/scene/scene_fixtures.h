@@ -25,7 +25,7 @@ std::shared_ptr<Snapshot> makeBlockSnapshot();
 // A 10 m × 8 m room (walls, a pillar) seen by a robot driving a loop: PF and DR
 // snapshots (DR drifts), ground truth, particles with smooth weights, a scan.
 struct RoomRun {
-  std::shared_ptr<Snapshot> pf, dr;
+  std::shared_ptr<Snapshot> primary, compared;
   std::shared_ptr<GroundTruth> groundTruth;
   RunHistory primaryHistory, comparedHistory;
 };

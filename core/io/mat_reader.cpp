@@ -65,6 +65,20 @@ void checkV5Elements(const std::filesystem::path& path) {
   std::fclose(f);
 }
 
+// MAT v5 and v7.3 files open with a 128-byte header whose bytes 126-127 are the endian
+// indicator "IM" (or "MI"). Anything else is refused before libmatio sees it: its
+// fallback for header-less files, MAT v4, sizes buffers from the first bytes as a v4
+// matrix header and fills them (a fuzzed 1.3 KB file: 1.4 GB and 34 s in Mat_Open).
+bool hasV5Header(const std::filesystem::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  unsigned char head[128];
+  const bool whole = std::fread(head, 1, 128, f) == 128;
+  std::fclose(f);
+  return whole &&
+         ((head[126] == 'I' && head[127] == 'M') || (head[126] == 'M' && head[127] == 'I'));
+}
+
 constexpr std::size_t kNoLimit = std::numeric_limits<std::size_t>::max();
 
 std::size_t saturatingMul(std::size_t a, std::size_t b) {
@@ -190,6 +204,11 @@ MatFile::MatFile(const std::filesystem::path& path) : path_(path) {
     throw DataError("cannot open " + quotedPath(path) + ": no such file");
   }
   silenceMatioOnce();
+  if (!hasV5Header(path)) {
+    throw DataError(quotedPath(path) +
+                    ": not a MATLAB v5/v7.3 .mat file (no 128-byte header with the endian "
+                    "indicator 'IM' at byte 126; MAT v4 files are not read)");
+  }
   mat_ = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (mat_ == nullptr) throw DataError(quotedPath(path) + ": not a readable MATLAB .mat file");
   fileBytes_ = static_cast<std::size_t>(std::filesystem::file_size(path, ec));

@@ -220,6 +220,19 @@ class TestThorLoader : public QObject {
     PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat", "'head_angles'",
                              "declares dimensions 1811939330 x 3", "file holds 402 bytes");
   }
+  // fuzz_mat's timeout input (mat_v4_fallback_timeout.mat, 1312 bytes, no v5 header):
+  // before, libmatio's MAT v4 fallback in Mat_Open sized and filled 1.4 GB (34 s);
+  // after, a DataError before libmatio opens it.
+  void fuzzTimeoutHeaderlessFile() {
+    const auto input =
+        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
+        "tests/io/fuzz_regressions/mat_v4_fallback_timeout.mat";
+    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
+    TempDir tmp;
+    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
+    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat",
+                             "not a MATLAB v5/v7.3 .mat file");
+  }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may
   // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.

@@ -26,9 +26,10 @@ inline const std::filesystem::path& scratch() {
                                            : std::filesystem::temp_directory_path();
     auto d = base / ("pfslam-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
-    // Keep decompression within libFuzzer's -rss_limit_mb (2 GB by default).
+    // Keep decompression within libFuzzer's -rss_limit_mb (2 GB by default) and fast: a
+    // small bomb stops at 1 MiB (the cap's logic is the same at any floor), not 64 MiB.
     UnpackLimit limit;
-    limit.floorBytes = std::size_t{16} << 20;
+    limit.floorBytes = std::size_t{1} << 20;
     setUnpackLimit(limit);
     return d;
   }();

@@ -39,16 +39,41 @@ def png_gray(w, h, value):
             + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
 
 
-def mat_v5(variables):
-    """A MATLAB v5 file of double matrices {name: (rows, cols, values column-major)}."""
-    def element(kind, payload):
-        pad = (8 - len(payload) % 8) % 8
-        return struct.pack("<II", kind, len(payload)) + payload + b"\0" * pad
+def mat_element(kind, payload):
+    pad = (8 - len(payload) % 8) % 8
+    return struct.pack("<II", kind, len(payload)) + payload + b"\0" * pad
+
+
+def mat_matrix(name, rows, cols, values):
+    """A miMATRIX element of doubles (values column-major)."""
+    sub = (mat_element(6, struct.pack("<II", 6, 0)) + mat_element(5, struct.pack("<ii", rows, cols))
+           + mat_element(1, name.encode())
+           + mat_element(9, struct.pack("<%dd" % len(values), *values)))
+    return struct.pack("<II", 14, len(sub)) + sub
+
+
+def mat_struct(name, fields, elements):
+    """A 1×N struct array; elements: [{field: (rows, cols, values)}] (THOR's lidar)."""
+    width = 32
+    names = b"".join(f.encode().ljust(width, b"\0") for f in fields)
+    sub = (mat_element(6, struct.pack("<II", 2, 0))
+           + mat_element(5, struct.pack("<ii", 1, len(elements))) + mat_element(1, name.encode())
+           + struct.pack("<HHi", 5, 4, width) + mat_element(1, names))  # small element: 4 bytes
+    for e in elements:
+        for f in fields:
+            sub += mat_matrix("", *e[f])
+    return struct.pack("<II", 14, len(sub)) + sub
+
+
+def mat_v5(variables, compress=False, structs=()):
+    """A MATLAB v5 file of double matrices {name: (rows, cols, values column-major)} and
+    struct arrays [(name, fields, elements)]; compress: each variable in a miCOMPRESSED
+    (zlib) element, as MATLAB's default -v7 writes them."""
     body = b""
-    for name, (rows, cols, values) in variables.items():
-        sub = (element(6, struct.pack("<II", 6, 0)) + element(5, struct.pack("<ii", rows, cols))
-               + element(1, name.encode()) + element(9, struct.pack("<%dd" % len(values), *values)))
-        body += struct.pack("<II", 14, len(sub)) + sub
+    elements = [mat_matrix(n, *v) for n, v in variables.items()]
+    elements += [mat_struct(*s) for s in structs]
+    for e in elements:
+        body += struct.pack("<II", 15, len(zlib.compress(e))) + zlib.compress(e) if compress else e
     header = b"MATLAB 5.0 MAT-file, pfslam fuzz seed".ljust(116, b" ") + b"\0" * 8
     return header + struct.pack("<H", 0x0100) + b"IM" + body
 
@@ -90,12 +115,17 @@ enc = os.path.join(data, "ucsd_pr2", "Encoders20.npz")
 if os.path.exists(enc) and os.path.getsize(enc) < 65536:
     put("npz", "Encoders20.npz", open(enc, "rb").read())
 
-# MAT: a generated v5 file with THOR's variable names, and the shared joint file.
-put("mat", "tiny.mat", mat_v5({"ts": (1, 3, [0.0, 0.1, 0.2]),
-                                "head_angles": (2, 3, [0.0] * 6)}))
-joint = os.path.join(data, "thor", "train_joint0.mat")
-if os.path.exists(joint):
-    put("mat", "train_joint0.mat", open(joint, "rb").read())
+# MAT: generated v5 files with THOR's variables (joint: ts, head_angles; lidar: a struct
+# array of t, scan 1×1081, delta_pose), plain and zlib-compressed; fuzz_mat reads each
+# input as both files of a THOR run. (The shared 154 KB joint file is left out: at
+# -max_len 8192 it would only be cut.)
+joint_vars = {"ts": (1, 3, [0.0, 0.1, 0.2]), "head_angles": (2, 3, [0.0, 0.1] * 3)}
+lidar = ("lidar", ["t", "scan", "delta_pose"],
+         [{"t": (1, 1, [0.05 * k]), "scan": (1, 1081, [1.0 + 0.001 * b for b in range(1081)]),
+           "delta_pose": (1, 3, [0.01 * k, 0.0, 0.001])} for k in range(2)])
+put("mat", "tiny.mat", mat_v5(joint_vars))
+put("mat", "tiny_zlib.mat", mat_v5(joint_vars, compress=True))
+put("mat", "run_zlib.mat", mat_v5(joint_vars, compress=True, structs=[lidar]))
 
 # KAIST: the shared param/ folder with small generated sensor_data CSVs.
 param = {}

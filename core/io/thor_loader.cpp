@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <regex>
@@ -99,14 +100,30 @@ void loadJoints(const fs::path& file, Dataset& d) {
   }
 }
 
+// Field `name` of struct `s` at element `index`, or null. Looked up by index through
+// Mat_VarGetStructFieldnames: a corrupt file can leave a field name null, and
+// libmatio's own by-name lookup then reads address 0 (found by fuzz_mat).
+const matvar_t* structField(const matvar_t* s, const char* name, std::size_t index) {
+  auto* v = const_cast<matvar_t*>(s);
+  if (v->data == nullptr) return nullptr;
+  char* const* names = Mat_VarGetStructFieldnames(v);
+  if (names == nullptr) return nullptr;
+  const unsigned n = Mat_VarGetNumberOfFields(v);
+  for (unsigned f = 0; f < n; ++f) {
+    if (names[f] != nullptr && std::strcmp(names[f], name) == 0)
+      return Mat_VarGetStructFieldByIndex(v, f, index);
+  }
+  return nullptr;
+}
+
 // Field `name` of element `i` of the `lidar` variable (struct array or cell of structs).
 const matvar_t* lidarField(const matvar_t* lidar, std::size_t i, const char* name) {
   if (lidar->class_type == MAT_C_CELL) {
     const matvar_t* cell = Mat_VarGetCell(const_cast<matvar_t*>(lidar), static_cast<int>(i));
     if (cell == nullptr || cell->class_type != MAT_C_STRUCT) return nullptr;
-    return Mat_VarGetStructFieldByName(const_cast<matvar_t*>(cell), name, 0);
+    return structField(cell, name, 0);
   }
-  return Mat_VarGetStructFieldByName(const_cast<matvar_t*>(lidar), name, i);
+  return structField(lidar, name, i);
 }
 
 std::size_t elementCount(const matvar_t* v) {

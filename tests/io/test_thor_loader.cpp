@@ -233,6 +233,19 @@ class TestThorLoader : public QObject {
     PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat",
                              "not a MATLAB v5/v7.3 .mat file");
   }
+  // fuzz_mat's crash input (mat_null_field_name.mat): a lidar struct whose field names
+  // libmatio leaves null; before, its by-name lookup read address 0 (SEGV); after, the
+  // loader refuses the file with a DataError naming it.
+  void fuzzCrashNullFieldName() {
+    const auto input =
+        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
+        "tests/io/fuzz_regressions/mat_null_field_name.mat";
+    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
+    TempDir tmp;
+    std::filesystem::copy_file(input, tmp / "train_lidar0.mat");
+    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
+    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_lidar0.mat"), "train_");
+  }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may
   // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.

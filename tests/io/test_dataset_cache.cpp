@@ -10,7 +10,6 @@
 #include "common/error.h"
 #include "io/dataset_cache.h"
 #include "io/load_options.h"
-#include "io/loader_registry.h"
 #include "support/temp_dir.h"
 
 using namespace pfslam;
@@ -189,8 +188,10 @@ class TestDatasetCache : public QObject {
     QVERIFY(isDatasetCache(file));
     QVERIFY(isCurrentDatasetCache(file));
     compareDatasets(d, readDatasetCache(file));
-    // Through the registry, as `pfslam run FILE.pfds` opens it: the original format.
-    const Dataset opened = openDataset(file.string());
+    // As a loader of the registry (`pfslam run FILE.pfds`): the original format.
+    const Dataset opened = DatasetCacheLoader().load(file.string(), {}, {}, {});
+    QCOMPARE(DatasetCacheLoader().canRead(file.string()), 100);
+    QCOMPARE(DatasetCacheLoader().canRead((dir / "missing.pfds").string()), 0);
     QCOMPARE(opened.format, std::string("sim"));
     compareDatasets(d, opened);
   }

@@ -21,8 +21,8 @@ trap cleanup EXIT
 
 # 6 runs: particles 4, 8, 400 x seeds 1, 2 on 8 s of the demo world (demo:1: the first
 # task to start builds DIR/datasets/demo-1.pfds under its lock, the others wait for it and
-# load it); task i runs run i, tasks 4 and 5 (400 particles) are the slow ones, so task 4
-# is killed while it runs.
+# load it); task i runs run i, tasks 4 and 5 (400 particles: the longest runs, with the world
+# loaded from the cache) are the slow ones, so task 4 is killed while it runs.
 cat >"$tmp/spec.json" <<SPEC
 {"datasets": ["demo:1"], "engines": ["pf"], "preset": "demo",
  "axes": [{"key": "filter.particles", "values": [4, 8, 400]}],
@@ -36,7 +36,8 @@ eval "$("$here/slurm_cluster.sh" start "$tmp/cluster")"
 export SLURM_CONF
 
 waitJob() {  # until squeue lists no task of job $1 (at most 240 s)
-  for _ in $(seq 2400); do
+  local deadline=$((SECONDS + 240))
+  while ((SECONDS < deadline)); do
     [[ -z "$(squeue -h -r -j "$1" -o %i 2>/dev/null)" ]] && return 0
     sleep 0.1
   done
@@ -55,7 +56,8 @@ read -r d r p < <(sed -E -n '1s/.*: ([0-9]+)\/6 runs done, ([0-9]+) running, ([0
 [[ $((d + r + p)) -eq 6 ]] || fail "status after submit does not add up to 6 runs: $(head -n1 "$tmp/status0.txt")"
 grep -q -- "--array=0-5%2" "$tmp/slurm/sweep.sbatch" || fail "sbatch script lacks the array line"
 killed=""
-for _ in $(seq 2400); do
+deadline=$((SECONDS + 240))
+while ((SECONDS < deadline)); do
   if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
     sleep 0.5
     "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"

@@ -8,8 +8,8 @@
 #include <map>
 
 #include "common/error.h"
-#include "io/dataset_cache.h"
 #include "datasets/open_dataset.h"
+#include "io/dataset_cache.h"
 #include "sweep/run_process.h"
 
 namespace pfslam::sweep {

@@ -191,6 +191,8 @@ class TestDatasetCache : public QObject {
     compareDatasets(d, readDatasetCache(file));
     // Through the registry, as `pfslam run FILE.pfds` opens it: the original format.
     const Dataset opened = openDataset(file.string());
+    QCOMPARE(DatasetCacheLoader().canRead(file.string()), 100);
+    QCOMPARE(DatasetCacheLoader().canRead((dir / "missing.pfds").string()), 0);
     QCOMPARE(opened.format, std::string("sim"));
     compareDatasets(d, opened);
   }

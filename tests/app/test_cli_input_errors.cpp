@@ -9,26 +9,10 @@
 
 using namespace pfslam;
 using test::runCli;
+using test::str;
 namespace fs = std::filesystem;
 
 namespace {
-
-QString str(const fs::path& p) {
-  return QString::fromStdString(p.string());
-}
-
-// Exit 2, every fragment in stderr, nothing on stdout.
-#define PFSLAM_EXPECT_BAD_INPUT(result, ...)                                         \
-  do {                                                                               \
-    const test::CliResult r_ = (result);                                             \
-    QVERIFY2(r_.exitCode == 2,                                                       \
-             qPrintable(QString("exit %1: %2").arg(r_.exitCode).arg(r_.errors)));    \
-    QVERIFY2(r_.output.isEmpty(), qPrintable("stdout: " + r_.output));               \
-    for (const char* frag_ : {__VA_ARGS__}) {                                        \
-      QVERIFY2(r_.errors.contains(QString::fromUtf8(frag_)),                         \
-               qPrintable(QString("stderr '%1' lacks '%2'").arg(r_.errors, frag_))); \
-    }                                                                                \
-  } while (false)
 
 // A TUM trajectory of n poses 0.1 s apart along x.
 void writeTum(const fs::path& p, int n, double t0 = 0.0) {

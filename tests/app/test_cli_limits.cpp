@@ -11,26 +11,8 @@
 
 using namespace pfslam;
 using test::runCli;
+using test::str;
 namespace fs = std::filesystem;
-
-namespace {
-
-QString str(const fs::path& p) {
-  return QString::fromStdString(p.string());
-}
-
-#define PFSLAM_EXPECT_REFUSED(result, ...)                                           \
-  do {                                                                               \
-    const test::CliResult r_ = (result);                                             \
-    QVERIFY2(r_.exitCode == 2,                                                       \
-             qPrintable(QString("exit %1: %2").arg(r_.exitCode).arg(r_.errors)));    \
-    for (const char* frag_ : {__VA_ARGS__}) {                                        \
-      QVERIFY2(r_.errors.contains(QString::fromUtf8(frag_)),                         \
-               qPrintable(QString("stderr '%1' lacks '%2'").arg(r_.errors, frag_))); \
-    }                                                                                \
-  } while (false)
-
-}  // namespace
 
 class TestCliLimits : public QObject {
   Q_OBJECT

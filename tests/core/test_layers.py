@@ -44,19 +44,20 @@ def planted_copy(tmp, relpath, include):
 code, out = check([build_dir])
 expect("the built tree passes", code == 0 and "includes follow the link graph" in out, out)
 
-with tempfile.TemporaryDirectory() as tmp:
-    root, line = planted_copy(tmp, "core/geometry/pose2.h", "slam/snapshot.h")
-    code, out = check([build_dir, "--source", root])
-    want = (f'core/geometry/pose2.h:{line}: #include "slam/snapshot.h" goes up a layer: '
-            "pfslam_geometry does not link pfslam_slam")
-    expect("a planted upward include fails", code == 1 and want in out, out)
+def expect_planted(name, relpath, include, message):
+    """A copy with `include` planted in relpath must fail with relpath:LINE: message."""
+    with tempfile.TemporaryDirectory() as tmp:
+        root, line = planted_copy(tmp, relpath, include)
+        code, out = check([build_dir, "--source", root])
+        want = f'{relpath}:{line}: #include "{include}" goes {message}'
+        expect(name, code == 1 and want in out, out)
 
-with tempfile.TemporaryDirectory() as tmp:
-    root, line = planted_copy(tmp, "core/mapping/occupancy_grid.cpp", "texture/texture_grid.h")
-    code, out = check([build_dir, "--source", root])
-    want = (f'core/mapping/occupancy_grid.cpp:{line}: #include "texture/texture_grid.h" goes '
-            "to a target it does not link: pfslam_mapping does not link pfslam_texture")
-    expect("a planted sideways include fails", code == 1 and want in out, out)
+
+expect_planted("a planted upward include fails", "core/geometry/pose2.h", "slam/snapshot.h",
+               "up a layer: pfslam_geometry does not link pfslam_slam")
+expect_planted("a planted sideways include fails", "core/mapping/occupancy_grid.cpp",
+               "texture/texture_grid.h",
+               "to a target it does not link: pfslam_mapping does not link pfslam_texture")
 
 with tempfile.TemporaryDirectory() as tmp:
     with open(os.path.join(build_dir, "layer_graph.json"), encoding="utf-8") as f:

@@ -59,21 +59,22 @@ expect_planted("a planted sideways include fails", "core/mapping/occupancy_grid.
                "texture/texture_grid.h",
                "to a target it does not link: pfslam_mapping does not link pfslam_texture")
 
-with tempfile.TemporaryDirectory() as tmp:
+def expect_planted_link(name, source, target, message):
+    """The link graph with source → target added must fail with `message`."""
     with open(os.path.join(build_dir, "layer_graph.json"), encoding="utf-8") as f:
         graph = json.load(f)
-    graph["targets"]["pfslam_io"]["links"].append("pfslam_sim")
-    with open(os.path.join(tmp, "layer_graph.json"), "w", encoding="utf-8") as f:
-        json.dump(graph, f)
-    code, out = check([tmp])
-    want = "CMake: pfslam_io links pfslam_sim: io loaders do not depend on the simulator"
-    expect("a planted io → sim link fails", code == 1 and want in out, out)
-    graph["targets"]["pfslam_geometry"]["links"].append("pfslam_slam")
-    with open(os.path.join(tmp, "layer_graph.json"), "w", encoding="utf-8") as f:
-        json.dump(graph, f)
-    code, out = check([tmp])
-    want = "CMake: pfslam_geometry (layer 0) links pfslam_slam (layer 3)"
-    expect("a planted upward link fails", code == 1 and want in out, out)
+    graph["targets"][source]["links"].append(target)
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "layer_graph.json"), "w", encoding="utf-8") as f:
+            json.dump(graph, f)
+        code, out = check([tmp])
+    expect(name, code == 1 and message in out, out)
+
+
+expect_planted_link("a planted io → sim link fails", "pfslam_io", "pfslam_sim",
+                    "CMake: pfslam_io links pfslam_sim: io loaders do not depend on the simulator")
+expect_planted_link("a planted upward link fails", "pfslam_geometry", "pfslam_slam",
+                    "CMake: pfslam_geometry (layer 0) links pfslam_slam (layer 3)")
 
 for f in failures:
     print("FAIL", f)

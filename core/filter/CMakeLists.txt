@@ -1,6 +1,7 @@
 add_library(pfslam_filter STATIC
   filter_options.cpp
-  particle_set.cpp
+  log_weights.cpp
+  motion_gate.cpp
   resampler.cpp)
 target_include_directories(pfslam_filter PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pfslam_filter

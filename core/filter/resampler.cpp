@@ -40,4 +40,9 @@ void resampleIndices(const std::vector<double>& weights, std::size_t n, Resample
   drawAtPositions(weights, u, out);
 }
 
+std::size_t firstDrawOf(const std::vector<std::size_t>& drawn, std::size_t index) {
+  const auto it = std::find(drawn.begin(), drawn.end(), index);
+  return it == drawn.end() ? 0 : static_cast<std::size_t>(it - drawn.begin());
+}
+
 }  // namespace pfslam

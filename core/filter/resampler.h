@@ -18,4 +18,7 @@ namespace pfslam {
 void resampleIndices(const std::vector<double>& weights, std::size_t n, ResampleMethod method,
                      RandomStream& random, std::vector<std::size_t>& out);
 
+// Position in `drawn` of the first copy of particle `index` (0 if it was not drawn).
+std::size_t firstDrawOf(const std::vector<std::size_t>& drawn, std::size_t index);
+
 }  // namespace pfslam

@@ -6,7 +6,10 @@
 
 namespace pfslam {
 
-EngineMap::EngineMap(const SlamOptions& options) : options_(options), grid_(options.mapping) {}
+EngineMap::EngineMap(const SlamOptions& options)
+    : options_(options),
+      grid_(options.mapping),
+      gate_({.distance = options.mapping.updateDistance, .angle = options.mapping.updateAngle}) {}
 
 void EngineMap::reset() {
   grid_ = OccupancyGrid(options_.mapping);
@@ -14,6 +17,7 @@ void EngineMap::reset() {
   trajectory_.clear();
   scans_ = 0;
   lastIntegrated_.reset();
+  gate_.reset();
   image_.reset();
   imageRevision_ = ~std::uint64_t{0};
 }
@@ -30,17 +34,15 @@ void EngineMap::addPose(double t, const Pose2& bodyPose) {
 bool EngineMap::integrate(double t, const Pose2& bodyPose) {
   trajectory_.push_back({t, bodyPose});
   ++scans_;
-  const MappingOptions& m = options_.mapping;
-  if (lastIntegrated_ && (m.updateDistance > 0.0 || m.updateAngle > 0.0)) {
+  if (lastIntegrated_) {
     const Pose2& last = *lastIntegrated_;
-    const bool moved = m.updateDistance > 0.0 &&
-                       std::hypot(bodyPose.x - last.x, bodyPose.y - last.y) >= m.updateDistance;
-    const bool turned =
-        m.updateAngle > 0.0 && std::abs(wrapAngle(bodyPose.theta - last.theta)) >= m.updateAngle;
-    if (!moved && !turned) return false;
+    gate_.setDisplacement(std::hypot(bodyPose.x - last.x, bodyPose.y - last.y),
+                          wrapAngle(bodyPose.theta - last.theta));
   }
+  if (!gate_.due(t)) return false;
   grid_.integrate(scan_, bodyPose);
   lastIntegrated_ = bodyPose;
+  gate_.restart(t);
   return true;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "data/dataset.h"
+#include "filter/motion_gate.h"
 #include "mapping/occupancy_grid.h"
 #include "mapping/prepared_scan.h"
 #include "slam/slam_options.h"
@@ -25,7 +26,8 @@ class EngineMap {
   const PreparedScan& preparedScan() const { return scan_; }
   // Appends (t, bodyPose) to the trajectory and integrates the prepared scan at
   // `bodyPose` — every scan, or with MappingOptions::updateDistance/updateAngle only
-  // after that much motion since the last integrated scan. Returns whether it integrated.
+  // after that much motion since the last integrated scan (the gate of filter/motion_gate.h
+  // fed with the displacement from that scan's pose). Returns whether it integrated.
   bool integrate(double t, const Pose2& bodyPose);
   // Appends (t, bodyPose) to the trajectory without a scan (a dataset without LiDAR:
   // dead reckoning's path is still drawn and written).
@@ -43,6 +45,7 @@ class EngineMap {
   std::vector<TimedPose> trajectory_;
   std::size_t scans_ = 0;                // scans prepared and passed to integrate()
   std::optional<Pose2> lastIntegrated_;  // pose of the last scan put into the grid
+  MotionGate gate_;
   mutable std::shared_ptr<const GridImage> image_;
   mutable std::uint64_t imageRevision_ = ~std::uint64_t{0};
 };

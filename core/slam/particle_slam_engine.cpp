@@ -7,7 +7,6 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include "filter/resampler.h"
 #include "motion/motion_model.h"
 
 namespace pfslam {
@@ -29,6 +28,7 @@ ParticleSlamEngine::ParticleSlamEngine(const SlamOptions& options)
     : options_(options),
       matcher_(options.correlation),
       map_(options),
+      filter_(options.filter, options.seed),
       workspaces_(std::make_unique<Workspaces>()) {}
 
 ParticleSlamEngine::~ParticleSlamEngine() = default;
@@ -36,11 +36,10 @@ ParticleSlamEngine::~ParticleSlamEngine() = default;
 void ParticleSlamEngine::reset(DatasetPtr dataset) {
   dataset_ = std::move(dataset);
   map_.reset();
-  particles_ = ParticleSet(options_.filter.particles, Pose2{});
+  filter_.reset(Pose2{});
   matches_.assign(options_.filter.particles, MatchResult{});
   steps_ = 0;
   wideRecoveries_ = 0;
-  best_ = 0;
   last_ = StepStats{};
   texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
 }
@@ -64,8 +63,8 @@ StepStats ParticleSlamEngine::step(const Event& event) {
   ++steps_;
   // N_eff as the update left it: when it triggered resampling, resampleIfNeeded()
   // already recorded the value before the weights were reset.
-  if (!stats.resampled) stats.neff = particles_.effectiveSampleSize();
-  stats.bestPose = particles_.poses()[best_];
+  if (!stats.resampled) stats.neff = filter_.effectiveSampleSize();
+  stats.bestPose = filter_.best();
   last_ = stats;
   return stats;
 }
@@ -73,7 +72,7 @@ StepStats ParticleSlamEngine::step(const Event& event) {
 void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
   const Pose2 increment = motionIncrement(motion);
-  auto& poses = particles_.poses();
+  auto& poses = filter_.states();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     RandomStream random(options_.seed, step, i);
     poses[i] = predictPose(poses[i], sampleIncrement(increment, options_.motion, random));
@@ -89,7 +88,7 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
     correlate(stats);
   }
   const auto mapStart = Clock::now();
-  map_.integrate(event.t, particles_.poses()[best_]);
+  map_.integrate(event.t, filter_.best());
   stats.mapMs = msSince(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
@@ -100,7 +99,7 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   const auto start = Clock::now();
   const auto& hits = map_.preparedScan().hits;
   const OccupancyGrid& grid = map_.grid();
-  auto& poses = particles_.poses();
+  auto& poses = filter_.states();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size()),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       CorrelationWorkspace& work = workspaces_->perThread.local();
@@ -109,14 +108,12 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
                     });
   // w_i ← w_i · softmax(score_i / T): in log weights the softmax denominator is a
   // constant that normalise() removes.
-  auto& logWeights = particles_.logWeights();
   const double inverseTemperature = 1.0 / options_.correlation.temperature;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     poses[i] = matches_[i].pose;
-    logWeights[i] += matches_[i].score * inverseTemperature;
+    filter_.weigh(i, matches_[i].score * inverseTemperature);
   }
-  particles_.normalise();
-  best_ = particles_.bestIndex();
+  filter_.normalise();
   if (options_.correlation.wideMatch) wideRecover();
   stats.updateMs = msSince(start);
 }
@@ -125,8 +122,8 @@ void ParticleSlamEngine::wideRecover() {
   const CorrelationOptions& o = options_.correlation;
   const auto& hits = map_.preparedScan().hits;
   const OccupancyGrid& grid = map_.grid();
-  auto& poses = particles_.poses();
-  const Pose2 best = poses[best_];
+  auto& poses = filter_.states();
+  const Pose2 best = filter_.best();
   const double before = nearOccupiedFraction(grid, hits, best);
   if (before >= o.wideMatchBelow) return;
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
@@ -138,31 +135,15 @@ void ParticleSlamEngine::wideRecover() {
 
 void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
-  const double n = static_cast<double>(particles_.size());
-  stats.neff = particles_.effectiveSampleSize();
-  if (stats.neff < options_.filter.resampleRatio * n) {
-    // The resampler's stream uses index N, beyond every particle's.
-    RandomStream random(options_.seed, step, particles_.size());
-    weights_ = particles_.weights();
-    resampleIndices(weights_, particles_.size(), options_.filter.resampler, random, drawn_);
-    // Keep the best particle's copy as "best" so the trajectory stays continuous.
-    std::size_t newBest = 0;
-    for (std::size_t k = 0; k < drawn_.size(); ++k) {
-      if (drawn_[k] == best_) {
-        newBest = k;
-        break;
-      }
-    }
-    particles_.select(drawn_);
-    best_ = newBest;
-    stats.resampled = true;
-  }
+  const ResampleOutcome outcome = filter_.resampleIfDue(step);
+  stats.neff = outcome.neff;
+  stats.resampled = outcome.resampled;
   stats.resampleMs = msSince(start);
 }
 
 void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {
   stats.updated = false;
-  stats.textureMs = texture_.onImage(event, !map_.trajectory().empty(), particles_.poses()[best_]);
+  stats.textureMs = texture_.onImage(event, !map_.trajectory().empty(), filter_.best());
 }
 
 void ParticleSlamEngine::flushImages(StepStats& stats) {
@@ -178,9 +159,9 @@ SnapshotPtr ParticleSlamEngine::snapshot() const {
   s->engine = name();
   s->step = steps_;
   s->t = last_.t;
-  s->bestPose = particles_.poses()[best_];
-  s->particles = particles_.poses();
-  s->weights = particles_.weights();
+  s->bestPose = filter_.best();
+  s->particles = filter_.states();
+  s->weights = filter_.weights();
   s->last = last_;
   map_.fillSnapshot(*s, s->bestPose);
   s->texture = texture_.image();

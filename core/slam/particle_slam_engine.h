@@ -11,11 +11,13 @@
 //    with mapping.updateDistance/updateAngle only after that much motion since the last
 //    integrated scan (EngineMap), so scans are matched against a map built from earlier,
 //    independent poses rather than one that follows the pose error scan by scan;
-//  - resample when N_eff = 1/Σw² < ratio·N (filter/resampler.h).
+//  - resample when N_eff = 1/Σw² < ratio·N.
+// Weights, normalisation, N_eff, resampling and keep-the-best are the filter skeleton
+// shared with "rbpf" (filter/particle_filter.h).
 #include <memory>
 #include <vector>
 
-#include "filter/particle_set.h"
+#include "filter/particle_filter.h"
 #include "observation/correlation_matcher.h"
 #include "slam/engine_map.h"
 #include "slam/slam_engine.h"
@@ -33,7 +35,7 @@ class ParticleSlamEngine : public SlamEngine {
   StepStats step(const Event& event) override;
   SnapshotPtr snapshot() const override;
 
-  const ParticleSet& particles() const { return particles_; }
+  const ParticleSet<Pose2>& particles() const { return filter_.set(); }
   const EngineMap& map() const { return map_; }
   const SlamOptions& options() const { return options_; }
   // Scans at which the wide-window match moved the cloud (CorrelationOptions::wideMatch).
@@ -59,14 +61,11 @@ class ParticleSlamEngine : public SlamEngine {
   CorrelationMatcher matcher_;
   DatasetPtr dataset_;
   EngineMap map_;
-  ParticleSet particles_;
+  ParticleFilter<Pose2> filter_;
   std::vector<MatchResult> matches_;
-  std::vector<double> weights_;
-  std::vector<std::size_t> drawn_;
   std::unique_ptr<Workspaces> workspaces_;
   std::size_t steps_ = 0;
   std::size_t wideRecoveries_ = 0;
-  std::size_t best_ = 0;
   StepStats last_;
   TextureFeed texture_;
 };

@@ -7,9 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "filter/particle_set.h"
 #include "filter/random_stream.h"
-#include "filter/resampler.h"
 #include "geometry/angle.h"
 #include "motion/motion_model.h"
 #include "slam/rbpf_proposal.h"
@@ -31,24 +29,32 @@ void forEachParticle(std::size_t n, Body&& body) {
                     });
 }
 
+MotionGateThresholds gateOf(const RbpfOptions& o) {
+  return {.distance = o.mapping.updateDistance,
+          .angle = o.mapping.updateAngle,
+          .period = o.temporalUpdate,
+          .maxTurnRate = o.maxTurnRate};
+}
+
 }  // namespace
 
-RbpfEngine::RbpfEngine(const SlamOptions& options) : options_(options), rbpf_(options.rbpf) {}
+RbpfEngine::RbpfEngine(const SlamOptions& options)
+    : options_(options),
+      rbpf_(options.rbpf),
+      filter_(options.rbpf.filter, options.seed),
+      gate_(gateOf(options.rbpf)) {}
 
 RbpfEngine::~RbpfEngine() = default;
 
 void RbpfEngine::reset(DatasetPtr dataset) {
   dataset_ = std::move(dataset);
-  particles_.assign(rbpf_.filter.particles,
-                    RbpfParticle{Pose2{}, 0.0, TiledGrid(rbpf_.gridParams()), nullptr});
+  filter_.reset(RbpfParticle{Pose2{}, TiledGrid(rbpf_.gridParams()), nullptr});
+  gate_.reset();
   scan_.clear();
   scans_.clear();
   updateOdometry_.clear();
   odometry_ = Pose2{};
-  travelled_ = turned_ = 0.0;
-  lastUpdateT_ = 0.0;
   steps_ = 0;
-  best_ = 0;
   last_ = StepStats{};
   image_.reset();
   texture_.reset(options_.texture, rbpf_.mapping.resolution, dataset_);
@@ -62,8 +68,7 @@ StepStats RbpfEngine::step(const Event& event) {
     const auto start = Clock::now();
     const Pose2 u = motionIncrement(event.motion);
     odometry_ = odometry_ * u;
-    travelled_ += std::hypot(u.x, u.y);
-    turned_ += std::abs(u.theta);
+    gate_.addIncrement(u);
     stats.predictMs = msSince(start);
   } else if (event.kind == EventKind::Scan) {
     scanStep(event, stats);
@@ -71,35 +76,26 @@ StepStats RbpfEngine::step(const Event& event) {
       stats.textureMs = texture_.flush({scans_[scans_.size() - 2].t, scanPose(scans_.size() - 2)},
                                        {scans_.back().t, scanPose(scans_.size() - 1)});
   } else {
-    stats.textureMs = texture_.onImage(event, !scans_.empty(), currentPose(best_));
+    stats.textureMs = texture_.onImage(event, !scans_.empty(), currentPose(bestIndex()));
   }
   ++steps_;
   // N_eff as the update left it (resample() recorded it before resetting the weights).
-  if (!stats.resampled) stats.neff = effectiveSampleSize(normalisedWeights());
-  stats.bestPose = currentPose(best_);
+  if (!stats.resampled) stats.neff = filter_.effectiveSampleSize();
+  stats.bestPose = currentPose(bestIndex());
   last_ = stats;
   return stats;
 }
 
-std::vector<double> RbpfEngine::normalisedWeights() const {
-  double maxLog = -1e300, sum = 0.0;
-  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
-  std::vector<double> w;
-  w.reserve(particles_.size());
-  for (const auto& p : particles_) sum += w.emplace_back(std::exp(p.logWeight - maxLog));
-  for (double& x : w) x /= sum;
-  return w;
-}
-
 Pose2 RbpfEngine::currentPose(std::size_t i) const {
-  if (updateOdometry_.empty()) return particles_[i].pose;
-  return particles_[i].pose * Pose2::between(updateOdometry_.back(), odometry_);
+  const Pose2& pose = filter_.states()[i].pose;
+  if (updateOdometry_.empty()) return pose;
+  return pose * Pose2::between(updateOdometry_.back(), odometry_);
 }
 
 Pose2 RbpfEngine::scanPose(std::size_t scan) const {
   // As snapshot() places every scan: the best path's pose at its update ⊕ the motion since.
   const ScanRecord& r = scans_.at(scan);
-  const PathNode* n = particles_[best_].path.get();
+  const PathNode* n = filter_.best().path.get();
   while (n && n->update > r.update) n = n->parent.get();
   return n ? n->pose * r.sinceUpdate : r.odometry;
 }
@@ -116,7 +112,7 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
     filterUpdate(stats.step, stats);
     stats.updated = true;
   }
-  if (stats.updated) lastUpdateT_ = event.t;
+  if (stats.updated) gate_.restart(event.t);
   // Scans before the first mapped one are placed by odometry from the origin.
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
   const auto start = Clock::now();
@@ -126,23 +122,21 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
 }
 
 bool RbpfEngine::updateDue(double t) const {
-  if (travelled_ >= rbpf_.mapping.updateDistance || turned_ >= rbpf_.mapping.updateAngle)
-    return true;
-  if (rbpf_.temporalUpdate > 0.0 && t - lastUpdateT_ >= rbpf_.temporalUpdate) return true;
-  if (rbpf_.maxTurnRate > 0.0 && !scans_.empty()) {
+  double turnRate = 0.0;  // rad/s since the previous scan
+  if (!scans_.empty()) {
     const ScanRecord& previous = scans_.back();
     const double dt = t - previous.t;
     const double turn = std::abs(wrapAngle(odometry_.theta - previous.odometry.theta));
-    if (dt > 0.0 && turn > rbpf_.maxTurnRate * dt) return true;
+    if (dt > 0.0) turnRate = turn / dt;
   }
-  return false;
+  return gate_.due(t, turnRate);
 }
 
 Pose2 RbpfEngine::motionSinceUpdate() const {
   if (updateOdometry_.empty()) return Pose2{};
   const Pose2 odometry = Pose2::between(updateOdometry_.back(), odometry_);
   if (!rbpf_.refineIntermediate || scan_.hits.empty()) return odometry;
-  const RbpfParticle& best = particles_[best_];
+  const RbpfParticle& best = filter_.best();
   const LikelihoodField field(best.map, rbpf_.sigma);
   const Pose2 guess = best.pose * odometry;
   const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
@@ -159,84 +153,52 @@ Pose2 RbpfEngine::motionSinceUpdate() const {
 
 void RbpfEngine::firstScan() {
   // One map for everybody: all particles share its tiles from the start.
-  RbpfParticle& first = particles_[0];
+  std::vector<RbpfParticle>& particles = filter_.states();
+  RbpfParticle& first = particles[0];
   first.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, first.pose, rbpf_.maxUrange);
   first.path = std::make_shared<const PathNode>(first.pose, 0, nullptr);
-  for (std::size_t i = 1; i < particles_.size(); ++i) particles_[i] = first;
+  for (std::size_t i = 1; i < particles.size(); ++i) particles[i] = first;
   updateOdometry_.push_back(odometry_);
-  travelled_ = turned_ = 0.0;
 }
 
 void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   const Pose2 increment = Pose2::between(updateOdometry_.back(), odometry_);
   const std::size_t update = updateOdometry_.size();
-  std::vector<char> matched(particles_.size(), 0);
+  std::vector<RbpfParticle>& particles = filter_.states();
   const auto start = Clock::now();
-  forEachParticle(particles_.size(), [&](std::size_t i) {
-    RbpfParticle& p = particles_[i];
+  forEachParticle(particles.size(), [&](std::size_t i) {
+    RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
     const LikelihoodField field(p.map, rbpf_.sigma);
     const ProposalResult r = improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random);
     p.pose = r.pose;
-    p.logWeight += rbpf_.weightGain * r.logEta;
-    matched[i] = r.matched ? 1 : 0;
+    filter_.weigh(i, rbpf_.weightGain * r.logEta);
   });
   stats.updateMs = msSince(start);
   const auto mapStart = Clock::now();
-  forEachParticle(particles_.size(), [&](std::size_t i) {
-    RbpfParticle& p = particles_[i];
+  forEachParticle(particles.size(), [&](std::size_t i) {
+    RbpfParticle& p = particles[i];
     p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
     p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
   });
   stats.mapMs = msSince(mapStart);
-  // Normalise the log weights (log-sum-exp) and pick the best particle.
-  double maxLog = -1e300;
-  for (const auto& p : particles_) maxLog = std::max(maxLog, p.logWeight);
-  double sum = 0.0;
-  for (const auto& p : particles_) sum += std::exp(p.logWeight - maxLog);
-  const double logSum = maxLog + std::log(sum);
-  best_ = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    particles_[i].logWeight -= logSum;
-    if (particles_[i].logWeight > particles_[best_].logWeight) best_ = i;
-  }
+  filter_.normalise();
   updateOdometry_.push_back(odometry_);
-  travelled_ = turned_ = 0.0;
   resample(step, stats);
 }
 
 void RbpfEngine::resample(std::size_t step, StepStats& stats) {
+  // Copies of a particle share its map's tiles and its path (copy-on-write).
   const auto start = Clock::now();
-  const std::vector<double> weights = normalisedWeights();
-  stats.neff = effectiveSampleSize(weights);
-  if (stats.neff < rbpf_.filter.resampleRatio * static_cast<double>(particles_.size())) {
-    RandomStream random(options_.seed, step, particles_.size());
-    std::vector<std::size_t> drawn;
-    resampleIndices(weights, particles_.size(), ResampleMethod::Stratified, random, drawn);
-    std::vector<RbpfParticle> next;
-    next.reserve(drawn.size());
-    for (std::size_t k = 0; k < drawn.size(); ++k) {
-      next.push_back(particles_[drawn[k]]);  // copies share the map's tiles and the path
-      next.back().logWeight = 0.0;
-    }
-    // The best particle's first copy stays "best" so the trajectory stays continuous.
-    std::size_t newBest = 0;
-    for (std::size_t k = 0; k < drawn.size(); ++k) {
-      if (drawn[k] == best_) {
-        newBest = k;
-        break;
-      }
-    }
-    particles_ = std::move(next);
-    best_ = newBest;
-    stats.resampled = true;
-  }
+  const ResampleOutcome outcome = filter_.resampleIfDue(step);
+  stats.neff = outcome.neff;
+  stats.resampled = outcome.resampled;
   stats.resampleMs = msSince(start);
 }
 
 std::size_t RbpfEngine::distinctTiles() const {
   std::unordered_set<const void*> tiles;
-  for (const auto& p : particles_)
+  for (const auto& p : filter_.states())
     p.map.forEachTile([&](const TiledGrid::Tile* t) { tiles.insert(t); });
   return tiles.size();
 }
@@ -247,11 +209,11 @@ SnapshotPtr RbpfEngine::snapshot() const {
   s->step = steps_;
   s->t = last_.t;
   s->last = last_;
-  s->bestPose = currentPose(best_);
-  for (std::size_t i = 0; i < particles_.size(); ++i) s->particles.push_back(currentPose(i));
-  s->weights = normalisedWeights();
+  s->bestPose = currentPose(bestIndex());
+  for (std::size_t i = 0; i < filter_.size(); ++i) s->particles.push_back(currentPose(i));
+  s->weights = filter_.weights();
   // Every scan: the best path's pose at its update ⊕ the odometry since that update.
-  const RbpfParticle& best = particles_[best_];
+  const RbpfParticle& best = filter_.best();
   const std::vector<Pose2> path = pathPoses(best.path);
   s->trajectory.reserve(scans_.size());
   for (const ScanRecord& r : scans_) {
@@ -262,7 +224,7 @@ SnapshotPtr RbpfEngine::snapshot() const {
     s->trajectory.push_back({r.t, path[r.update] * r.sinceUpdate});
   }
   s->scansProcessed = scans_.size();
-  const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), best_};
+  const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), bestIndex()};
   if (!image_ || imageKey_ != key) {
     image_ = std::make_shared<const GridImage>(
         best.map.toImage(rbpf_.mapping.occupiedThreshold, rbpf_.mapping.freeThreshold));

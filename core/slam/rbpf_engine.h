@@ -10,7 +10,11 @@
 //    (TBB, random stream per (seed, step, particle)), the improved proposal
 //    (rbpf_proposal.h) draws its pose and its weight is multiplied by η^weightGain, and
 //    the scan is integrated into its map at that pose;
-//  - selective resampling when N_eff = 1/Σw² < filter.resampleRatio · N;
+//  - selective resampling when N_eff = 1/Σw² < filter.resampleRatio · N, with the
+//    resampler filter.resampler chooses;
+//  - the log weights, their normalisation, N_eff, the resampling decision and
+//    keep-the-best are the filter skeleton shared with "pf" (filter/particle_filter.h),
+//    the update gate is filter/motion_gate.h;
 //  - every scan gets a pose: the best particle's pose at the last update composed with
 //    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
 //    against the best particle's map (one match per scan, not per particle; the map is
@@ -22,6 +26,8 @@
 #include <memory>
 #include <vector>
 
+#include "filter/motion_gate.h"
+#include "filter/particle_filter.h"
 #include "mapping/prepared_scan.h"
 #include "slam/rbpf_options.h"
 #include "slam/rbpf_particle.h"
@@ -41,8 +47,8 @@ class RbpfEngine : public SlamEngine {
   StepStats step(const Event& event) override;
   SnapshotPtr snapshot() const override;
 
-  const std::vector<RbpfParticle>& particles() const { return particles_; }
-  std::size_t bestIndex() const { return best_; }
+  const std::vector<RbpfParticle>& particles() const { return filter_.states(); }
+  std::size_t bestIndex() const { return filter_.bestIndex(); }
   std::size_t updates() const { return updateOdometry_.size(); }
   // Tiles held by the particles' maps, counting each shared tile once.
   std::size_t distinctTiles() const;
@@ -55,15 +61,14 @@ class RbpfEngine : public SlamEngine {
     Pose2 sinceUpdate;       // motion from the pose at that update (its frame)
   };
   void scanStep(const Event& event, StepStats& stats);
-  // Whether the scan at time t triggers a filter update (rbpf_options.h: distance, angle,
-  // time since the last update, turn rate since the previous scan).
+  // Whether the scan at time t triggers a filter update (the gate over distance, angle,
+  // time since the last update, and the turn rate since the previous scan).
   bool updateDue(double t) const;
   void firstScan();
   // The motion since the last update for the current scan (odometry, or refined).
   Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
-  std::vector<double> normalisedWeights() const;  // Σ = 1
   // Pose of particle i now: its update pose ⊕ odometry since the update.
   Pose2 currentPose(std::size_t i) const;
   // World pose of scan `scan` (index into scans_) on the best particle's path.
@@ -72,15 +77,13 @@ class RbpfEngine : public SlamEngine {
   SlamOptions options_;
   RbpfOptions rbpf_;
   DatasetPtr dataset_;
-  std::vector<RbpfParticle> particles_;
+  ParticleFilter<RbpfParticle> filter_;
+  MotionGate gate_;
   PreparedScan scan_;
   std::vector<ScanRecord> scans_;
-  std::vector<Pose2> updateOdometry_;      // accumulated odometry at each filter update
-  Pose2 odometry_;                         // accumulated odometry now
-  double travelled_ = 0.0, turned_ = 0.0;  // since the last update (metres, radians)
-  double lastUpdateT_ = 0.0;               // time of the last update (seconds)
+  std::vector<Pose2> updateOdometry_;  // accumulated odometry at each filter update
+  Pose2 odometry_;                     // accumulated odometry now
   std::size_t steps_ = 0;
-  std::size_t best_ = 0;
   StepStats last_;
   TextureFeed texture_;
   mutable std::shared_ptr<const GridImage> image_;

@@ -11,24 +11,29 @@ float logit(double p) {
   return static_cast<float>(std::log(p / (1.0 - p)));
 }
 
-// The nested components as rbpf uses them: the filter without a resampler choice
-// (stratified, rbpf_engine.cpp) and at most 10,000 particles (each holds a map); the grid
+// The nested components as rbpf uses them: the filter (the skeleton shared with "pf",
+// filter/particle_filter.h) with at most 10,000 particles (each holds a map); the grid
 // without the dense grid's size keys; the odometry noise as GMapping's linear model.
 NestRule filterRule() {
-  return {{"particles", "resampleRatio"}, 0, [](OptionInfo& i) {
+  return {{"particles", "resampleRatio", "resampler"}, 0, [](OptionInfo& i) {
             if (i.key == "filter.particles") i.bounds = closedRange(1, 10000);
           }};
 }
 NestRule mappingRule() {
-  return {{"resolution", "logOddsHit", "logOddsMiss", "logOddsMin", "logOddsMax",
-           "occupiedThreshold", "freeThreshold", "updateDistance", "updateAngle"},
-          0,
-          [](OptionInfo& i) {
-            if (i.key == "mapping.updateDistance")
-              i.help = "The filter updates once the odometry travelled this far [linearUpdate]";
-            if (i.key == "mapping.updateAngle")
-              i.help = "… or turned this much since the last update [angularUpdate]";
-          }};
+  return {
+      {"resolution", "logOddsHit", "logOddsMiss", "logOddsMin", "logOddsMax", "occupiedThreshold",
+       "freeThreshold", "updateDistance", "updateAngle"},
+      0,
+      [](OptionInfo& i) {
+        if (i.key == "mapping.updateDistance")
+          i.help =
+              "The filter updates once the odometry travelled this far [linearUpdate] (0 = off)";
+        if (i.key == "mapping.updateAngle")
+          i.help =
+              "… or turned this much since the last update [angularUpdate] (0 = off; both 0 = "
+              "every "
+              "scan)";
+      }};
 }
 NestRule motionRule() {
   return {{"sigmaX", "sigmaTheta", "alpha1", "alpha2", "alpha3", "alpha4"}, 0, [](OptionInfo& i) {

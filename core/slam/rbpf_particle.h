@@ -1,8 +1,9 @@
 #pragma once
-// One particle of the "rbpf" engine: its pose at the last filter update, its log weight,
-// its own map (tiled, copy-on-write: copies after resampling share every tile) and its
-// path as a parent-linked chain of poses, one node per filter update, shared with the
-// ancestors it descends from (copying a particle copies one pointer).
+// One particle of the "rbpf" engine (its state; the log weight is kept by the filter
+// skeleton, filter/particle_filter.h): its pose at the last filter update, its own map (tiled,
+// copy-on-write: copies after resampling share every tile) and its path as a parent-linked chain of
+// poses, one node per filter update, shared with the ancestors it descends from (copying a particle
+// copies one pointer).
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -40,7 +41,6 @@ inline std::vector<Pose2> pathPoses(const std::shared_ptr<const PathNode>& last)
 
 struct RbpfParticle {
   Pose2 pose;  // world, at the last filter update
-  double logWeight = 0.0;
   TiledGrid map;
   std::shared_ptr<const PathNode> path;
 };

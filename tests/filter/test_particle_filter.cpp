@@ -1,15 +1,30 @@
-// Resamplers, effective sample size and log-weight normalisation.
+// The filter skeleton (filter/particle_filter.h, particle_set.h, log_weights.h,
+// motion_gate.h): resamplers, effective sample size, log-weight normalisation, the
+// resampling decision, keep-the-best, the resampler choice and the motion gate, over a
+// pose state and over a state that is not a pose.
 #include <QtTest>
 
 #include <cmath>
 #include <vector>
 
+#include <memory>
+
+#include "filter/motion_gate.h"
+#include "filter/particle_filter.h"
 #include "filter/particle_set.h"
 #include "filter/resampler.h"
+#include "geometry/pose2.h"
 
 using namespace pfslam;
 
 namespace {
+
+// A particle state that is not a pose: a label and a shared payload (like rbpf's
+// copy-on-write maps), to check that the skeleton copies states and releases old ones.
+struct Tagged {
+  int label = 0;
+  std::shared_ptr<int> payload;
+};
 
 std::vector<int> counts(const std::vector<std::size_t>& drawn, std::size_t n) {
   std::vector<int> c(n, 0);
@@ -75,8 +90,131 @@ class TestParticleFilter : public QObject {
     QCOMPARE(set.bestIndex(), std::size_t(2));
     QVERIFY(std::abs(set.effectiveSampleSize() - 1.0 / (0.125 * 0.125 + 0.0625 + 0.390625)) < 1e-9);
     set.select({2, 2, 0});
-    QCOMPARE(set.poses().size(), std::size_t(3));
+    QCOMPARE(set.states().size(), std::size_t(3));
     QVERIFY(std::abs(set.effectiveSampleSize() - 3.0) < 1e-12);
+  }
+  void filterResamplesOnlyBelowTheRatio() {
+    FilterOptions o;
+    o.particles = 4;
+    o.resampleRatio = 0.5;  // resample when N_eff < 2
+    ParticleFilter<Pose2> f(o, 7);
+    f.reset(Pose2{});
+    // w = [0.4, 0.3, 0.2, 0.1]: N_eff = 1 / 0.3 = 3.33, no resampling.
+    const std::vector<double> likelihoods{0.4, 0.3, 0.2, 0.1};
+    for (std::size_t i = 0; i < 4; ++i) f.weigh(i, std::log(likelihoods[i]));
+    f.normalise();
+    QCOMPARE(f.bestIndex(), std::size_t(0));
+    ResampleOutcome r = f.resampleIfDue(1);
+    QVERIFY(!r.resampled);
+    QVERIFY(std::abs(r.neff - 1.0 / 0.3) < 1e-12);
+    // Multiply by [1e-6, 1e-6, 1, 1e-6]: particle 2 dominates, N_eff ≈ 1 < 2.
+    for (std::size_t i = 0; i < 4; ++i) f.weigh(i, i == 2 ? 0.0 : std::log(1e-6));
+    f.normalise();
+    QCOMPARE(f.bestIndex(), std::size_t(2));
+    f.states()[2].x = 5.0;  // mark the best particle
+    r = f.resampleIfDue(2);
+    QVERIFY(r.resampled);
+    QVERIFY(r.neff < 1.01);
+    // Every copy is of particle 2, weights are equal, and the best is a copy of it.
+    for (const Pose2& p : f.states()) QCOMPARE(p.x, 5.0);
+    QVERIFY(std::abs(f.effectiveSampleSize() - 4.0) < 1e-12);
+    QCOMPARE(f.best().x, 5.0);
+  }
+  void keepTheBestFollowsTheBestParticlesFirstCopy() {
+    FilterOptions o;
+    o.particles = 8;
+    o.resampleRatio = 1.0;  // always resample
+    ParticleFilter<Tagged> f(o, 3);
+    f.reset(Tagged{});
+    for (std::size_t i = 0; i < 8; ++i) {
+      f.states()[i].label = int(i);
+      f.weigh(i, i == 5 ? std::log(0.3) : std::log(0.1));
+    }
+    f.normalise();
+    QCOMPARE(f.bestIndex(), std::size_t(5));
+    QVERIFY(f.resampleIfDue(0).resampled);
+    QCOMPARE(f.best().label, 5);
+    // The best is the FIRST copy of particle 5 (ascending draws: copies are contiguous).
+    const std::size_t best = f.bestIndex();
+    QVERIFY(best == 0 || f.states()[best - 1].label != 5);
+  }
+  void selectReleasesTheOldStates() {
+    auto payload = std::make_shared<int>(1);
+    ParticleSet<Tagged> set(3, Tagged{0, payload});
+    QCOMPARE(payload.use_count(), 4L);
+    set.states()[1].payload = std::make_shared<int>(2);
+    set.select({1, 1, 1});
+    // Particles 0 and 2 are gone: nothing but `payload` itself still holds it.
+    QCOMPARE(payload.use_count(), 1L);
+    QCOMPARE(*set.states()[0].payload, 2);
+  }
+  void resamplerChoiceIsHonoured() {
+    // The same weights and seed give different draws for different resamplers: the
+    // filter uses the one the options name (rbpf used to hard-code stratified).
+    auto drawLabels = [](ResampleMethod method) {
+      FilterOptions o;
+      o.particles = 50;
+      o.resampleRatio = 1.0;
+      o.resampler = method;
+      ParticleFilter<Tagged> f(o, 11);
+      f.reset(Tagged{});
+      for (std::size_t i = 0; i < 50; ++i) {
+        f.states()[i].label = int(i);
+        f.weigh(i, std::log(1.0 + double(i % 7)));
+      }
+      f.normalise();
+      f.resampleIfDue(4);
+      std::vector<int> labels;
+      for (const Tagged& t : f.states()) labels.push_back(t.label);
+      return labels;
+    };
+    const auto stratified = drawLabels(ResampleMethod::Stratified);
+    const auto systematic = drawLabels(ResampleMethod::Systematic);
+    const auto multinomial = drawLabels(ResampleMethod::Multinomial);
+    QVERIFY(stratified != systematic);
+    QVERIFY(stratified != multinomial);
+    // Each equals the resampler called directly with the filter's stream (seed, step, N).
+    std::vector<double> w;
+    for (std::size_t i = 0; i < 50; ++i) w.push_back(1.0 + double(i % 7));
+    double sum = 0.0;
+    for (double x : w) sum += x;
+    for (double& x : w) x /= sum;
+    RandomStream random(11, 4, 50);
+    std::vector<std::size_t> drawn;
+    resampleIndices(w, 50, ResampleMethod::Systematic, random, drawn);
+    QCOMPARE(systematic, std::vector<int>(drawn.begin(), drawn.end()));
+  }
+  void motionGateRules() {
+    MotionGate gate({.distance = 0.5, .angle = 0.2, .period = 2.0, .maxTurnRate = 1.0});
+    QVERIFY(gate.due(0.0));  // before the first update
+    gate.restart(0.0);
+    QVERIFY(!gate.due(0.1));
+    gate.addIncrement(Pose2{0.3, 0.0, 0.05});
+    gate.addIncrement(Pose2{-0.1, 0.0, -0.05});  // the path length and |turn| add up
+    QVERIFY(std::abs(gate.travelled() - 0.4) < 1e-12 && std::abs(gate.turned() - 0.1) < 1e-12);
+    QVERIFY(!gate.due(1.0));
+    gate.addIncrement(Pose2{0.1, 0.0, 0.0});
+    QVERIFY(gate.due(1.0));  // 0.5 m
+    gate.restart(1.0);
+    gate.addIncrement(Pose2{0.0, 0.0, 0.25});
+    QVERIFY(gate.due(1.1));  // 0.25 rad
+    gate.restart(1.1);
+    QVERIFY(!gate.due(3.0));
+    QVERIFY(gate.due(3.1));       // 2 s since the last update
+    QVERIFY(gate.due(1.2, 1.5));  // a turn faster than 1 rad/s
+    QVERIFY(!gate.due(1.2, 0.5));
+    // A displacement replaces the sum: the pose came back to where it was.
+    gate.addIncrement(Pose2{0.6, 0.0, 0.0});
+    gate.setDisplacement(0.1, -0.1);
+    QVERIFY(!gate.due(1.2));
+    // Zero thresholds disable their criterion; distance and angle both 0: every scan.
+    MotionGate angleOnly({.distance = 0.0, .angle = 0.2});
+    angleOnly.restart(0.0);
+    angleOnly.addIncrement(Pose2{10.0, 0.0, 0.0});
+    QVERIFY(!angleOnly.due(100.0));
+    MotionGate everyScan{MotionGateThresholds{}};
+    everyScan.restart(0.0);
+    QVERIFY(everyScan.due(0.0));
   }
   void randomStreamsDependOnlyOnTheirKey() {
     RandomStream a(5, 10, 3), b(5, 10, 3), c(5, 10, 4), d(5, 11, 3);

@@ -53,8 +53,9 @@ class TestRbpfEngine : public QObject {
              std::string("rbpf.filter.particles: expected a non-negative integer"));
     QCOMPARE(parseError(R"({"rbpf": {"filter": {"particles": 10001}}})"),
              std::string("rbpf.filter.particles: expected a value in [1, 10000], got 10001"));
-    QCOMPARE(parseError(R"({"rbpf": {"filter": {"resampler": "systematic"}}})"),
-             std::string("rbpf.filter.resampler: unknown key"));  // rbpf: stratified only
+    QCOMPARE(parseError(R"({"rbpf": {"filter": {"resampler": "sorted"}}})"),
+             std::string(R"(rbpf.filter.resampler: expected one of "stratified", )"
+                         R"("systematic", "multinomial")"));
     QCOMPARE(parseError(R"({"rbpf": {"matchBeamStride": 0}})"),
              std::string("rbpf.matchBeamStride: expected a value in [1, 10000], got 0"));
     SlamOptions o;
@@ -108,6 +109,28 @@ class TestRbpfEngine : public QObject {
     a.addLogOdds(3, 4, 2.5F);
     QCOMPARE(b.logOdds(3, 4), before);
     QCOMPARE(particles[1].map.logOdds(3, 4), before);
+  }
+  void resamplerChoiceReachesTheFilter() {
+    // rbpf runs the shared filter skeleton, so filter.resampler changes its draws (it
+    // used to hard-code stratified resampling whatever the option said).
+    SlamOptions o = demoOptions();
+    o.rbpf.filter.particles = 20;
+    o.rbpf.filter.resampleRatio = 1.0;  // resample at every update
+    const auto run = [&](ResampleMethod method) {
+      SlamOptions m = o;
+      m.rbpf.filter.resampler = method;
+      return test::runEngines(dataset_, m, {"rbpf"})->engine(0).snapshot()->trajectory;
+    };
+    const auto stratified = run(ResampleMethod::Stratified);
+    const auto systematic = run(ResampleMethod::Systematic);
+    QCOMPARE(systematic.size(), stratified.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < stratified.size(); ++i)
+      largest = std::max(largest, std::hypot(systematic[i].pose.x - stratified[i].pose.x,
+                                             systematic[i].pose.y - stratified[i].pose.y));
+    qInfo("largest stratified-systematic difference: %.4f m", largest);
+    QVERIFY(largest > 0.0);
+    QCOMPARE(run(ResampleMethod::Stratified).back().pose.x, stratified.back().pose.x);
   }
   void adaptiveUpdatesFollowTimeAndTurnRate() {
     // Distance and angle thresholds out of reach: only the first scan updates, unless the

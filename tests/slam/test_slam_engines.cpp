@@ -56,7 +56,7 @@ class TestSlamEngines : public QObject {
     const auto events = buildEventStream(*dataset_);
     std::size_t i = 0;
     while (events[i].kind != EventKind::Scan) pf.step(events[i++]);
-    const Pose2 before = pf.particles().poses()[0];
+    const Pose2 before = pf.particles().states()[0];
     const StepStats s = pf.step(events[i]);
     QVERIFY(s.updated);
     QVERIFY(!s.resampled);

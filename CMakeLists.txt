@@ -21,6 +21,7 @@ option(PFSLAM_TSAN "Build with ThreadSanitizer" OFF)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PfslamWarnings)
+include(PfslamTargetHeaders)
 
 if(PFSLAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -13,6 +13,6 @@ add_library(pfslam_sweep STATIC
   sweep_results.cpp
   plot_canvas.cpp
   sweep_figures.cpp)
-target_include_directories(pfslam_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+pfslam_target_headers(pfslam_sweep)
 target_link_libraries(pfslam_sweep PUBLIC pfslam_slam nlohmann_json::nlohmann_json
   PRIVATE pfslam_common pfslam_io pfslam_datasets pfslam_sim opencv_core opencv_imgproc opencv_imgcodecs pfslam_warnings)

@@ -5,7 +5,7 @@ add_library(pfslam_common STATIC
   run_folder.cpp
   version.cpp
   option_schema.cpp)
-target_include_directories(pfslam_common PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_common)
 target_compile_features(pfslam_common PUBLIC cxx_std_20)
 target_compile_definitions(pfslam_common PRIVATE
   PFSLAM_VERSION_STRING="${PROJECT_VERSION}"

@@ -4,7 +4,7 @@ add_library(pfslam_data STATIC
   dataset.cpp
   event_stream.cpp
   map_images.h)
-target_include_directories(pfslam_data PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_data)
 target_link_libraries(pfslam_data
   PUBLIC pfslam_geometry pfslam_common Eigen3::Eigen opencv_core
   PRIVATE pfslam_warnings)

@@ -5,7 +5,7 @@ add_library(pfslam_export STATIC
   map_writer.cpp
   tum_writer.cpp
   report_writer.cpp)
-target_include_directories(pfslam_export PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_export)
 target_link_libraries(pfslam_export
   PUBLIC pfslam_data pfslam_geometry nlohmann_json::nlohmann_json
   PRIVATE pfslam_common pfslam_warnings)

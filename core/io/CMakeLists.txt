@@ -23,7 +23,7 @@ add_library(pfslam_io STATIC
   dataset_cache.cpp
   loader_registry.cpp
   tum_reader.cpp)
-target_include_directories(pfslam_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_io)
 target_link_libraries(pfslam_io
   PUBLIC pfslam_data
   PRIVATE BZip2::BZip2 ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::MATIO pfslam_warnings)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "mapping/bresenham.h"
 
@@ -92,16 +93,20 @@ void TiledGrid::ensureCells(int minCx, int minCy, int maxCx, int maxCy) {
   const int ny0 = empty ? ay - kMargin : std::min(ty0_, ay - kMargin);
   const int nx1 = empty ? bx + kMargin : std::max(tx0_ + tilesX_ - 1, bx + kMargin);
   const int ny1 = empty ? by + kMargin : std::max(ty0_ + tilesY_ - 1, by + kMargin);
-  std::vector<std::shared_ptr<Tile>> table(static_cast<std::size_t>(nx1 - nx0 + 1) *
-                                           (ny1 - ny0 + 1));
+  const auto entries = static_cast<std::size_t>(nx1 - nx0 + 1) * (ny1 - ny0 + 1);
+  std::vector<std::shared_ptr<Tile>> table(entries);
+  std::vector<float> stamps(entries, std::numeric_limits<float>::infinity());
   for (int ty = 0; ty < tilesY_; ++ty) {
     for (int tx = 0; tx < tilesX_; ++tx) {
       const auto to =
           static_cast<std::size_t>(ty + ty0_ - ny0) * (nx1 - nx0 + 1) + (tx + tx0_ - nx0);
-      table[to] = std::move(tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx]);
+      const auto from = static_cast<std::size_t>(ty) * tilesX_ + tx;
+      table[to] = std::move(tiles_[from]);
+      stamps[to] = stamps_[from];
     }
   }
   tiles_.swap(table);
+  stamps_.swap(stamps);
   tx0_ = nx0;
   ty0_ = ny0;
   tilesX_ = nx1 - nx0 + 1;
@@ -200,7 +205,27 @@ void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen
   }
   const int r = 2 * static_cast<int>(std::ceil(maxDistanceCells())) + 1;
   ensureCells(lo.x() - r, lo.y() - r, hi.x() + r, hi.y() + r);
-  for (const auto& [end, hit] : ends) traceRay(from, end, hit);
+  for (const auto& [end, hit] : ends) {
+    traceRay(from, end, hit);
+    if (hit) stamps_[static_cast<std::size_t>(tileIndex(end.x(), end.y()))] = writeStamp_;
+  }
+}
+
+double TiledGrid::staleFraction(const std::vector<Eigen::Vector2f>& endpoints,
+                                const Pose2& bodyPose, int stride, double before) const {
+  const double c = std::cos(bodyPose.theta), s = std::sin(bodyPose.theta);
+  std::size_t used = 0, stale = 0;
+  for (std::size_t i = 0; i < endpoints.size(); i += static_cast<std::size_t>(stride)) {
+    const Eigen::Vector2f& p = endpoints[i];
+    const Eigen::Vector2i cell =
+        cellOf(bodyPose.x + c * p.x() - s * p.y(), bodyPose.y + s * p.x() + c * p.y());
+    const int index = tileIndex(cell.x(), cell.y());
+    ++used;
+    if (index >= 0 && tiles_[static_cast<std::size_t>(index)] &&
+        stamps_[static_cast<std::size_t>(index)] < before)
+      ++stale;
+  }
+  return used ? static_cast<double>(stale) / static_cast<double>(used) : 0.0;
 }
 
 std::size_t TiledGrid::tileCount() const {

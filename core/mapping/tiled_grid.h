@@ -61,6 +61,15 @@ class TiledGrid {
   float maxDistanceCells() const { return maxDistanceCode_ / kDistanceScale; }
   // The tile holding cell (cx, cy), or nullptr where nothing was written (all unknown).
   const Tile* tileOfCell(int cx, int cy) const;
+  // Stamp given from now on to every tile that a hit endpoint of integrate() falls in,
+  // whether or not its cells change (rbpf: metres of odometry travelled, so that a scan
+  // falling on tiles seen long ago reveals a revisit). Stamps are kept per grid beside the
+  // tile table, so stamping a shared tile copies nothing.
+  void setWriteStamp(double stamp) { writeStamp_ = static_cast<float>(stamp); }
+  // Fraction of the endpoints (every stride-th; body frame, seen from `bodyPose`) that
+  // fall on allocated tiles last stamped below `before` (0 for no endpoints).
+  double staleFraction(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
+                       int stride, double before) const;
 
   // Adds `delta` to a cell (clamped) and keeps the distance field up to date.
   void addLogOdds(int cx, int cy, float delta);
@@ -107,7 +116,9 @@ class TiledGrid {
   std::shared_ptr<const std::vector<Offset>> window_;  // offsets within maxDistance
   int tx0_ = 0, ty0_ = 0, tilesX_ = 0, tilesY_ = 0;    // table: tiles tx0 … tx0+tilesX−1
   std::vector<std::shared_ptr<Tile>> tiles_;
+  std::vector<float> stamps_;  // per table entry; +∞ until an endpoint stamps it
   std::uint64_t revision_ = 0;
+  float writeStamp_ = 0.0F;
 };
 
 }  // namespace pfslam

@@ -5,7 +5,7 @@ add_library(pfslam_observation STATIC
   scan_refiner.cpp
   score_pyramid.cpp
   branch_bound_matcher.cpp)
-target_include_directories(pfslam_observation PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_observation)
 target_link_libraries(pfslam_observation
   PUBLIC pfslam_mapping nlohmann_json::nlohmann_json
   PRIVATE pfslam_warnings)

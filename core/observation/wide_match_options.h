@@ -1,8 +1,8 @@
 #pragma once
 // The schema rows of wide-window recovery (branch_bound_matcher.h), declared once for
 // every engine that offers it (the "correlation" and "rbpf" objects hold them at their own
-// level): any options struct with members wideMatch, wideMatchBelow, wideMinScore and
-// `WideMatchOptions wide`.
+// level): any options struct with members wideMatch, wideMatchBelow, wideMinScore,
+// wideRevisitDistance, wideRevisitFraction and `WideMatchOptions wide`.
 #include "common/option_schema.h"
 
 namespace pfslam {
@@ -15,6 +15,10 @@ void addWideMatchRows(OptionTable<T>& t) {
         "Search wide when fewer than this fraction of endpoints lie on or next to the map");
   t.add("wideMinScore", &T::wideMinScore, "", closedRange(0, 1),
         "Accept the wide match only when its mean endpoint score reaches this");
+  t.add("wideRevisitDistance", &T::wideRevisitDistance, "m", nonNegative(),
+        "Also search wide at a revisit: scan on map seen this much travel ago (0 = off)");
+  t.add("wideRevisitFraction", &T::wideRevisitFraction, "", closedRange(0, 1),
+        "… when at least this fraction of the endpoints fall on such old map");
   t.add(
       "wideLinearWindow", [](auto& o) -> auto& { return o.wide.linearWindow; }, "m",
       openClosed(0, 5), "Half-width of the wide search's translation window");

@@ -22,7 +22,7 @@ add_library(pfslam_sim STATIC
   carmen_writer.cpp
   relations_sampler.cpp
   scenario_export.cpp)
-target_include_directories(pfslam_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_sim)
 target_link_libraries(pfslam_sim
   PUBLIC pfslam_io pfslam_eval pfslam_data pfslam_geometry pfslam_common opencv_core
   PRIVATE pfslam_export opencv_imgproc opencv_imgcodecs TBB::tbb nlohmann_json::nlohmann_json

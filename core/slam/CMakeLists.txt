@@ -12,7 +12,7 @@ add_library(pfslam_slam STATIC
   run_session.cpp
   run_report.cpp
   memory_estimate.cpp)
-target_include_directories(pfslam_slam PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_slam)
 target_compile_definitions(pfslam_slam PRIVATE
   PFSLAM_SOURCE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   PFSLAM_INSTALL_PRESETS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pfslam/presets")

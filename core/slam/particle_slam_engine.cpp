@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -16,6 +17,10 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+bool revisitsOn(const CorrelationOptions& o) {
+  return o.wideMatch && o.wideRevisitDistance > 0.0;
 }
 
 }  // namespace
@@ -40,6 +45,9 @@ void ParticleSlamEngine::reset(DatasetPtr dataset) {
   matches_.assign(options_.filter.particles, MatchResult{});
   steps_ = 0;
   wideRecoveries_ = 0;
+  revisits_ = 0;
+  pathLength_ = 0.0;
+  stamps_.clear();
   last_ = StepStats{};
   texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
 }
@@ -72,6 +80,7 @@ StepStats ParticleSlamEngine::step(const Event& event) {
 void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, StepStats& stats) {
   const auto start = Clock::now();
   const Pose2 increment = motionIncrement(motion);
+  pathLength_ += std::hypot(increment.x, increment.y);
   auto& poses = filter_.states();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     RandomStream random(options_.seed, step, i);
@@ -88,7 +97,8 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
     correlate(stats);
   }
   const auto mapStart = Clock::now();
-  map_.integrate(event.t, filter_.best());
+  if (map_.integrate(event.t, filter_.best()) && revisitsOn(options_.correlation))
+    stamps_.stamp(scan.hits, filter_.best(), pathLength_);
   stats.mapMs = msSince(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
@@ -125,12 +135,22 @@ void ParticleSlamEngine::wideRecover() {
   auto& poses = filter_.states();
   const Pose2 best = filter_.best();
   const double before = nearOccupiedFraction(grid, hits, best);
-  if (before >= o.wideMatchBelow) return;
+  const bool atRevisit = before >= o.wideMatchBelow && revisit();
+  if (before >= o.wideMatchBelow && !atRevisit) return;
+  if (atRevisit) ++revisits_;
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
   if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, w.pose) <= before) return;
   // x_i ← x_wide ⊕ (x_best⁻¹ ⊕ x_i): the cloud keeps its shape around the recovered pose.
   for (Pose2& p : poses) p = w.pose * Pose2::between(best, p);
   ++wideRecoveries_;
+}
+
+bool ParticleSlamEngine::revisit() const {
+  const CorrelationOptions& o = options_.correlation;
+  if (!revisitsOn(o) || pathLength_ <= o.wideRevisitDistance) return false;
+  const double stale = stamps_.staleFraction(map_.preparedScan().hits, filter_.best(), 1,
+                                             pathLength_ - o.wideRevisitDistance);
+  return stale >= o.wideRevisitFraction;
 }
 
 void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "filter/particle_filter.h"
+#include "mapping/revisit_stamps.h"
 #include "observation/correlation_matcher.h"
 #include "slam/engine_map.h"
 #include "slam/slam_engine.h"
@@ -40,14 +41,19 @@ class ParticleSlamEngine : public SlamEngine {
   const SlamOptions& options() const { return options_; }
   // Scans at which the wide-window match moved the cloud (CorrelationOptions::wideMatch).
   std::size_t wideRecoveries() const { return wideRecoveries_; }
+  // Scans at which the revisit trigger ran the wide match
+  // (CorrelationOptions::wideRevisitDistance).
+  std::size_t revisits() const { return revisits_; }
 
  private:
   void predict(const MotionInput& motion, std::size_t step, StepStats& stats);
   void update(const Event& event, StepStats& stats);
   void correlate(StepStats& stats);
   // CorrelationOptions::wideMatch: moves the cloud onto the wide match of the best
-  // particle when its local match explains too few endpoints.
+  // particle when its local match explains too few endpoints, or at a revisit.
   void wideRecover();
+  // Whether the best particle's scan falls mostly on map seen long ago.
+  bool revisit() const;
   void resampleIfNeeded(std::size_t step, StepStats& stats);
   // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
   // texture-mapped at the best particle's pose at its time: interpolated between the
@@ -66,6 +72,9 @@ class ParticleSlamEngine : public SlamEngine {
   std::unique_ptr<Workspaces> workspaces_;
   std::size_t steps_ = 0;
   std::size_t wideRecoveries_ = 0;
+  std::size_t revisits_ = 0;
+  double pathLength_ = 0.0;  // metres of odometry travelled (the revisit stamps)
+  RevisitStamps stamps_;
   StepStats last_;
   TextureFeed texture_;
 };

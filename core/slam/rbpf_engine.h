@@ -50,6 +50,9 @@ class RbpfEngine : public SlamEngine {
   const std::vector<RbpfParticle>& particles() const { return filter_.states(); }
   std::size_t bestIndex() const { return filter_.bestIndex(); }
   std::size_t updates() const { return updateOdometry_.size(); }
+  // Particle updates that the revisit trigger sent to the wide match
+  // (RbpfOptions::wideRevisitDistance).
+  std::size_t revisits() const { return revisits_; }
   // Tiles held by the particles' maps, counting each shared tile once.
   std::size_t distinctTiles() const;
 
@@ -69,6 +72,9 @@ class RbpfEngine : public SlamEngine {
   Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
+  // Whether particle p's predicted scan falls mostly on map it wrote long ago
+  // (RbpfOptions::wideRevisitDistance): the wide match then runs for it.
+  bool revisit(const RbpfParticle& p, const Pose2& increment) const;
   // Pose of particle i now: its update pose ⊕ odometry since the update.
   Pose2 currentPose(std::size_t i) const;
   // World pose of scan `scan` (index into scans_) on the best particle's path.
@@ -83,6 +89,8 @@ class RbpfEngine : public SlamEngine {
   std::vector<ScanRecord> scans_;
   std::vector<Pose2> updateOdometry_;  // accumulated odometry at each filter update
   Pose2 odometry_;                     // accumulated odometry now
+  double pathLength_ = 0.0;            // metres of odometry travelled (the maps' stamps)
+  std::size_t revisits_ = 0;
   std::size_t steps_ = 0;
   StepStats last_;
   TextureFeed texture_;

@@ -69,7 +69,7 @@ Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
 ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment, const RbpfOptions& o,
-                                RandomStream& random) {
+                                RandomStream& random, bool revisit) {
   const Pose2 predicted = previous * increment;
   const Eigen::Vector2d sigmas = odometrySigmas(increment, o);
   const int stride = o.match.beamStride;
@@ -77,7 +77,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const Eigen::Vector3d prior = o.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
   RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
   Pose2 priorCentre = predicted;  // of the motion prior in τ
-  if (o.wideMatch && match.matchedFraction < o.wideMatchBelow) {
+  if (o.wideMatch && (revisit || match.matchedFraction < o.wideMatchBelow)) {
     wideRecover(field, endpoints, predicted, prior, o, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   }

@@ -7,7 +7,8 @@
 //     poses x_j around x̂ (likelihood field × odometry Gaussian);
 //  3. fit μ = Σ x_j τ_j / η, Σ = Σ (x_j − μ)(x_j − μ)ᵀ τ_j / η with η = Σ τ_j, draw
 //     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η;
-//  1b. when the local match is poor and RbpfOptions::wideMatch is on, a branch-and-bound
+//  1b. when the local match is poor (or `revisit`: the scan falls on map written long
+//     ago, RbpfOptions::wideRevisitDistance) and RbpfOptions::wideMatch is on, a branch-and-bound
 //     search over a wide window (observation/branch_bound_matcher.h) may replace x̂ and
 //     re-centre the motion prior on it (the odometry increment taken as an outlier);
 //  3b. with RbpfOptions::hessianCovariance, Σ is instead the Laplace approximation
@@ -39,6 +40,7 @@ Eigen::Vector2d odometrySigmas(const Pose2& increment, const RbpfOptions& option
 ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment,
-                                const RbpfOptions& options, RandomStream& random);
+                                const RbpfOptions& options, RandomStream& random,
+                                bool revisit = false);
 
 }  // namespace pfslam

@@ -8,7 +8,7 @@ add_library(pfslam_texture STATIC
   texture_export.cpp
   texture_mapper.cpp
   texture_feed.cpp)
-target_include_directories(pfslam_texture PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_texture)
 target_link_libraries(pfslam_texture
   PUBLIC pfslam_data opencv_core
   PRIVATE opencv_imgproc opencv_calib3d opencv_imgcodecs nlohmann_json::nlohmann_json

@@ -1,6 +1,7 @@
 // TiledGrid (mapping/tiled_grid.h): copy-on-write tiles shared between copies, a write in
 // one copy never shows in another, no-op writes clone nothing, and the incremental
-// distance field equals a brute-force distance transform after cells are set and cleared.
+// distance field equals a brute-force distance transform after cells are set and cleared;
+// the revisit stamps follow the endpoints without cloning tiles.
 #include <QtTest>
 
 #include <cmath>
@@ -115,6 +116,27 @@ class TestRbpfTiledGrid : public QObject {
     const Eigen::Vector2i far = g.cellOf(5.0, 0.0), near = g.cellOf(1.5, 0.0);
     QCOMPARE(g.logOdds(far.x(), far.y()), 0.0F);
     QVERIFY(g.logOdds(near.x(), near.y()) < 0.0F);
+  }
+  void stampsMarkTilesWhereEndpointsFell() {
+    // The revisit trigger's stamps (rbpf: metres travelled): kept per grid beside the
+    // tile table, set wherever a hit endpoint falls even when no cell changes.
+    TiledGrid g(params());
+    const std::vector<Eigen::Vector2f> hits{{2.0F, 0.0F}, {0.0F, 2.0F}};
+    g.setWriteStamp(1.0);
+    for (int k = 0; k < 20; ++k) g.integrate({0.0F, 0.0F}, hits, {}, Pose2{}, 30.0);  // saturate
+    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 5.0), 1.0);  // stamped 1 < 5
+    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 0.5), 0.0);
+    QCOMPARE(g.staleFraction(hits, Pose2{}, 2, 5.0), 1.0);  // every 2nd endpoint: the first
+    // Endpoints on space never mapped are never stale.
+    QCOMPARE(g.staleFraction({{20.0F, 20.0F}}, Pose2{}, 1, 100.0), 0.0);
+    // Seeing the first endpoint again restamps its tile; a copy shares every tile and
+    // its stamps, and stamping the copy clones nothing (the cells are saturated).
+    TiledGrid copy = g;
+    copy.setWriteStamp(10.0);
+    copy.integrate({0.0F, 0.0F}, {hits[0]}, {}, Pose2{}, 30.0);
+    QCOMPARE(copy.tilesSharedWith(g), g.tileCount());
+    QCOMPARE(copy.staleFraction(hits, Pose2{}, 1, 5.0), 0.5);
+    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 5.0), 1.0);  // the original keeps its stamps
   }
   void imageCoversTheTiles() {
     TiledGrid g(params());

@@ -137,6 +137,26 @@ class TestRbpfProposal : public QObject {
     QVERIFY(std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y) < 0.02);
     QVERIFY(angleError(wide.pose.theta, truth.theta) < 0.01);
   }
+  void revisitTriggersTheWideMatch() {
+    // The same wrong increment with the poor-match trigger off (wideMatchBelow 0): the
+    // wide match runs only when the engine flags a revisit of old map.
+    const auto world = test::room();
+    const Pose2 previous{0.0, 0.0, 0.0}, truth{0.5, 0.1, 0.1};
+    RbpfOptions o;
+    o.wideMatch = true;
+    o.wideMatchBelow = 0.0;
+    const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}}, o.gridParams());
+    const LikelihoodField field(map, o.sigma);
+    const auto scan = test::castScan(world, truth);
+    const Pose2 increment{1.1, -0.4, 0.1 + 0.4};
+    RandomStream a(1, 2, 3), b(1, 2, 3);
+    const ProposalResult plain = improvedProposal(field, scan, previous, increment, o, a, false);
+    const ProposalResult revisit = improvedProposal(field, scan, previous, increment, o, b, true);
+    QVERIFY(!plain.recovered);
+    QVERIFY(std::hypot(plain.pose.x - truth.x, plain.pose.y - truth.y) > 0.2);
+    QVERIFY(revisit.recovered);
+    QVERIFY(std::hypot(revisit.pose.x - truth.x, revisit.pose.y - truth.y) < 0.02);
+  }
   void hessianCovarianceSpreadsAlongTheCorridor() {
     // The default lattice (±1 cm) cannot see that the corridor's axis is unconstrained;
     // the Laplace covariance (H + Σ_odo⁻¹)⁻¹ spreads along it as far as the odometry's

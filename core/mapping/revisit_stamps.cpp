@@ -1,0 +1,34 @@
+#include "mapping/revisit_stamps.h"
+
+#include <cmath>
+
+namespace pfslam {
+
+std::uint64_t RevisitStamps::blockOf(const Eigen::Vector2f& p, double c, double s,
+                                     const Pose2& pose) const {
+  const double x = pose.x + c * p.x() - s * p.y(), y = pose.y + s * p.x() + c * p.y();
+  const auto bx = static_cast<std::int32_t>(std::floor(x / blockSize_));
+  const auto by = static_cast<std::int32_t>(std::floor(y / blockSize_));
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(bx)) << 32) |
+         static_cast<std::uint32_t>(by);
+}
+
+void RevisitStamps::stamp(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,
+                          double stamp) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  for (const auto& p : endpoints) stamps_[blockOf(p, c, s, pose)] = static_cast<float>(stamp);
+}
+
+double RevisitStamps::staleFraction(const std::vector<Eigen::Vector2f>& endpoints,
+                                    const Pose2& pose, int stride, double before) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::size_t used = 0, stale = 0;
+  for (std::size_t i = 0; i < endpoints.size(); i += static_cast<std::size_t>(stride)) {
+    ++used;
+    const auto it = stamps_.find(blockOf(endpoints[i], c, s, pose));
+    if (it != stamps_.end() && it->second < before) ++stale;
+  }
+  return used ? static_cast<double>(stale) / static_cast<double>(used) : 0.0;
+}
+
+}  // namespace pfslam

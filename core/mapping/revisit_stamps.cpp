@@ -14,21 +14,27 @@ std::uint64_t RevisitStamps::blockOf(const Eigen::Vector2f& p, double c, double 
 }
 
 void RevisitStamps::stamp(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,
-                          double stamp) {
+                          double stamp, double range) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  for (const auto& p : endpoints) stamps_[blockOf(p, c, s, pose)] = static_cast<float>(stamp);
+  for (const auto& p : endpoints)
+    if (p.norm() <= range) stamps_[blockOf(p, c, s, pose)] = static_cast<float>(stamp);
 }
 
-double RevisitStamps::staleFraction(const std::vector<Eigen::Vector2f>& endpoints,
-                                    const Pose2& pose, int stride, double before) const {
+RevisitCounts RevisitStamps::count(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,
+                                   int stride, double before, double range) const {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  std::size_t used = 0, stale = 0;
+  RevisitCounts n;
   for (std::size_t i = 0; i < endpoints.size(); i += static_cast<std::size_t>(stride)) {
-    ++used;
+    if (endpoints[i].norm() > range) continue;
     const auto it = stamps_.find(blockOf(endpoints[i], c, s, pose));
-    if (it != stamps_.end() && it->second < before) ++stale;
+    if (it == stamps_.end())
+      ++n.unvisited;
+    else if (it->second < before)
+      ++n.stale;
+    else
+      ++n.recent;
   }
-  return used ? static_cast<double>(stale) / static_cast<double>(used) : 0.0;
+  return n;
 }
 
 }  // namespace pfslam

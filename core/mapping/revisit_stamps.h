@@ -17,18 +17,34 @@
 
 namespace pfslam {
 
+// The near endpoints of a scan by the stamp of the map under them: on map visited within
+// the revisit distance (recent), on map visited before it (stale), on map never visited.
+struct RevisitCounts {
+  static constexpr std::size_t kMinStale = 3;  // endpoints
+  std::size_t recent = 0, stale = 0, unvisited = 0;
+  // A revisit: leaving what was just visited, the scan runs mostly into old map rather
+  // than into new space (at least kMinStale endpoints and `fraction` of the non-recent).
+  bool revisit(double fraction) const {
+    return stale >= kMinStale &&
+           static_cast<double>(stale) >= fraction * static_cast<double>(stale + unvisited);
+  }
+};
+
 class RevisitStamps {
  public:
   explicit RevisitStamps(double blockSize = 1.6) : blockSize_(blockSize) {}
 
   void clear() { stamps_.clear(); }
   std::size_t blocks() const { return stamps_.size(); }
-  // Stamps the blocks of `endpoints` (body frame) seen from `bodyPose` (world).
-  void stamp(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose, double stamp);
-  // Fraction of the endpoints (every stride-th) that fall on blocks stamped below
-  // `before`; blocks never seen are not stale (0 for no endpoints).
-  double staleFraction(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
-                       int stride, double before) const;
+  // Stamps the blocks of the `endpoints` (body frame) within `range` metres of the body
+  // origin, seen from `bodyPose` (world): near endpoints only, so a block is stamped when
+  // the robot is near it, not when it is glimpsed from afar.
+  void stamp(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose, double stamp,
+             double range);
+  // The endpoints within `range` (every stride-th) counted by the stamps of their
+  // blocks: stale below `before`, recent from it, unvisited where never stamped.
+  RevisitCounts count(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
+                      int stride, double before, double range) const;
 
  private:
   std::uint64_t blockOf(const Eigen::Vector2f& endpoint, double c, double s,

@@ -205,27 +205,35 @@ void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen
   }
   const int r = 2 * static_cast<int>(std::ceil(maxDistanceCells())) + 1;
   ensureCells(lo.x() - r, lo.y() - r, hi.x() + r, hi.y() + r);
-  for (const auto& [end, hit] : ends) {
-    traceRay(from, end, hit);
-    if (hit) stamps_[static_cast<std::size_t>(tileIndex(end.x(), end.y()))] = writeStamp_;
+  for (const auto& [end, hit] : ends) traceRay(from, end, hit);
+  for (const auto& p : hits) {
+    if ((p - origin).norm() > stampRange_) continue;
+    const Eigen::Vector2i e = toCell(p);
+    stamps_[static_cast<std::size_t>(tileIndex(e.x(), e.y()))] = writeStamp_;
   }
 }
 
-double TiledGrid::staleFraction(const std::vector<Eigen::Vector2f>& endpoints,
-                                const Pose2& bodyPose, int stride, double before) const {
+RevisitCounts TiledGrid::revisitCounts(const std::vector<Eigen::Vector2f>& endpoints,
+                                       const Pose2& bodyPose, int stride, double before,
+                                       double range) const {
   const double c = std::cos(bodyPose.theta), s = std::sin(bodyPose.theta);
-  std::size_t used = 0, stale = 0;
+  RevisitCounts n;
   for (std::size_t i = 0; i < endpoints.size(); i += static_cast<std::size_t>(stride)) {
     const Eigen::Vector2f& p = endpoints[i];
+    if (p.norm() > range) continue;
     const Eigen::Vector2i cell =
         cellOf(bodyPose.x + c * p.x() - s * p.y(), bodyPose.y + s * p.x() + c * p.y());
     const int index = tileIndex(cell.x(), cell.y());
-    ++used;
-    if (index >= 0 && tiles_[static_cast<std::size_t>(index)] &&
-        stamps_[static_cast<std::size_t>(index)] < before)
-      ++stale;
+    const float stamp = index < 0 ? std::numeric_limits<float>::infinity()
+                                  : stamps_[static_cast<std::size_t>(index)];
+    if (std::isinf(stamp))
+      ++n.unvisited;
+    else if (stamp < before)
+      ++n.stale;
+    else
+      ++n.recent;
   }
-  return used ? static_cast<double>(stale) / static_cast<double>(used) : 0.0;
+  return n;
 }
 
 std::size_t TiledGrid::tileCount() const {

@@ -22,6 +22,7 @@
 
 #include "data/map_images.h"
 #include "geometry/pose2.h"
+#include "mapping/revisit_stamps.h"
 
 namespace pfslam {
 
@@ -61,15 +62,21 @@ class TiledGrid {
   float maxDistanceCells() const { return maxDistanceCode_ / kDistanceScale; }
   // The tile holding cell (cx, cy), or nullptr where nothing was written (all unknown).
   const Tile* tileOfCell(int cx, int cy) const;
-  // Stamp given from now on to every tile that a hit endpoint of integrate() falls in,
-  // whether or not its cells change (rbpf: metres of odometry travelled, so that a scan
-  // falling on tiles seen long ago reveals a revisit). Stamps are kept per grid beside the
-  // tile table, so stamping a shared tile copies nothing.
-  void setWriteStamp(double stamp) { writeStamp_ = static_cast<float>(stamp); }
-  // Fraction of the endpoints (every stride-th; body frame, seen from `bodyPose`) that
-  // fall on allocated tiles last stamped below `before` (0 for no endpoints).
-  double staleFraction(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
-                       int stride, double before) const;
+  // Stamp given from now on to every tile that a hit endpoint of integrate() within
+  // `range` metres of the body origin falls in, whether or not its cells change (rbpf:
+  // metres of odometry travelled; near endpoints only, so a tile is stamped when the robot
+  // is near it, not when it is glimpsed from afar, and coming back to a place reveals a
+  // revisit). Stamps are kept per grid beside the tile table: stamping a shared tile
+  // copies nothing.
+  void setWriteStamp(double stamp, double range) {
+    writeStamp_ = static_cast<float>(stamp);
+    stampRange_ = static_cast<float>(range);
+  }
+  // The endpoints within `range` metres of the body origin (every stride-th; body frame,
+  // seen from `bodyPose`) counted by their tiles' stamps: stale below `before`, recent
+  // from it, unvisited where never stamped.
+  RevisitCounts revisitCounts(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
+                              int stride, double before, double range) const;
 
   // Adds `delta` to a cell (clamped) and keeps the distance field up to date.
   void addLogOdds(int cx, int cy, float delta);
@@ -119,6 +126,7 @@ class TiledGrid {
   std::vector<float> stamps_;  // per table entry; +∞ until an endpoint stamps it
   std::uint64_t revision_ = 0;
   float writeStamp_ = 0.0F;
+  float stampRange_ = 0.0F;  // m
 };
 
 }  // namespace pfslam

@@ -44,13 +44,15 @@ struct CorrelationOptions {
   // every particle is moved rigidly with the best one onto the recovered pose (the
   // odometry since the last scan taken as an outlier). false = the local window only.
   // Revisit trigger: the search also runs when at least wideRevisitFraction of the best
-  // particle's endpoints fall on map last seen more than wideRevisitDistance metres of
-  // odometry ago (mapping/revisit_stamps.h; 0 = off).
+  // particle's endpoints within wideRevisitRange metres fall on map last visited (seen
+  // within that range) more than wideRevisitDistance metres of odometry ago
+  // (mapping/revisit_stamps.h; 0 = off).
   bool wideMatch = false;
   double wideMatchBelow = 0.5;
   double wideMinScore = 0.5;
   double wideRevisitDistance = 0.0;
   double wideRevisitFraction = 0.5;
+  double wideRevisitRange = 4.0;
   WideMatchOptions wide;
 };
 

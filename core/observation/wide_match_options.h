@@ -2,7 +2,7 @@
 // The schema rows of wide-window recovery (branch_bound_matcher.h), declared once for
 // every engine that offers it (the "correlation" and "rbpf" objects hold them at their own
 // level): any options struct with members wideMatch, wideMatchBelow, wideMinScore,
-// wideRevisitDistance, wideRevisitFraction and `WideMatchOptions wide`.
+// wideRevisitDistance, wideRevisitFraction, wideRevisitRange and `WideMatchOptions wide`.
 #include "common/option_schema.h"
 
 namespace pfslam {
@@ -18,7 +18,9 @@ void addWideMatchRows(OptionTable<T>& t) {
   t.add("wideRevisitDistance", &T::wideRevisitDistance, "m", nonNegative(),
         "Also search wide at a revisit: scan on map seen this much travel ago (0 = off)");
   t.add("wideRevisitFraction", &T::wideRevisitFraction, "", closedRange(0, 1),
-        "… when at least this fraction of the endpoints fall on such old map");
+        "… when at least this fraction of the near endpoints fall on such old map");
+  t.add("wideRevisitRange", &T::wideRevisitRange, "m", positive(),
+        "Near endpoints: map within this range of the robot is stamped as visited");
   t.add(
       "wideLinearWindow", [](auto& o) -> auto& { return o.wide.linearWindow; }, "m",
       openClosed(0, 5), "Half-width of the wide search's translation window");

@@ -46,7 +46,7 @@ void ParticleSlamEngine::reset(DatasetPtr dataset) {
   steps_ = 0;
   wideRecoveries_ = 0;
   revisits_ = 0;
-  pathLength_ = 0.0;
+  pathLength_ = lastRevisit_ = 0.0;
   stamps_.clear();
   last_ = StepStats{};
   texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
@@ -98,7 +98,7 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
   }
   const auto mapStart = Clock::now();
   if (map_.integrate(event.t, filter_.best()) && revisitsOn(options_.correlation))
-    stamps_.stamp(scan.hits, filter_.best(), pathLength_);
+    stamps_.stamp(scan.hits, filter_.best(), pathLength_, options_.correlation.wideRevisitRange);
   stats.mapMs = msSince(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
@@ -135,7 +135,7 @@ void ParticleSlamEngine::wideRecover() {
   auto& poses = filter_.states();
   const Pose2 best = filter_.best();
   const double before = nearOccupiedFraction(grid, hits, best);
-  const bool atRevisit = before >= o.wideMatchBelow && revisit();
+  const bool atRevisit = before >= o.wideMatchBelow && revisitDue();
   if (before >= o.wideMatchBelow && !atRevisit) return;
   if (atRevisit) ++revisits_;
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
@@ -145,12 +145,14 @@ void ParticleSlamEngine::wideRecover() {
   ++wideRecoveries_;
 }
 
-bool ParticleSlamEngine::revisit() const {
+bool ParticleSlamEngine::revisitDue() {
   const CorrelationOptions& o = options_.correlation;
-  if (!revisitsOn(o) || pathLength_ <= o.wideRevisitDistance) return false;
-  const double stale = stamps_.staleFraction(map_.preparedScan().hits, filter_.best(), 1,
-                                             pathLength_ - o.wideRevisitDistance);
-  return stale >= o.wideRevisitFraction;
+  if (!revisitsOn(o) || pathLength_ - lastRevisit_ < o.wideRevisitDistance) return false;
+  const RevisitCounts n = stamps_.count(map_.preparedScan().hits, filter_.best(), 1,
+                                        pathLength_ - o.wideRevisitDistance, o.wideRevisitRange);
+  if (!n.revisit(o.wideRevisitFraction)) return false;
+  lastRevisit_ = pathLength_;
+  return true;
 }
 
 void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {

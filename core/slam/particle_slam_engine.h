@@ -52,8 +52,9 @@ class ParticleSlamEngine : public SlamEngine {
   // CorrelationOptions::wideMatch: moves the cloud onto the wide match of the best
   // particle when its local match explains too few endpoints, or at a revisit.
   void wideRecover();
-  // Whether the best particle's scan falls mostly on map seen long ago.
-  bool revisit() const;
+  // Whether the best particle's scan, leaving what it just visited, runs into map
+  // visited long ago (at most once per CorrelationOptions::wideRevisitDistance).
+  bool revisitDue();
   void resampleIfNeeded(std::size_t step, StepStats& stats);
   // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
   // texture-mapped at the best particle's pose at its time: interpolated between the
@@ -73,7 +74,8 @@ class ParticleSlamEngine : public SlamEngine {
   std::size_t steps_ = 0;
   std::size_t wideRecoveries_ = 0;
   std::size_t revisits_ = 0;
-  double pathLength_ = 0.0;  // metres of odometry travelled (the revisit stamps)
+  double pathLength_ = 0.0;   // metres of odometry travelled (the revisit stamps)
+  double lastRevisit_ = 0.0;  // pathLength_ at the last revisit trigger
   RevisitStamps stamps_;
   StepStats last_;
   TextureFeed texture_;

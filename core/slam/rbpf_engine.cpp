@@ -55,7 +55,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   scans_.clear();
   updateOdometry_.clear();
   odometry_ = Pose2{};
-  pathLength_ = 0.0;
+  pathLength_ = lastRevisit_ = 0.0;
   revisits_ = 0;
   steps_ = 0;
   last_ = StepStats{};
@@ -159,7 +159,7 @@ void RbpfEngine::firstScan() {
   // One map for everybody: all particles share its tiles from the start.
   std::vector<RbpfParticle>& particles = filter_.states();
   RbpfParticle& first = particles[0];
-  first.map.setWriteStamp(pathLength_);
+  first.map.setWriteStamp(pathLength_, rbpf_.wideRevisitRange);
   first.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, first.pose, rbpf_.maxUrange);
   first.path = std::make_shared<const PathNode>(first.pose, 0, nullptr);
   for (std::size_t i = 1; i < particles.size(); ++i) particles[i] = first;
@@ -170,25 +170,22 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   const Pose2 increment = Pose2::between(updateOdometry_.back(), odometry_);
   const std::size_t update = updateOdometry_.size();
   std::vector<RbpfParticle>& particles = filter_.states();
-  std::vector<char> revisited(particles.size(), 0);
   const auto start = Clock::now();
+  const bool atRevisit = revisitDue(increment);
   forEachParticle(particles.size(), [&](std::size_t i) {
     RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
     const LikelihoodField field(p.map, rbpf_.sigma);
-    const bool atRevisit = revisit(p, increment);
     const ProposalResult r =
         improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random, atRevisit);
-    revisited[i] = atRevisit ? 1 : 0;
     p.pose = r.pose;
     filter_.weigh(i, rbpf_.weightGain * r.logEta);
   });
   stats.updateMs = msSince(start);
-  revisits_ += static_cast<std::size_t>(std::count(revisited.begin(), revisited.end(), 1));
   const auto mapStart = Clock::now();
   forEachParticle(particles.size(), [&](std::size_t i) {
     RbpfParticle& p = particles[i];
-    p.map.setWriteStamp(pathLength_);
+    p.map.setWriteStamp(pathLength_, rbpf_.wideRevisitRange);
     p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
     p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
   });
@@ -198,12 +195,17 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   resample(step, stats);
 }
 
-bool RbpfEngine::revisit(const RbpfParticle& p, const Pose2& increment) const {
+bool RbpfEngine::revisitDue(const Pose2& increment) {
   const double d = rbpf_.wideRevisitDistance;
-  if (!rbpf_.wideMatch || d <= 0.0 || pathLength_ <= d) return false;
-  const double stale =
-      p.map.staleFraction(scan_.hits, p.pose * increment, rbpf_.match.beamStride, pathLength_ - d);
-  return stale >= rbpf_.wideRevisitFraction;
+  if (!rbpf_.wideMatch || d <= 0.0 || pathLength_ - lastRevisit_ < d) return false;
+  const RbpfParticle& best = filter_.best();
+  const RevisitCounts n =
+      best.map.revisitCounts(scan_.hits, best.pose * increment, rbpf_.match.beamStride,
+                             pathLength_ - d, rbpf_.wideRevisitRange);
+  if (!n.revisit(rbpf_.wideRevisitFraction)) return false;
+  lastRevisit_ = pathLength_;
+  ++revisits_;
+  return true;
 }
 
 void RbpfEngine::resample(std::size_t step, StepStats& stats) {

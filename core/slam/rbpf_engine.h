@@ -50,7 +50,7 @@ class RbpfEngine : public SlamEngine {
   const std::vector<RbpfParticle>& particles() const { return filter_.states(); }
   std::size_t bestIndex() const { return filter_.bestIndex(); }
   std::size_t updates() const { return updateOdometry_.size(); }
-  // Particle updates that the revisit trigger sent to the wide match
+  // Filter updates at which the revisit trigger ran the wide match
   // (RbpfOptions::wideRevisitDistance).
   std::size_t revisits() const { return revisits_; }
   // Tiles held by the particles' maps, counting each shared tile once.
@@ -72,9 +72,10 @@ class RbpfEngine : public SlamEngine {
   Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
-  // Whether particle p's predicted scan falls mostly on map it wrote long ago
-  // (RbpfOptions::wideRevisitDistance): the wide match then runs for it.
-  bool revisit(const RbpfParticle& p, const Pose2& increment) const;
+  // Whether the best particle's predicted scan, leaving what it just visited, runs into
+  // map visited long ago (RbpfOptions::wideRevisitDistance; at most once per that
+  // distance): every particle then runs the wide match.
+  bool revisitDue(const Pose2& increment);
   // Pose of particle i now: its update pose ⊕ odometry since the update.
   Pose2 currentPose(std::size_t i) const;
   // World pose of scan `scan` (index into scans_) on the best particle's path.
@@ -90,6 +91,7 @@ class RbpfEngine : public SlamEngine {
   std::vector<Pose2> updateOdometry_;  // accumulated odometry at each filter update
   Pose2 odometry_;                     // accumulated odometry now
   double pathLength_ = 0.0;            // metres of odometry travelled (the maps' stamps)
+  double lastRevisit_ = 0.0;           // pathLength_ at the last revisit trigger
   std::size_t revisits_ = 0;
   std::size_t steps_ = 0;
   StepStats last_;

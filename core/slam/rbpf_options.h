@@ -73,12 +73,14 @@ struct RbpfOptions {
   double wideMinScore = 0.5;
   WideMatchOptions wide;
   // Revisit trigger of the wide match: it also runs when at least wideRevisitFraction of
-  // the endpoints fall on map tiles the particle last wrote more than wideRevisitDistance
-  // metres of odometry ago — the robot is back in space it mapped long before, where the
-  // drift accumulated since shows as an offset against the old map (a loop closure that
-  // the local window may not reach). 0 = off.
+  // the endpoints within wideRevisitRange metres fall on map tiles the particle last
+  // visited (saw within that range) more than wideRevisitDistance metres of odometry ago
+  // — the robot is back in a place it mapped long before, where the drift accumulated
+  // since shows as an offset against the old map (a loop closure that the local window
+  // may not reach). 0 = off.
   double wideRevisitDistance = 0.0;
   double wideRevisitFraction = 0.5;
+  double wideRevisitRange = 4.0;
 
   // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
   // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the

@@ -117,26 +117,35 @@ class TestRbpfTiledGrid : public QObject {
     QCOMPARE(g.logOdds(far.x(), far.y()), 0.0F);
     QVERIFY(g.logOdds(near.x(), near.y()) < 0.0F);
   }
-  void stampsMarkTilesWhereEndpointsFell() {
+  void stampsMarkTilesWhereNearEndpointsFell() {
     // The revisit trigger's stamps (rbpf: metres travelled): kept per grid beside the
-    // tile table, set wherever a hit endpoint falls even when no cell changes.
+    // tile table, set wherever a near hit endpoint falls even when no cell changes.
     TiledGrid g(params());
     const std::vector<Eigen::Vector2f> hits{{2.0F, 0.0F}, {0.0F, 2.0F}};
-    g.setWriteStamp(1.0);
+    g.setWriteStamp(1.0, 10.0);
     for (int k = 0; k < 20; ++k) g.integrate({0.0F, 0.0F}, hits, {}, Pose2{}, 30.0);  // saturate
-    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 5.0), 1.0);  // stamped 1 < 5
-    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 0.5), 0.0);
-    QCOMPARE(g.staleFraction(hits, Pose2{}, 2, 5.0), 1.0);  // every 2nd endpoint: the first
-    // Endpoints on space never mapped are never stale.
-    QCOMPARE(g.staleFraction({{20.0F, 20.0F}}, Pose2{}, 1, 100.0), 0.0);
+    QCOMPARE(g.revisitCounts(hits, Pose2{}, 1, 5.0, 10.0).stale, std::size_t(2));     // 1 < 5
+    QCOMPARE(g.revisitCounts(hits, Pose2{}, 1, 0.5, 10.0).recent, std::size_t(2));
+    QCOMPARE(g.revisitCounts(hits, Pose2{}, 2, 5.0, 10.0).stale, std::size_t(1));  // stride 2
+    // Endpoints on space never mapped are unvisited.
+    QCOMPARE(g.revisitCounts({{20.0F, 20.0F}}, Pose2{}, 1, 100.0, 40.0).unvisited, std::size_t(1));
     // Seeing the first endpoint again restamps its tile; a copy shares every tile and
     // its stamps, and stamping the copy clones nothing (the cells are saturated).
     TiledGrid copy = g;
-    copy.setWriteStamp(10.0);
+    copy.setWriteStamp(10.0, 10.0);
     copy.integrate({0.0F, 0.0F}, {hits[0]}, {}, Pose2{}, 30.0);
     QCOMPARE(copy.tilesSharedWith(g), g.tileCount());
-    QCOMPARE(copy.staleFraction(hits, Pose2{}, 1, 5.0), 0.5);
-    QCOMPARE(g.staleFraction(hits, Pose2{}, 1, 5.0), 1.0);  // the original keeps its stamps
+    const RevisitCounts n = copy.revisitCounts(hits, Pose2{}, 1, 5.0, 10.0);
+    QCOMPARE(n.recent, std::size_t(1));
+    QCOMPARE(n.stale, std::size_t(1));
+    QCOMPARE(g.revisitCounts(hits, Pose2{}, 1, 5.0, 10.0).stale, std::size_t(2));  // kept
+    // Endpoints farther than the stamp range are mapped but not stamped, and not counted.
+    TiledGrid far(params());
+    far.setWriteStamp(1.0, 1.0);
+    far.integrate({0.0F, 0.0F}, hits, {}, Pose2{}, 30.0);  // both endpoints 2 m away
+    QCOMPARE(far.revisitCounts(hits, Pose2{}, 1, 5.0, 10.0).unvisited, std::size_t(2));
+    const RevisitCounts none = far.revisitCounts(hits, Pose2{}, 1, 5.0, 1.0);
+    QCOMPARE(none.stale + none.recent + none.unvisited, std::size_t(0));
   }
   void imageCoversTheTiles() {
     TiledGrid g(params());

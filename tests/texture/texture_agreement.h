@@ -7,7 +7,7 @@
 
 #include "data/dataset.h"
 #include "geometry/pose2.h"
-#include "slam/snapshot.h"
+#include "data/map_images.h"
 
 namespace pfslam::test {
 

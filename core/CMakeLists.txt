@@ -14,9 +14,10 @@ add_subdirectory(observation)
 add_subdirectory(filter)
 add_subdirectory(texture)
 add_subdirectory(slam)
+add_subdirectory(runs)
 
 add_library(pfslam_core INTERFACE)
 target_link_libraries(pfslam_core INTERFACE
   pfslam_common pfslam_geometry pfslam_data pfslam_io pfslam_export pfslam_sim
   pfslam_datasets pfslam_motion
-  pfslam_mapping pfslam_observation pfslam_filter pfslam_texture pfslam_eval pfslam_slam)
+  pfslam_mapping pfslam_observation pfslam_filter pfslam_texture pfslam_eval pfslam_slam pfslam_runs)

@@ -32,7 +32,7 @@ LAYERS = {
     "pfslam_data": 1,
     "pfslam_io": 2, "pfslam_export": 2, "pfslam_sim": 2, "pfslam_motion": 2, "pfslam_mapping": 2,
     "pfslam_observation": 2, "pfslam_filter": 2, "pfslam_texture": 2, "pfslam_eval": 2,
-    "pfslam_slam": 3, "pfslam_sim_export": 3, "pfslam_datasets": 3,
+    "pfslam_slam": 3, "pfslam_sim_export": 3, "pfslam_datasets": 3, "pfslam_runs": 3,
     "pfslam_core": 4,
     "pfslam_sweep": 5,
     "pfslam_scene": 6, "pfslam_vtkview": 7, "pfslam_widgets": 8,

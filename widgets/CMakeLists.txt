@@ -11,6 +11,7 @@ add_library(pfslam_scene STATIC
   scene/map_scene.cpp
   scene/offscreen_render.cpp
   scene/run_figures.cpp
+  scene/run_overlay.cpp
   scene/detail/colour_maps.cpp
   scene/detail/glyph_shapes.cpp
   scene/detail/grid_layer.cpp
@@ -46,6 +47,7 @@ add_library(pfslam_widgets STATIC
   panels/parameters_panel_rbpf.cpp
   panels/option_fields.cpp
   panels/playback_panel.cpp
+  panels/runs_panel.cpp
   panels/sweeps_panel.cpp
   plots/plots_panel.cpp
   workbench/export_dialog.cpp
@@ -54,12 +56,14 @@ add_library(pfslam_widgets STATIC
   workbench/frame_mailbox.cpp
   workbench/main_window.cpp
   workbench/main_window_exports.cpp
+  workbench/main_window_runs.cpp
   workbench/main_window_sweeps.cpp
   workbench/opened_dataset.cpp
   workbench/map_tools.cpp
   workbench/map_view.cpp
   workbench/recent_datasets.cpp
   workbench/run_cost_guard.cpp
+  workbench/run_thumbnail.cpp
   workbench/session_controller.cpp
   workbench/shortcut_guard.cpp
   workbench/slam_worker.cpp

@@ -5,6 +5,9 @@
 // and maps pixels back to times; the legend lists only series drawn (issue 15, 5 and 6).
 #include <QtTest>
 
+#include <cstdlib>
+#include <set>
+
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkPlot.h>
@@ -12,6 +15,7 @@
 #include <vtkVariant.h>
 
 #include "scene/charts.h"
+#include "scene/figure_export.h"
 #include "scene/offscreen_render.h"
 #include "scene_fixtures.h"
 
@@ -194,6 +198,48 @@ class TestCharts : public QObject {
     const int linear = pfPixelsInPlotBody(false), logarithmic = pfPixelsInPlotBody(true);
     QVERIFY2(linear < 20 && logarithmic > 300,
              qPrintable(QString("pf line pixels: linear %1, log %2").arg(linear).arg(logarithmic)));
+  }
+
+  void perSeriesAxesGiveEachMagnitudeItsOwnAxis() {
+    // Intel-like again: in ErrorAxes::PerSeries the filter (≤ 2.5 cm) fills the left
+    // axis and dead reckoning (to 75 m) the right one.
+    RunHistory pf{"rbpf", 30, {}}, dr{"dr", 1, {}};
+    for (int i = 0; i < 400; ++i) {
+      StepStats s;
+      s.t = 1.0 * i;
+      s.updated = true;
+      pf.add(s, 0.02 + 0.005 * std::sin(0.1 * i), 0.0);
+      dr.add(s, 75.0 * i / 399.0, 0.0);
+    }
+    ChartFigure chart;
+    chart.setErrorAxes(ErrorAxes::PerSeries);
+    buildErrorChart(chart, {&pf, &dr});
+    const cv::Mat image = renderToImage(chart, 600, 400);
+    if (const char* out = std::getenv("PFSLAM_SCREENS_DIR"))
+      writePng(image, std::filesystem::path(out) / "error_per_series.png");
+    vtkAxis* left = chart.chart()->GetAxis(vtkAxis::LEFT);
+    vtkAxis* right = chart.chart()->GetAxis(vtkAxis::RIGHT);
+    QVERIFY(!left->GetLogScaleActive());
+    QVERIFY2(std::abs(left->GetMaximum() - 1.05 * 0.025) < 1e-3,
+             qPrintable(QString::number(left->GetMaximum())));
+    QVERIFY2(std::abs(right->GetMaximum() - 1.05 * 75.0) < 0.5,
+             qPrintable(QString::number(right->GetMaximum())));
+    QVERIFY(right->GetVisible());
+    QCOMPARE(QString(left->GetTitle().c_str()), QString("Rao-Blackwellized PF (m)"));
+    // The filter's wiggle spans the left axis: its pixels cover many rows of the plot.
+    std::set<int> rows;
+    for (int r = 0; r < image.rows; ++r)
+      for (int c = 0; c < image.cols; ++c)
+        if (colourDistance(image.at<cv::Vec3b>(r, c), ScenePalette{}.pfTrajectory) <= 40)
+          rows.insert(r);
+    QVERIFY2(rows.size() > 100, qPrintable(QString("pf rows %1").arg(rows.size())));
+    // Grouping: like magnitudes share an axis.
+    std::vector<ErrorLine> lines = {{"a", {}, {0}, {0.02}},
+                                    {"b", {}, {0}, {0.03}},
+                                    {"c", {}, {0}, {40.0}},
+                                    {"d", {}, {0}, {60.0}}};
+    QCOMPARE(rightAxisGroups(lines), (std::vector<bool>{false, false, true, true}));
+    QCOMPARE(rightAxisGroups({lines[0]}), (std::vector<bool>{false}));
   }
 
   void timeCursorCutsTheSeriesAndMapsPixelsToTimes() {

@@ -25,3 +25,7 @@ pfslam_add_test(test_workbench_views SOURCES test_workbench_views.cpp
 # The run-cost estimate and the question before a heavy run (run_cost_guard.h).
 pfslam_add_test(test_run_cost_guard SOURCES test_run_cost_guard.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 60 GL)
+# Issue 15: run history (saved to the project folder, listed again by a new window), A/B
+# on the map and in the Error plot with scores side by side, parameters re-applied.
+pfslam_add_test(test_runs_panel SOURCES test_runs_panel.cpp
+  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)

@@ -1,8 +1,9 @@
 #include "plots/plots_panel.h"
 
-#include <QCheckBox>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QTabWidget>
@@ -15,14 +16,44 @@
 #include "bridge/vtk_view_widget.h"
 #include "scene/charts.h"
 #include "scene/engine_labels.h"
+#include "scene/run_overlay.h"
 
 namespace pfslam {
+
+namespace {
+
+// Runs A and B: every engine's recorded error series, in the colours of the map's A/B
+// trajectories (scene/run_overlay.h), without the time cursor (they are other runs).
+void buildRunComparisonChart(ChartFigure& figure, const RunRecordPtr& a, const RunRecordPtr& b) {
+  std::vector<ErrorLine> lines;
+  std::string kind;
+  for (const auto& [run, tag] : {std::pair{a, "A"}, std::pair{b, "B"}}) {
+    if (!run) continue;
+    for (std::size_t i = 0; i < run->engines.size(); ++i) {
+      const EngineRecord& e = run->engines[i];
+      if (e.error.kind.empty()) continue;
+      kind = e.error.kind;
+      lines.push_back(
+          {std::string(tag) + ": " + engineLabel(e.engine) + ", seed " + std::to_string(run->seed),
+           runOverlayColour(tag[0] == 'B', i), e.error.t, e.error.value,
+           e.error.kind == "relations"});
+    }
+  }
+  const double cursor = figure.timeCursor();
+  figure.setTimeCursor(std::numeric_limits<double>::quiet_NaN());
+  buildErrorLinesChart(figure, "Error \xE2\x80\x94 runs A and B",
+                       kind == "relations" ? "translational error (m)" : "position error (m)",
+                       std::move(lines), 0.0);
+  figure.setTimeCursor(cursor);
+}
+
+}  // namespace
 
 PlotsPanel::PlotsPanel(QWidget* parent)
     : QWidget(parent),
       tabs_(new QTabWidget(this)),
       relationsLabel_(new QLabel(this)),
-      logScale_(new QCheckBox(tr("Log scale"), this)) {
+      errorAxes_(new QComboBox(this)) {
   const QString names[] = {tr("N_eff"), tr("Weights"), tr("Time per step"), tr("Error")};
   const QString tips[] = {
       tr("Effective sample size 1/Σw² after each scan update; resampling steps marked"),
@@ -50,13 +81,27 @@ PlotsPanel::PlotsPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
-  logScale_->setObjectName("logScale");
-  logScale_->setChecked(true);
-  logScale_->setToolTip(
-      tr("Logarithmic error axis: errors of metres (dead reckoning) and of "
-         "centimetres (the filter) both readable"));
-  connect(logScale_, &QCheckBox::toggled, this, [this] { rebuild(PlotKind::Error); });
-  layout->addWidget(logScale_);
+  errorAxes_->setObjectName("errorAxes");
+  errorAxes_->addItems({tr("Linear"), tr("Logarithmic"), tr("Per series")});  // ErrorAxes order
+  errorAxes_->setCurrentIndex(static_cast<int>(ErrorAxes::Log));
+  errorAxes_->setToolTip(
+      tr("Error plot y axis: logarithmic (metres of dead reckoning and centimetres of the "
+         "filter both readable), linear, or per series (small and large errors each on "
+         "their own linear axis, left and right)"));
+  connect(errorAxes_, &QComboBox::currentIndexChanged, this, [this] { rebuild(PlotKind::Error); });
+  // The axis choice shows under the Error tab only.
+  auto* axesRow = new QWidget(this);
+  auto* axesLayout = new QHBoxLayout(axesRow);
+  axesLayout->setContentsMargins(0, 0, 0, 0);
+  auto* axesLabel = new QLabel(tr("Error axis:"), axesRow);
+  axesLabel->setBuddy(errorAxes_);
+  axesLayout->addWidget(axesLabel);
+  axesLayout->addWidget(errorAxes_, 1);
+  layout->addWidget(axesRow);
+  axesRow->setVisible(false);
+  connect(tabs_, &QTabWidget::currentChanged, axesRow, [axesRow](int index) {
+    axesRow->setVisible(index == static_cast<int>(PlotKind::Error));
+  });
   relationsLabel_->setObjectName("relationsLabel");
   relationsLabel_->setWordWrap(true);
   relationsLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -122,6 +167,12 @@ void PlotsPanel::setRelations(std::shared_ptr<const std::vector<Relation>> relat
   scheduleRefresh();
 }
 
+void PlotsPanel::setRunComparison(RunRecordPtr a, RunRecordPtr b) {
+  runA_ = std::move(a);
+  runB_ = std::move(b);
+  rebuild(PlotKind::Error);
+}
+
 PlotKind PlotsPanel::currentKind() const {
   return static_cast<PlotKind>(tabs_->currentIndex());
 }
@@ -166,7 +217,7 @@ void PlotsPanel::rebuild(PlotKind kind) {
   ChartFigure& figure = *figures_[static_cast<int>(kind)];
   VtkViewWidget* view = views_[static_cast<int>(kind)];
   figure.setPlotColumns(static_cast<int>(view->width() * view->devicePixelRatioF()));
-  figure.setLogScaleY(logScale_->isChecked());
+  figure.setErrorAxes(static_cast<ErrorAxes>(errorAxes_->currentIndex()));
   const RunHistory empty;
   switch (kind) {
     case PlotKind::Neff:
@@ -179,6 +230,10 @@ void PlotsPanel::rebuild(PlotKind kind) {
       buildTimingChart(figure, pf_ ? *pf_ : empty);
       break;
     case PlotKind::Error: {
+      if (runA_ || runB_) {
+        buildRunComparisonChart(figure, runA_, runB_);
+        break;
+      }
       if (relations_) {
         std::vector<RelationSeries> series;
         for (const SnapshotPtr& s :

@@ -8,7 +8,10 @@
 // The time charts share one time cursor with the map: they draw up to the step the map
 // shows, with a vertical line there; a click on a time chart asks to seek there
 // (seekRequested). Long series are drawn as their per-pixel-column envelope; the Error
-// tab's y axis is logarithmic unless the "Log scale" box is cleared.
+// tab's y axes are chosen in its "Error axis" box: logarithmic (the default), linear, or
+// one linear axis per magnitude group (scene's ErrorAxes::PerSeries).
+// With two recorded runs chosen in the Runs panel (setRunComparison), the Error tab
+// shows their error series, A and B, instead of the live run's.
 #include <memory>
 #include <vector>
 
@@ -17,11 +20,12 @@
 #include <QWidget>
 
 #include "eval/relations.h"
+#include "runs/run_record.h"
 #include "slam/run_history.h"
 #include "slam/snapshot.h"
 #include "workbench/run_frame.h"
 
-class QCheckBox;
+class QComboBox;
 class QLabel;
 class QTabWidget;
 
@@ -58,7 +62,10 @@ class PlotsPanel : public QWidget {
   ChartFigure& figure(PlotKind kind) { return *figures_[static_cast<int>(kind)]; }
   VtkViewWidget* viewWidget(PlotKind kind) const { return views_[static_cast<int>(kind)]; }
   QTabWidget* tabs() const { return tabs_; }
-  QCheckBox* logScaleBox() const { return logScale_; }
+  // The Error tab's axes: items in ErrorAxes order (Linear, Log, Per series).
+  QComboBox* errorAxesBox() const { return errorAxes_; }
+  // Recorded runs A and B (either may be null); both null = the live run again.
+  void setRunComparison(RunRecordPtr a, RunRecordPtr b);
   PlotKind currentKind() const;
   // Rebuilds `kind`'s chart now from the current data.
   void rebuild(PlotKind kind);
@@ -85,7 +92,8 @@ class PlotsPanel : public QWidget {
   std::shared_ptr<const std::vector<Relation>> relations_;
   QString relationsFile_;
   QLabel* relationsLabel_;
-  QCheckBox* logScale_;
+  QComboBox* errorAxes_;
+  RunRecordPtr runA_, runB_;
   QTimer refresh_;
   double rebuildMs_ = 0.0;
 };

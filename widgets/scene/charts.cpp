@@ -19,6 +19,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include "runs/run_capture.h"
 #include "scene/engine_labels.h"
 #include "scene/scene_options.h"
 
@@ -29,7 +30,7 @@ struct ChartFigure::Impl {
   vtkNew<vtkContextActor> actor;
   vtkNew<vtkChartXY> chart;
   int fontSize = 16;
-  bool logY = false;
+  ErrorAxes axes = ErrorAxes::Linear;
   int columns = 0;
   double cursor = std::numeric_limits<double>::quiet_NaN();
   double origin = std::numeric_limits<double>::quiet_NaN();  // NaN: not a time chart
@@ -81,9 +82,9 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
   figure.setTimeOrigin(std::numeric_limits<double>::quiet_NaN());
   chart->SetTitle(title);
   styleText(chart->GetTitleProperties(), static_cast<int>(1.2 * fontSize), true);
-  for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+  for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT, vtkAxis::RIGHT}) {
     vtkAxis* a = chart->GetAxis(axis);
-    a->SetTitle(axis == vtkAxis::BOTTOM ? xTitle : yTitle);
+    a->SetTitle(axis == vtkAxis::BOTTOM ? xTitle : axis == vtkAxis::LEFT ? yTitle : "");
     styleText(a->GetTitleProperties(), fontSize);
     styleText(a->GetLabelProperties(), static_cast<int>(0.85 * fontSize));
     a->SetBehavior(vtkAxis::AUTO);
@@ -131,20 +132,81 @@ void addTimeCursor(ChartFigure& figure, double t0, double lo, double hi) {
   line->SetLegendVisibility(false);
 }
 
-// Error charts: the y axis in metres, logarithmic when the figure asks for it (values
-// floored at kLogFloor so that a zero error stays on the axis).
-void applyErrorAxis(ChartFigure& figure, std::vector<double>& values) {
-  if (!figure.logScaleY()) return;
-  for (double& v : values) v = std::max(v, ChartFigure::kLogFloor);
-  figure.chart()->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-}
-
 Rgb engineColour(const std::string& engine, std::size_t index) {
   const ScenePalette palette;
   if (engine == "dr") return palette.drTrajectory;
   if (engine == "pf" || engine == "rbpf") return palette.pfTrajectory;
   static constexpr Rgb kOthers[] = {{0.17, 0.63, 0.17}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}};
   return kOthers[index % 3];
+}
+
+// The title of one side's axis: its series' label when it holds one, else the chart's
+// y title (the legend marks the right axis' series).
+std::string sideTitle(const std::vector<ErrorLine>& lines, const std::vector<bool>& right,
+                      bool side, const std::string& yTitle) {
+  std::string label;
+  int count = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (right[i] == side) label = lines[i].label, ++count;
+  return count == 1 ? label + " (m)" : yTitle;
+}
+
+// Draws error lines (cut at the time cursor, decimated to the plot's columns) on the
+// figure's error axes (ErrorAxes), with the legend and the time cursor.
+void drawErrorLines(ChartFigure& figure, std::vector<ErrorLine> lines, double origin) {
+  figure.setTimeOrigin(origin);
+  std::vector<ErrorLine> drawn;
+  for (ErrorLine& line : lines) {
+    ErrorLine d{line.label, line.colour, {}, {}, line.points};
+    for (std::size_t i = 0; i < line.t.size() && i < line.value.size(); ++i)
+      if (std::isfinite(line.value[i]) && beforeCursor(figure, line.t[i] + origin)) {
+        d.t.push_back(line.t[i]);
+        d.value.push_back(line.value[i]);
+      }
+    if (d.t.empty()) continue;
+    if (!d.points) decimateMinMax(d.t, d.value, figure.plotColumns());
+    drawn.push_back(std::move(d));
+  }
+  const ErrorAxes axes = figure.errorAxes();
+  const std::vector<bool> right = axes == ErrorAxes::PerSeries
+                                      ? rightAxisGroups(drawn)
+                                      : std::vector<bool>(drawn.size(), false);
+  vtkChartXY* chart = figure.chart();
+  double lo = std::numeric_limits<double>::infinity(), hi[2] = {0.0, 0.0};
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    ErrorLine& d = drawn[i];
+    if (axes == ErrorAxes::Log)
+      for (double& v : d.value) v = std::max(v, ChartFigure::kLogFloor);
+    lo = std::min(lo, *std::min_element(d.value.begin(), d.value.end()));
+    hi[right[i]] = std::max(hi[right[i]], *std::max_element(d.value.begin(), d.value.end()));
+    const std::string label = right[i] ? d.label + " (right axis)" : d.label;
+    vtkSmartPointer<vtkTable> table = makeTable({{"t", d.t}, {label.c_str(), d.value}});
+    vtkPlot* plot = nullptr;
+    if (d.points) {
+      plot = chart->AddPlot(vtkChart::POINTS);
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(d.colour[0], d.colour[1], d.colour[2]);
+      vtkPlotPoints::SafeDownCast(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      vtkPlotPoints::SafeDownCast(plot)->SetMarkerSize(4.0f);
+    } else {
+      plot = addLine(chart, table, 1, d.colour);
+    }
+    if (right[i]) chart->SetPlotCorner(plot, 1);  // bottom and right axes
+  }
+  if (axes == ErrorAxes::Log) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  if (axes == ErrorAxes::PerSeries && !drawn.empty()) {
+    const std::string yTitle = chart->GetAxis(vtkAxis::LEFT)->GetTitle();
+    fixAxis(chart, vtkAxis::LEFT, 0.0, 1.05 * std::max(hi[0], 1e-6));
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle(sideTitle(drawn, right, false, yTitle));
+    if (hi[1] > 0.0) {
+      fixAxis(chart, vtkAxis::RIGHT, 0.0, 1.05 * hi[1]);
+      chart->GetAxis(vtkAxis::RIGHT)->SetTitle(sideTitle(drawn, right, true, yTitle));
+    }
+  }
+  chart->SetShowLegend(!drawn.empty());
+  if (!drawn.empty())
+    addTimeCursor(figure, origin, axes == ErrorAxes::Log ? lo : 0.0,
+                  axes == ErrorAxes::PerSeries ? 1.05 * hi[0] : std::max(hi[0], hi[1]));
 }
 
 }  // namespace
@@ -170,10 +232,16 @@ int ChartFigure::fontSize() const {
   return impl_->fontSize;
 }
 void ChartFigure::setLogScaleY(bool on) {
-  impl_->logY = on;
+  impl_->axes = on ? ErrorAxes::Log : ErrorAxes::Linear;
 }
 bool ChartFigure::logScaleY() const {
-  return impl_->logY;
+  return impl_->axes == ErrorAxes::Log;
+}
+void ChartFigure::setErrorAxes(ErrorAxes axes) {
+  impl_->axes = axes;
+}
+ErrorAxes ChartFigure::errorAxes() const {
+  return impl_->axes;
 }
 void ChartFigure::setPlotColumns(int columns) {
   impl_->columns = std::max(columns, 0);
@@ -349,29 +417,19 @@ void buildTimingChart(ChartFigure& figure, const RunHistory& history) {
 void buildErrorChart(ChartFigure& figure, const std::vector<const RunHistory*>& histories) {
   prepare(figure, "Error \xE2\x80\x94 position against ground truth", kTimeAxis,
           "position error (m)");
-  std::size_t index = 0;
   const double t0 = runStart(histories);
-  figure.setTimeOrigin(t0);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<ErrorLine> lines;
   for (const RunHistory* h : histories) {
     if (!h || !h->hasErrors()) continue;
-    std::vector<double> t, err;
+    ErrorLine line{engineLabel(h->engine), engineColour(h->engine, lines.size()), {}, {}, false};
     for (const RunHistoryEntry& e : h->entries) {
-      if (!std::isfinite(e.positionError) || !beforeCursor(figure, e.stats.t)) continue;
-      t.push_back(e.stats.t - t0);
-      err.push_back(e.positionError);
+      if (!std::isfinite(e.positionError)) continue;
+      line.t.push_back(e.stats.t - t0);
+      line.value.push_back(e.positionError);
     }
-    if (t.empty()) continue;
-    decimateMinMax(t, err, figure.plotColumns());
-    applyErrorAxis(figure, err);
-    lo = std::min(lo, *std::min_element(err.begin(), err.end()));
-    hi = std::max(hi, *std::max_element(err.begin(), err.end()));
-    const std::string label = engineLabel(h->engine);
-    vtkSmartPointer<vtkTable> table = makeTable({{"t", t}, {label.c_str(), err}});
-    addLine(figure.chart(), table, 1, engineColour(h->engine, index++));
+    lines.push_back(std::move(line));
   }
-  figure.chart()->SetShowLegend(index > 0);
-  if (index > 0) addTimeCursor(figure, t0, figure.logScaleY() ? lo : 0.0, hi);
+  drawErrorLines(figure, std::move(lines), t0);
 }
 
 RelationSeries relationSeries(const std::string& engine, const std::vector<TimedPose>& trajectory,
@@ -380,48 +438,48 @@ RelationSeries relationSeries(const std::string& engine, const std::vector<Timed
   series.engine = engine;
   series.summary = evaluateRelations(trajectory, relations);
   series.origin = timeOrigin;
-  if (trajectory.empty()) return series;
-  const double last = trajectory.back().t;
-  for (const Relation& r : relations) {
-    if (std::max(r.t1, r.t2) > last + 1e-3) continue;  // not reached yet
-    // One relation at a time through eval's metric (same matching and error).
-    const RelationsError e = evaluateRelations(trajectory, std::vector<Relation>{r});
-    if (e.scored == 0) continue;
-    series.t.push_back(std::max(r.t1, r.t2) - timeOrigin);
-    series.translation.push_back(e.translation.mean);
-  }
+  ErrorSeries e = relationsErrorSeries(trajectory, relations, timeOrigin);
+  series.t = std::move(e.t);
+  series.translation = std::move(e.value);
   return series;
 }
 
 void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series) {
   prepare(figure, "Error \xE2\x80\x94 relations (K\xC3\xBCmmerle 2009)", kTimeAxis,
           "translational error (m)");
-  std::size_t index = 0;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  const double origin = series.empty() ? 0.0 : series.front().origin;
-  figure.setTimeOrigin(origin);
-  for (const RelationSeries& s : series) {
-    std::vector<double> t, err;
-    for (std::size_t i = 0; i < s.t.size(); ++i) {
-      if (!beforeCursor(figure, s.t[i] + s.origin)) continue;
-      t.push_back(s.t[i]);
-      err.push_back(s.translation[i]);
-    }
-    if (t.empty()) continue;
-    applyErrorAxis(figure, err);
-    lo = std::min(lo, *std::min_element(err.begin(), err.end()));
-    hi = std::max(hi, *std::max_element(err.begin(), err.end()));
-    const std::string label = engineLabel(s.engine);
-    vtkSmartPointer<vtkTable> table = makeTable({{"t", t}, {label.c_str(), err}});
-    vtkPlot* points = figure.chart()->AddPlot(vtkChart::POINTS);
-    points->SetInputData(table, 0, 1);
-    const Rgb colour = engineColour(s.engine, index++);
-    points->SetColor(colour[0], colour[1], colour[2]);
-    vtkPlotPoints::SafeDownCast(points)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    vtkPlotPoints::SafeDownCast(points)->SetMarkerSize(4.0f);
+  std::vector<ErrorLine> lines;
+  for (const RelationSeries& s : series)
+    lines.push_back(
+        {engineLabel(s.engine), engineColour(s.engine, lines.size()), s.t, s.translation, true});
+  drawErrorLines(figure, std::move(lines), series.empty() ? 0.0 : series.front().origin);
+}
+
+void buildErrorLinesChart(ChartFigure& figure, const std::string& title, const std::string& yTitle,
+                          std::vector<ErrorLine> lines, double origin) {
+  prepare(figure, title, kTimeAxis, yTitle);
+  drawErrorLines(figure, std::move(lines), origin);
+}
+
+std::vector<bool> rightAxisGroups(const std::vector<ErrorLine>& lines) {
+  std::vector<bool> right(lines.size(), false);
+  if (lines.size() < 2) return right;
+  std::vector<std::pair<double, std::size_t>> peaks;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    double peak = 1e-9;
+    for (double v : lines[i].value)
+      if (std::isfinite(v)) peak = std::max(peak, v);
+    peaks.emplace_back(peak, i);
   }
-  figure.chart()->SetShowLegend(index > 0);
-  if (index > 0) addTimeCursor(figure, origin, figure.logScaleY() ? lo : 0.0, hi);
+  std::sort(peaks.begin(), peaks.end());
+  std::size_t split = 1;  // first index of the larger group
+  double best = 0.0;
+  for (std::size_t k = 1; k < peaks.size(); ++k)
+    if (const double ratio = peaks[k].first / peaks[k - 1].first; ratio > best) {
+      best = ratio;
+      split = k;
+    }
+  for (std::size_t k = split; k < peaks.size(); ++k) right[peaks[k].second] = true;
+  return right;
 }
 
 }  // namespace pfslam

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "eval/relations.h"
+#include "runs/run_record.h"
+#include "scene/scene_options.h"
 #include "slam/run_history.h"
 #include "slam/snapshot.h"
 
@@ -17,6 +19,13 @@ class vtkRenderer;
 class vtkChartXY;
 
 namespace pfslam {
+
+// The y axes of error charts: one shared linear or logarithmic axis (values floored at
+// ChartFigure::kLogFloor), or one linear axis per group of series of like magnitude —
+// the series sorted by their largest value are split at the largest ratio between
+// neighbours, the smaller ones on the left axis, the larger on the right (a filter's
+// centimetres and dead reckoning's metres each fill their own axis).
+enum class ErrorAxes { Linear = 0, Log = 1, PerSeries = 2 };
 
 class ChartFigure {
  public:
@@ -35,6 +44,8 @@ class ChartFigure {
   // values are floored at kLogFloor). Applied by the next build* call.
   void setLogScaleY(bool on);
   bool logScaleY() const;
+  void setErrorAxes(ErrorAxes axes);
+  ErrorAxes errorAxes() const;
   // Long series are reduced to the min and max of each of this many time columns (the
   // chart's width in pixels; 0 = every sample drawn). Applied by the next build* call.
   void setPlotColumns(int columns);
@@ -88,5 +99,22 @@ RelationSeries relationSeries(const std::string& engine, const std::vector<Timed
                               const std::vector<Relation>& relations, double timeOrigin);
 // Translational relations error per relation, one colour per engine.
 void buildRelationsChart(ChartFigure& figure, const std::vector<RelationSeries>& series);
+
+// One line of an error chart: times in seconds since the run's first event (`origin`
+// of the chart, dataset clock), errors in metres; `points` draws markers (one per
+// relation) instead of a line.
+struct ErrorLine {
+  std::string label;
+  Rgb colour{0.0, 0.0, 0.0};
+  std::vector<double> t;
+  std::vector<double> value;
+  bool points = false;
+};
+// The error series of recorded runs (the Runs panel's A and B), one line each, on the
+// figure's error axes; `origin` as above.
+void buildErrorLinesChart(ChartFigure& figure, const std::string& title, const std::string& yTitle,
+                          std::vector<ErrorLine> lines, double origin);
+// Which lines go on the right axis in ErrorAxes::PerSeries (true = right); exposed for tests.
+std::vector<bool> rightAxisGroups(const std::vector<ErrorLine>& lines);
 
 }  // namespace pfslam

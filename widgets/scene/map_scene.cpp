@@ -44,7 +44,7 @@ void Bounds2::include(const Bounds2& other) {
 namespace {
 
 // Heights (metres) that order the layers under the top-down camera.
-constexpr double kTextureZ = 0.01, kGroundTruthZ = 0.02, kDrZ = 0.03, kPfZ = 0.04,
+constexpr double kTextureZ = 0.01, kGroundTruthZ = 0.02, kDrZ = 0.03, kPfZ = 0.04, kRunZ = 0.045,
                  kParticleZ = 0.05, kScanZ = 0.06, kSecondaryRobotZ = 0.07, kRobotZ = 0.08;
 
 // Trajectory colour of an engine: dead reckoning blue, the primary engine red, a
@@ -72,6 +72,8 @@ struct MapScene::Impl {
   detail::ScanLayer scan{kScanZ};
   detail::RobotLayer secondaryRobot{kSecondaryRobotZ};
   detail::RobotLayer robot{kRobotZ};
+  std::vector<std::unique_ptr<detail::PolylineLayer>> runs;  // recorded runs A and B
+  std::vector<RunOverlay> runOverlays;
   detail::ScaleBar scaleBar;
   detail::LegendLayer legend;
   vtkNew<vtkTextActor> title;
@@ -133,6 +135,8 @@ void MapScene::Impl::applyOptions() {
   grid.apply(o);
   texture.setStyle(o.textureOpacity, o.showTexture);
   groundTruth.setStyle(c.groundTruth, o.trajectoryWidth, o.showGroundTruth);
+  for (std::size_t i = 0; i < runs.size() && i < runOverlays.size(); ++i)
+    runs[i]->setStyle(runOverlays[i].colour, o.trajectoryWidth, true);
   const bool secondaryIsDr = secondaryEngine == "dr";
   dr.setStyle(trajectoryColour(c, secondaryEngine, false, primaryIsDr), o.trajectoryWidth,
               o.showDrTrajectory);
@@ -166,6 +170,8 @@ void MapScene::Impl::updateLegend() {
                        trajectoryColour(c, secondaryEngine, false, primaryIsDr)});
   if (groundTruth.hasData() && o.showGroundTruth)
     entries.push_back({"Ground truth", LegendSymbol::Line, c.groundTruth});
+  for (const RunOverlay& run : runOverlays)
+    if (!run.poses.empty()) entries.push_back({run.label, LegendSymbol::Line, run.colour});
   if (!scan.bounds().empty() && o.showScan)
     entries.push_back({"Scan end points", LegendSymbol::Dot, c.scan});
   if (!particles.bounds().empty() && o.showParticles)
@@ -176,10 +182,13 @@ void MapScene::Impl::updateLegend() {
 }
 
 Bounds2 MapScene::Impl::dataBounds() const {
-  Bounds2 b = grid.bounds();
+  // An unobserved grid (not drawn) counts only while nothing else shows where the run is.
+  const bool tracks = pf.hasData() || dr.hasData() || groundTruth.hasData();
+  Bounds2 b = grid.unobserved() && tracks ? Bounds2{} : grid.bounds();
   b.include(pf.bounds());
   b.include(dr.bounds());
   b.include(groundTruth.bounds());
+  for (const auto& run : runs) b.include(run->bounds());
   b.include(particles.bounds());
   b.include(scan.bounds());
   return b;
@@ -262,6 +271,22 @@ void MapScene::setOptions(const SceneOptions& options) {
 
 const SceneOptions& MapScene::options() const {
   return impl_->options;
+}
+
+void MapScene::setRunOverlays(const std::vector<RunOverlay>& overlays) {
+  Impl& d = *impl_;
+  while (d.runs.size() < overlays.size()) {
+    d.runs.push_back(std::make_unique<detail::PolylineLayer>(kRunZ));
+    d.runs.back()->addTo(d.renderer);
+  }
+  for (std::size_t i = 0; i < d.runs.size(); ++i) {
+    static const std::vector<TimedPose> kNone;
+    const bool used = i < overlays.size();
+    d.runs[i]->set(used ? overlays[i].poses : kNone);
+    d.runs[i]->setStyle(used ? overlays[i].colour : Rgb{0, 0, 0}, d.options.trajectoryWidth, used);
+  }
+  d.runOverlays = overlays;
+  d.updateLegend();
 }
 
 void MapScene::setTitle(const std::string& title) {

@@ -13,6 +13,7 @@
 #include <array>
 #include <memory>
 
+#include "scene/run_overlay.h"
 #include "scene/scene_input.h"
 #include "scene/scene_options.h"
 
@@ -44,6 +45,9 @@ class MapScene {
   const GridImage* shownGrid() const;
   void setOptions(const SceneOptions& options);
   const SceneOptions& options() const;
+
+  // Recorded runs' trajectories drawn over the map, listed in the legend (empty = none).
+  void setRunOverlays(const std::vector<RunOverlay>& overlays);
 
   // Optional caption drawn at the top centre (e.g. "Particle filter"); empty = none.
   void setTitle(const std::string& title);

@@ -77,6 +77,7 @@ MainWindow::MainWindow(const StartupOptions& startup, QWidget* parent)
   resize(1600, 1000);
   restoreWindowState();
   datasetPanel_->setRecent(RecentDatasets::load());
+  openProject(QSettings().value("runs/project", defaultProjectDir()).toString());
   applySettings();
   if (startup.sideBySide) actions_.sideBySide->setChecked(true);
   if (!startup.path.isEmpty()) openPath(startup.path, startup.autoRun);
@@ -108,6 +109,8 @@ void MainWindow::buildDocks() {
   resizeDocks({dataset, playback}, {420, 460}, Qt::Horizontal);
   resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
   buildSweepsDock(plots);
+  buildRunsDock(display);
+  dataset->raise();
 }
 
 void MainWindow::reflowDocks() {
@@ -139,7 +142,8 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo, actions_.openSweep});
+  file->addActions({actions_.openFile, actions_.openFolder, actions_.openDemo, actions_.openSweep,
+                    actions_.openProject});
   file->addSeparator();
   file->addActions({actions_.exportFigure, actions_.exportMap, actions_.exportTrajectories,
                     actions_.exportTexture, actions_.exportReport});
@@ -168,6 +172,7 @@ void MainWindow::buildMenus() {
   connect(actions_.openFile, &QAction::triggered, this, &MainWindow::chooseFile);
   connect(actions_.openDemo, &QAction::triggered, this, [this] { openPath("demo"); });
   connect(actions_.openSweep, &QAction::triggered, this, &MainWindow::chooseSweep);
+  connect(actions_.openProject, &QAction::triggered, this, &MainWindow::chooseProject);
   connect(actions_.quit, &QAction::triggered, this, &QWidget::close);
   connect(actions_.runPause, &QAction::triggered, session_, &SessionController::togglePause);
   connect(actions_.step, &QAction::triggered, session_, &SessionController::stepOnce);
@@ -252,8 +257,10 @@ void MainWindow::connectSession() {
     actions_.showRunning(running);
     statusBar()->showMessage(running ? tr("Running") : tr("Paused"), 3000);
   });
-  connect(session_, &SessionController::runFinished, this,
-          [this] { statusBar()->showMessage(tr("Run complete"), 8000); });
+  connect(session_, &SessionController::runFinished, this, [this] {
+    statusBar()->showMessage(tr("Run complete") + savedNote_, 10000);
+    savedNote_.clear();
+  });
   connect(session_, &SessionController::reportWritten, this,
           [this](const QString& file, const QString& error) {
             if (error.isEmpty())

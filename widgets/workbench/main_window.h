@@ -12,6 +12,7 @@
 #include <functional>
 
 #include "workbench/figure_exporter.h"
+#include "workbench/finished_run.h"
 #include "workbench/run_frame.h"
 #include "workbench/run_settings.h"
 #include "workbench/workbench_actions.h"
@@ -27,6 +28,7 @@ class MapView;
 class ParametersPanel;
 class PlaybackPanel;
 class PlotsPanel;
+class RunsPanel;
 class SweepsPanel;
 class SessionController;
 
@@ -50,6 +52,11 @@ class MainWindow : public QMainWindow {
   void openSweep(const QString& dir);
   // The engines compared (slam's engineNames(); comparison empty = none); restarts the run.
   void setEngines(const QString& primary, const QString& comparison);
+  // Lists the runs of a project folder in the Runs dock (created when absent); new runs
+  // are saved there. Remembered for the next start.
+  void openProject(const QString& dir);
+  // "project" in the user's data location: the project until another is opened.
+  static QString defaultProjectDir();
 
   // Exports (throw pfslam::Error naming the file on failure); the File menu's slots
   // ask for the target and call these.
@@ -73,6 +80,7 @@ class MainWindow : public QMainWindow {
   PlaybackPanel* playbackPanel() const { return playbackPanel_; }
   PlotsPanel* plotsPanel() const { return plotsPanel_; }
   SweepsPanel* sweepsPanel() const { return sweepsPanel_; }
+  RunsPanel* runsPanel() const { return runsPanel_; }
   const WorkbenchActions& actions() const { return actions_; }
   const RunSettings& settings() const { return settings_; }
   QLabel* fpsLabel() const { return fpsLabel_; }
@@ -88,6 +96,10 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void buildSweepsDock(QDockWidget* besides);  // main_window_sweeps.cpp
   void applyPendingReplay();                   // main_window_sweeps.cpp
+  void buildRunsDock(QDockWidget* besides);    // main_window_runs.cpp
+  void chooseProject();
+  void onRunRecorded(const FinishedRunPtr& run);
+  void applyRun(const RunRecordPtr& run);
   // Playback and plots: a column right of the map on wide windows, a row under it
   // below kCompactWidth (1024 × 700 keeps the map and every plot tab visible).
   void reflowDocks();
@@ -133,6 +145,8 @@ class MainWindow : public QMainWindow {
   PlaybackPanel* playbackPanel_ = nullptr;
   PlotsPanel* plotsPanel_ = nullptr;
   SweepsPanel* sweepsPanel_ = nullptr;
+  RunsPanel* runsPanel_ = nullptr;
+  QString savedNote_;  // where the run that just finished was saved (status bar)
   QString pendingReplayPreset_, pendingReplayEngine_;  // a sweep run to replay once opened
   QLabel* fpsLabel_ = nullptr;
   QLabel* cursorLabel_ = nullptr;

@@ -208,6 +208,11 @@ Bounds2 MapView::fitBounds() const {
   return bounds;
 }
 
+void MapView::setRunOverlays(const std::vector<RunOverlay>& overlays) {
+  primaryScene_->setRunOverlays(overlays);
+  view_->update();
+}
+
 void MapView::setFollow(bool follow) {
   follow_ = follow;
   if (follow_) keepRobotInView();

@@ -53,6 +53,9 @@ class MapView : public QWidget {
   // Follow-robot camera: the view re-centres on the primary robot when it nears the
   // edge of the view (pan and zoom by hand still work in between).
   void setFollow(bool follow);
+  // Recorded runs' trajectories over the primary map (the Runs panel's A and B); empty =
+  // none. Kept across frames and datasets until replaced.
+  void setRunOverlays(const std::vector<RunOverlay>& overlays);
   bool follows() const { return follow_; }
 
   // What the views show now (for exports, which render their own scenes from it).

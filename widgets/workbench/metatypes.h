@@ -4,6 +4,7 @@
 #include <QMetaType>
 
 #include "data/dataset.h"
+#include "workbench/finished_run.h"
 #include "workbench/opened_dataset.h"
 #include "workbench/run_frame.h"
 #include "workbench/run_settings.h"
@@ -14,6 +15,7 @@ Q_DECLARE_METATYPE(pfslam::StepBatchPtr)
 Q_DECLARE_METATYPE(pfslam::DatasetPtr)
 Q_DECLARE_METATYPE(pfslam::RunSettings)
 Q_DECLARE_METATYPE(pfslam::OpenedDataset)
+Q_DECLARE_METATYPE(pfslam::FinishedRunPtr)
 
 namespace pfslam {
 inline void registerWorkbenchMetaTypes() {
@@ -23,5 +25,6 @@ inline void registerWorkbenchMetaTypes() {
   qRegisterMetaType<pfslam::DatasetPtr>();
   qRegisterMetaType<pfslam::RunSettings>();
   qRegisterMetaType<pfslam::OpenedDataset>();
+  qRegisterMetaType<pfslam::FinishedRunPtr>();
 }
 }  // namespace pfslam

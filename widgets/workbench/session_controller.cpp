@@ -68,6 +68,7 @@ void SessionController::connectWorker() {
   connect(worker_, &SlamWorker::loadStarted, this, &SessionController::loadStarted, queued);
   connect(worker_, &SlamWorker::datasetOpened, this, &SessionController::onDatasetOpened, queued);
   connect(worker_, &SlamWorker::openFailed, this, &SessionController::openFailed, queued);
+  connect(worker_, &SlamWorker::runRecorded, this, &SessionController::runRecorded, queued);
   connect(worker_, &SlamWorker::runFinished, this, &SessionController::runFinished, queued);
   connect(worker_, &SlamWorker::runFailed, this, &SessionController::runFailed, queued);
   connect(

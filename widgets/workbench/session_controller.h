@@ -87,6 +87,8 @@ class SessionController : public QObject {
   void openFailed(const QString& path, const QString& message);
   void runningChanged(bool running);
   void runFinished();
+  // A run reached its end: its record (before runFinished).
+  void runRecorded(pfslam::FinishedRunPtr run);
   void runFailed(const QString& message);
   void reportWritten(const QString& file, const QString& error);
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <exception>
 #include <limits>
 
@@ -22,6 +23,7 @@
 #include "eval/relations.h"
 #include "export/report_writer.h"
 #include "io/dataset_summary.h"
+#include "runs/run_capture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_report.h"
 #include "slam/run_session.h"
@@ -103,6 +105,8 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
     dataset_ = std::move(dataset);
     relations_ = std::move(relations);
     settings_ = opened.settings;
+    datasetPath_ = path;
+    preset_ = opened.preset;
     opened.dataset = dataset_;
     emit datasetOpened(opened);
     beginRun(std::move(prepared));
@@ -167,6 +171,7 @@ void SlamWorker::beginRun(PreparedRun prepared) {
   primaryTap_ = std::move(prepared.primaryTap);
   comparedTap_ = std::move(prepared.comparedTap);
   lastFrame_.reset();
+  recorded_ = false;
   mailbox_->clear();
   history_->clear(std::max<std::size_t>(1, session_->events().size() / kTargetRecorded));
   pending_ = std::make_shared<StepBatch>();
@@ -208,7 +213,7 @@ void SlamWorker::stepOnce() {
   while (!session_->finished() && session_->stats(0).scanUpdates == updates && stepEvent()) {
   }
   publish(true);
-  if (session_->finished()) emit runFinished();
+  if (session_->finished()) finishRun();
 }
 
 void SlamWorker::restart() {
@@ -237,6 +242,30 @@ void SlamWorker::writeReport(const QString& file, const QString& preset) {
   } catch (const std::exception& e) {
     emit reportWritten(file, QString::fromUtf8(e.what()));
   }
+}
+
+void SlamWorker::finishRun() {
+  if (!recorded_ && session_ && session_->engineCount() > 0) {
+    recorded_ = true;
+    try {
+      RunCaptureInputs in;
+      in.session = session_.get();
+      in.options = &settings_.slam;
+      in.datasetPath = datasetPath_.toStdString();
+      in.preset = preset_.toStdString();
+      in.relations = relations_.get();
+      in.timeBegin = settings_.timeBegin;
+      in.timeEnd = std::isfinite(settings_.timeEnd) ? settings_.timeEnd : -1.0;
+      auto finished = std::make_shared<FinishedRun>();
+      finished->record = std::make_shared<const RunRecord>(captureRun(in));
+      finished->primary = session_->engine(0).snapshot();
+      finished->compared = session_->engineCount() > 1 ? session_->engine(1).snapshot() : nullptr;
+      emit runRecorded(finished);
+    } catch (const std::exception& e) {
+      emit runFailed(QString::fromUtf8(e.what()));
+    }
+  }
+  emit runFinished();
 }
 
 void SlamWorker::restartPacing() {
@@ -274,7 +303,7 @@ void SlamWorker::tick() {
   if (session_->finished()) {
     setRunning(false);
     publish(true);
-    emit runFinished();
+    finishRun();
     return;
   }
   publish(false);

@@ -89,6 +89,8 @@ class SlamWorker : public QObject {
   void statsAvailable(pfslam::StepBatchPtr batch);
   void runningChanged(bool running);
   void runFinished();
+  // The record of the run that just reached its end (once per run; before runFinished).
+  void runRecorded(pfslam::FinishedRunPtr run);
   void runFailed(const QString& message);
   // `error` is empty on success.
   void reportWritten(const QString& file, const QString& error);
@@ -113,6 +115,8 @@ class SlamWorker : public QObject {
   void flushStats();
   void setRunning(bool running);
   void restartPacing();
+  // At the end of the run: emits runRecorded (once per run) and runFinished.
+  void finishRun();
 
   std::shared_ptr<FrameMailbox> mailbox_;
   std::shared_ptr<SnapshotHistory> history_;
@@ -126,7 +130,10 @@ class SlamWorker : public QObject {
   double pacingStartT_ = 0.0;  // dataset time when pacing (re)started
   DatasetPtr dataset_;
   RelationsPtr relations_;
+  QString datasetPath_;  // as opened ("demo")
+  QString preset_;       // preset file the dataset's run started from
   RunSettings settings_;
+  bool recorded_ = false;  // the current run's record was sent
   std::unique_ptr<RunSession> session_;
   std::shared_ptr<std::vector<StepStats>> primaryTap_;
   std::shared_ptr<std::vector<StepStats>> comparedTap_;

@@ -37,6 +37,11 @@ WorkbenchActions WorkbenchActions::create(QObject* owner) {
       makeAction(owner, QObject::tr("Open s&weep…"), QKeySequence(QObject::tr("Ctrl+Shift+W")),
                  QObject::tr("Open a sweep folder (pfslam sweep --out) in the Sweeps view"),
                  QStyle::SP_FileDialogDetailedView);
+  a.openProject = makeAction(
+      owner, QObject::tr("Open p&roject…"), QKeySequence(QObject::tr("Ctrl+Shift+P")),
+      QObject::tr("Open a project folder: its finished runs are listed in the Runs view, new "
+                  "runs are saved there"),
+      QStyle::SP_DirOpenIcon);
   a.quit = makeAction(owner, QObject::tr("&Quit"), QKeySequence::Quit,
                       QObject::tr("Quit the workbench"));
   a.runPause = makeAction(owner, QObject::tr("&Run"), QKeySequence(Qt::Key_Space),

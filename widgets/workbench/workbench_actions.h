@@ -12,7 +12,8 @@ struct WorkbenchActions {
   QAction* openFolder = nullptr;
   QAction* openFile = nullptr;
   QAction* openDemo = nullptr;
-  QAction* openSweep = nullptr;  // a `pfslam sweep --out` folder, into the Sweeps dock
+  QAction* openSweep = nullptr;    // a `pfslam sweep --out` folder, into the Sweeps dock
+  QAction* openProject = nullptr;  // the project folder whose runs the Runs dock lists
   QAction* quit = nullptr;
   QAction* runPause = nullptr;
   QAction* step = nullptr;

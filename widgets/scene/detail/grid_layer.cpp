@@ -31,6 +31,7 @@ void GridLayer::addTo(vtkRenderer* renderer) {
 void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
   if (grid == grid_) return;
   grid_ = grid;
+  unobserved_ = false;
   if (!grid_ || grid_->width <= 0 || grid_->height <= 0 ||
       grid_->logOdds.size() != static_cast<std::size_t>(grid_->width) * grid_->height) {
     grid_.reset();
@@ -51,7 +52,9 @@ void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
   image_->GetPointData()->SetScalars(values);
   image_->Modified();
   applyStyle();
-  actor_->SetVisibility(visible_);
+  unobserved_ =
+      std::all_of(grid_->logOdds.begin(), grid_->logOdds.end(), [](float v) { return v == 0.0f; });
+  actor_->SetVisibility(visible_ && !unobserved_);
 }
 
 void GridLayer::apply(const SceneOptions& options) {
@@ -60,7 +63,7 @@ void GridLayer::apply(const SceneOptions& options) {
   occupiedOverride_ = options.occupiedThreshold;
   freeOverride_ = options.freeThreshold;
   applyStyle();
-  actor_->SetVisibility(visible_ && grid_ != nullptr);
+  actor_->SetVisibility(visible_ && grid_ != nullptr && !unobserved_);
 }
 
 void GridLayer::applyStyle() {

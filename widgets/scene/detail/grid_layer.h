@@ -29,6 +29,9 @@ class GridLayer {
   void apply(const SceneOptions& options);
   Bounds2 bounds() const;
   const GridImage* grid() const { return grid_.get(); }
+  // True when the grid shown has no observed cell (every log-odds 0): it is not drawn
+  // (dead reckoning alone, or before the first scan), so no grey square stands for it.
+  bool unobserved() const { return unobserved_; }
 
  private:
   void applyStyle();
@@ -42,6 +45,7 @@ class GridLayer {
   double freeOverride_ = -1.0, occupiedOverride_ = -1.0;  // SceneOptions' thresholds
   GridStyle style_ = GridStyle::Probability;
   bool visible_ = true;
+  bool unobserved_ = false;
 };
 
 }  // namespace pfslam::detail

@@ -301,8 +301,13 @@ Dataset Ece276aLoader::load(const std::string& path, const LoadOptions& options,
   }
   d.metadata["missing_streams"] = missing;
   d.metadata["body_origin"] = "floor below the robot centre, 0.149 m ahead of the rear axle";
-  // Simulated folders (pfslam sim) carry their ground truth beside the streams.
+  // Simulated folders (pfslam sim) carry their ground truth beside the streams; they are
+  // named after their folder ("sim-1"), not after the course's "ucsd-<number>".
   d.groundTruth = readSimGroundTruth(src.folder);
+  if (d.groundTruth) {
+    const fs::path folder = src.folder.filename().empty() ? src.folder.parent_path() : src.folder;
+    if (!folder.filename().empty()) d.name = folder.filename().string();
+  }
   applyLoadOptions(d, options);
   reportProgress(progress, stop, 4, 4);
   return d;

@@ -95,6 +95,7 @@ class TestSimExport : public QObject {
     const Dataset expected = sim.dataset();
     const Dataset loaded = openDataset(out.string());
     QCOMPARE(loaded.format, std::string("ece276a"));
+    QCOMPARE(loaded.name, std::string("sim3"));  // the folder's name, not "ucsd-20"
     // Encoders: exact (integer counts, float64 stamps).
     QCOMPARE(loaded.wheelTicks.size(), expected.wheelTicks.size());
     for (std::size_t k = 0; k < expected.wheelTicks.size(); ++k) {

@@ -29,3 +29,7 @@ pfslam_add_test(test_run_cost_guard SOURCES test_run_cost_guard.cpp
 # on the map and in the Error plot with scores side by side, parameters re-applied.
 pfslam_add_test(test_runs_panel SOURCES test_runs_panel.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+# Issue 15: an unusable laser (dead reckoning alone, the reason said), no grey square for an
+# unobserved grid, ucsd_pr2 (no LiDAR; needs ../shared/data), the window at 1024 × 700.
+pfslam_add_test(test_workbench_datasets SOURCES test_workbench_datasets.cpp
+  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)

@@ -12,6 +12,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -36,6 +38,17 @@
 namespace pfslam {
 
 namespace {
+
+// Panels taller than a small screen scroll inside their dock instead of making the
+// window taller than the screen (1024 × 700).
+QWidget* scrolling(QWidget* content) {
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  return scroll;
+}
 
 QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name,
                       QWidget* content, Qt::DockWidgetArea area) {
@@ -74,7 +87,10 @@ MainWindow::MainWindow(const StartupOptions& startup, QWidget* parent)
   fpsTimer_.setInterval(1000);
   connect(&fpsTimer_, &QTimer::timeout, this, &MainWindow::updateFps);
   fpsTimer_.start();
-  resize(1600, 1000);
+  // 1600 × 1000 where the screen has room, else the screen's available area (1024 × 700:
+  // the docks re-flow under the map, reflowDocks()).
+  const QSize room = screen() ? screen()->availableGeometry().size() : QSize(1600, 1000);
+  resize(std::min(1600, room.width()), std::min(1000, room.height()));
   restoreWindowState();
   datasetPanel_->setRecent(RecentDatasets::load());
   openProject(QSettings().value("runs/project", defaultProjectDir()).toString());
@@ -94,12 +110,16 @@ void MainWindow::buildDocks() {
   playbackPanel_ = new PlaybackPanel({actions_.runPause, actions_.step, actions_.restart}, this);
   plotsPanel_ = new PlotsPanel(this);
   plotsPanel_->setHistories(&session_->primaryHistory(), &session_->comparedHistory());
-  auto* dataset =
-      makeDock(this, tr("Dataset"), "datasetDock", datasetPanel_, Qt::LeftDockWidgetArea);
+  // The left and right columns reach down to the status bar; the row under the map
+  // (compact layout) is only as wide as the map.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  auto* dataset = makeDock(this, tr("Dataset"), "datasetDock", scrolling(datasetPanel_),
+                           Qt::LeftDockWidgetArea);
   auto* params =
       makeDock(this, tr("Parameters"), "parametersDock", parametersPanel_, Qt::LeftDockWidgetArea);
-  auto* display =
-      makeDock(this, tr("Display"), "displayDock", displayPanel_, Qt::LeftDockWidgetArea);
+  auto* display = makeDock(this, tr("Display"), "displayDock", scrolling(displayPanel_),
+                           Qt::LeftDockWidgetArea);
   tabifyDockWidget(dataset, params);
   tabifyDockWidget(params, display);
   dataset->raise();
@@ -126,6 +146,11 @@ void MainWindow::reflowDocks() {
   if (dockWidgetArea(plots) != from || dockWidgetArea(playback) != from) return;  // user's own
   addDockWidget(wanted, playback);
   splitDockWidget(playback, plots, compact ? Qt::Horizontal : Qt::Vertical);
+  // The Sweeps dock stays a tab beside the plots.
+  if (auto* sweeps = findChild<QDockWidget*>("sweepsDock"); sweeps && !sweeps->isFloating()) {
+    tabifyDockWidget(plots, sweeps);
+    plots->raise();
+  }
   if (compact) {
     resizeDocks({playback, plots}, {width() / 3, 2 * width() / 3}, Qt::Horizontal);
     resizeDocks({plots}, {height() * 2 / 5}, Qt::Vertical);
@@ -345,10 +370,20 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
                              QString::fromStdString(settings_.comparison()));
   std::vector<std::pair<QString, QString>> unavailable;
-  for (const std::string& name : engineNames())
+  for (const std::string& name : engineNames()) {
     if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
       unavailable.emplace_back(QString::fromStdString(name), QString::fromStdString(reason));
+    else if (name != "dr" && !opened.laserProblem.isEmpty())
+      unavailable.emplace_back(QString::fromStdString(name), opened.laserProblem);
+  }
   displayPanel_->setUnavailableEngines(unavailable);
+  // The laser check of `pfslam run`: said at once, not only in the status bar.
+  if (!opened.laserProblem.isEmpty())
+    showMessage(QMessageBox::Warning, tr("Laser not usable"),
+                tr("%1\n\nThe particle filters are off for this dataset; dead reckoning runs "
+                   "alone.")
+                    .arg(opened.laserProblem),
+                "laserBox");
   showThresholds();
   plotsPanel_->setRelations(opened.relations, opened.relationsFile);
   if (!opened.warning.isEmpty()) statusBar()->showMessage(opened.warning, 10000);
@@ -367,9 +402,14 @@ void MainWindow::onOpenFailed(const QString& path, const QString& message) {
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {
+  showMessage(QMessageBox::Critical, title, message, "errorBox");
+}
+
+void MainWindow::showMessage(QMessageBox::Icon icon, const QString& title, const QString& message,
+                             const QString& name) {
   // Window-modal but not blocking: the event loop (and the worker's frames) go on.
-  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
-  box->setObjectName("errorBox");
+  auto* box = new QMessageBox(icon, title, message, QMessageBox::Ok, this);
+  box->setObjectName(name);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
 }

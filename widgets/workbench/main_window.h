@@ -6,6 +6,7 @@
 // run stay. Geometry and dock state are saved in QSettings; closing stops the worker
 // thread (SessionController::shutdown) before the window goes.
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QString>
 #include <QTimer>
 
@@ -121,6 +122,8 @@ class MainWindow : public QMainWindow {
   void applySettings();
   void showThresholds();  // the shown engine's occupancy thresholds → the map view
   void showError(const QString& title, const QString& message);
+  void showMessage(QMessageBox::Icon icon, const QString& title, const QString& message,
+                   const QString& name);
   // Where the open dialogs start: the folder of the last dataset opened.
   QString lastDataFolder() const;
   void chooseFolder();

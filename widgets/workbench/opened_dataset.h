@@ -27,6 +27,9 @@ struct OpenedDataset {
   RelationsPtr relations;  // null when there is no relations file
   QString relationsFile;
   QString warning;  // a non-fatal problem (preset or relations file unreadable)
+  // Why the laser cannot drive the particle filters (io's checkLaserUsable: too few
+  // valid beams or too narrow a field of view); empty when it can (or there is none).
+  QString laserProblem;
 };
 
 // <folder>/<stem>.relations beside a dataset file such as intel.clf.bz2 (the rule of

@@ -23,6 +23,7 @@
 #include "eval/relations.h"
 #include "export/report_writer.h"
 #include "io/dataset_summary.h"
+#include "io/laser_usability.h"
 #include "runs/run_capture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_report.h"
@@ -86,10 +87,18 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
       dataset = std::make_shared<const Dataset>(
           pfslam::openDataset(path.toStdString(), LoadOptions{}, {}, stop_.get_token()));
     });
-    opened.settings = settingsFor(*dataset, opened.preset, opened.warning);
+    // The check `pfslam run` makes: a laser the filters cannot use leaves dead reckoning.
+    std::string laserProblem;
+    try {
+      checkLaserUsable(*dataset);
+    } catch (const DataError& e) {
+      laserProblem = e.what();
+    }
+    opened.laserProblem = QString::fromStdString(laserProblem);
+    opened.settings = settingsFor(*dataset, laserProblem, opened.preset, opened.warning);
     // The run is built once, with the preset the GUI will show (may throw: the current
     // dataset and run are kept).
-    PreparedRun prepared = prepareRun(dataset, opened.settings);
+    PreparedRun prepared = prepareRun(dataset, opened.settings, laserProblem);
     opened.summary = QString::fromStdString(summaryText(summarizeDataset(*dataset)));
     RelationsPtr relations;
     if (const auto file = relationsFileFor(dataset->sourcePath); !file.empty()) {
@@ -106,6 +115,7 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
     relations_ = std::move(relations);
     settings_ = opened.settings;
     datasetPath_ = path;
+    laserProblem_ = laserProblem;
     preset_ = opened.preset;
     opened.dataset = dataset_;
     emit datasetOpened(opened);
@@ -118,8 +128,8 @@ void SlamWorker::openDataset(const QString& path, bool autoRun) {
   }
 }
 
-RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
-                                    QString& warning) const {
+RunSettings SlamWorker::settingsFor(const Dataset& dataset, const std::string& laserProblem,
+                                    QString& preset, QString& warning) const {
   RunSettings settings = settings_;  // the engines chosen stay
   settings.timeBegin = 0.0;
   settings.timeEnd = std::numeric_limits<double>::infinity();
@@ -142,16 +152,26 @@ RunSettings SlamWorker::settingsFor(const Dataset& dataset, QString& preset,
                                      "are off: " + reason + "; dead reckoning runs alone");
     settings.primaryEngine = "dr";
   }
-  if (!engineUnavailableReason(settings.comparison(), dataset).empty())
+  if (!laserProblem.empty() && settings.primaryEngine != "dr") {
+    warning = QString::fromStdString(settings.primaryEngine + " and the other particle filters " +
+                                     "are off: " + laserProblem + "; dead reckoning runs alone");
+    settings.primaryEngine = "dr";
+  }
+  if (!engineUnavailableReason(settings.comparison(), dataset).empty() ||
+      (!laserProblem.empty() && settings.comparison() != "dr"))
     settings.comparisonEngine.clear();
   return settings;
 }
 
 SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
-                                               const RunSettings& settings) {
-  for (const std::string& name : {settings.primaryEngine, settings.comparison()})
+                                               const RunSettings& settings,
+                                               const std::string& laserProblem) {
+  for (const std::string& name : {settings.primaryEngine, settings.comparison()}) {
     if (const std::string reason = engineUnavailableReason(name, *dataset); !reason.empty())
       throw ConfigError(name + ": " + reason);
+    if (!name.empty() && name != "dr" && !laserProblem.empty())
+      throw ConfigError(name + ": " + laserProblem);
+  }
   PreparedRun prepared;
   prepared.primaryTap = std::make_shared<std::vector<StepStats>>();
   prepared.comparedTap = std::make_shared<std::vector<StepStats>>();
@@ -186,7 +206,7 @@ void SlamWorker::setSettings(const RunSettings& settings) {
   if (!dataset_) settings_ = settings;  // kept for the next dataset (its engines)
   if (!dataset_ || stop_.stop_requested()) return;
   try {
-    PreparedRun prepared = prepareRun(dataset_, settings);  // may throw: run kept
+    PreparedRun prepared = prepareRun(dataset_, settings, laserProblem_);  // may throw: run kept
     settings_ = settings;
     beginRun(std::move(prepared));
   } catch (const std::exception& e) {

@@ -103,9 +103,14 @@ class SlamWorker : public QObject {
     std::shared_ptr<std::vector<StepStats>> primaryTap;
     std::shared_ptr<std::vector<StepStats>> comparedTap;
   };
-  static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings);
-  // The dataset family's preset over the current settings (engines kept, full range).
-  RunSettings settingsFor(const Dataset& dataset, QString& preset, QString& warning) const;
+  // Throws ConfigError when an engine cannot run on the dataset (no LiDAR, or the
+  // particle filters on a laser `laserProblem` rules out).
+  static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings,
+                                const std::string& laserProblem);
+  // The dataset family's preset over the current settings (engines kept, full range;
+  // dead reckoning alone when the dataset has no LiDAR or an unusable one).
+  RunSettings settingsFor(const Dataset& dataset, const std::string& laserProblem, QString& preset,
+                          QString& warning) const;
   void beginRun(PreparedRun prepared);
   void tick();
   // Feeds one event; false (and the run paused) when an engine threw.
@@ -130,8 +135,9 @@ class SlamWorker : public QObject {
   double pacingStartT_ = 0.0;  // dataset time when pacing (re)started
   DatasetPtr dataset_;
   RelationsPtr relations_;
-  QString datasetPath_;  // as opened ("demo")
-  QString preset_;       // preset file the dataset's run started from
+  QString datasetPath_;       // as opened ("demo")
+  QString preset_;            // preset file the dataset's run started from
+  std::string laserProblem_;  // the open dataset's (OpenedDataset::laserProblem)
   RunSettings settings_;
   bool recorded_ = false;  // the current run's record was sent
   std::unique_ptr<RunSession> session_;

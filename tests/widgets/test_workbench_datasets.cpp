@@ -1,0 +1,203 @@
+// Issue 15, what a new user meets on other datasets and screens (GL: runs under xvfb-run):
+// a CARMEN log whose laser the filters cannot use (20 beams) opens with dead reckoning
+// alone and a message saying why (io's checkLaserUsable, as `pfslam run`); the dead
+// reckoning map (an unobserved grid) is not drawn as a grey square; the shared ucsd_pr2
+// folder (no LiDAR) runs dead reckoning alone (skipped without ../shared/data); at
+// 1024 × 700 the window fits the screen's area, the plots move under the map and every
+// plot tab, the Error tab included, is reachable.
+#include <QtTest>
+
+#include <QDockWidget>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTabBar>
+#include <QTabWidget>
+
+#include <fstream>
+
+#include "bridge/vtk_view_widget.h"
+#include "plots/plots_panel.h"
+#include "support/room_log.h"
+#include "support/temp_dir.h"
+#include "support/test_data.h"
+#include "workbench/main_window.h"
+#include "workbench/map_view.h"
+#include "workbench/session_controller.h"
+
+using namespace pfslam;
+
+namespace {
+
+constexpr int kWaitMs = 120000;
+
+// A CARMEN log with a 20-beam laser (below the filters' 30 valid beams), 60 scans.
+std::filesystem::path writeSparseLaserLog(const std::filesystem::path& dir) {
+  const auto file = dir / "sparse.clf";
+  std::ofstream log(file);
+  log << "PARAM robot_front_laser_max 50.0 nohost 0\n";
+  for (int i = 0; i < 60; ++i) {
+    const double x = 0.05 * i, t = 100.0 + 0.1 * i;
+    log << "ODOM " << x << " 0 0 0.5 0 0 " << t - 0.01 << " nohost " << t << '\n';
+    log << "FLASER 20";
+    for (int b = 0; b < 20; ++b) log << " 3.0";
+    log << ' ' << x << " 0 0 " << x << " 0 0 " << t << " nohost " << t << '\n';
+  }
+  return file;
+}
+
+// Pixels of the unknown-cell grey (p = 0.5) in the view: a drawn, unobserved grid.
+int unknownGreyPixels(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - 128) < 6 && std::abs(c.green() - 128) < 6 &&
+           std::abs(c.blue() - 128) < 6;
+    }
+  return n;
+}
+
+std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& path, QSize size) {
+  StartupOptions startup;
+  startup.path = QString::fromStdString(path.string());
+  auto window = std::make_unique<MainWindow>(startup);
+  window->resize(size);
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
+  const bool open = QTest::qWaitFor(
+      [&] {
+        const RunFramePtr f = window->session().latestFrame();
+        return f && f->primary && f->total > 0;
+      },
+      kWaitMs);
+  return open ? std::move(window) : nullptr;
+}
+
+void saveScreen(QWidget& window, const char* name) {
+  if (const char* dir = std::getenv("PFSLAM_SCREENS_DIR"))
+    window.grab().save(QString("%1/%2").arg(dir, name));
+}
+
+}  // namespace
+
+class TestWorkbenchDatasets : public QObject {
+  Q_OBJECT
+ public:
+  static void initMain() { VtkViewWidget::setDefaultSurfaceFormat(); }
+
+ private:
+  test::TempDir settingsDir_, dataDir_, project_;
+
+  void stepToEnd(MainWindow& window) {
+    window.session().setSpeed(0.0);
+    window.actions().runPause->trigger();
+    QVERIFY(QTest::qWaitFor(
+        [&] {
+          const RunFramePtr f = window.session().latestFrame();
+          return f && f->done == f->total;
+        },
+        kWaitMs));
+    QTest::qWait(300);  // the grid's deferred upload (MapView::kGridRefreshMs)
+  }
+
+ private slots:
+  void initTestCase() {
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       QString::fromStdString(settingsDir_.path().string()));
+    QCoreApplication::setOrganizationName("pfslam-tests");
+    QCoreApplication::setApplicationName("workbench-datasets-test");
+    QSettings().clear();
+    QSettings().setValue("runs/project", QString::fromStdString(project_.path().string()));
+  }
+
+  void unusableLaserRunsDeadReckoningAndSaysWhy() {
+    auto window = openWindow(writeSparseLaserLog(dataDir_.path()), {1400, 900});
+    QVERIFY(window);
+    QCOMPARE(window->settings().primaryEngine, std::string("dr"));
+    QVERIFY(window->settings().comparison().empty());
+    auto* box = window->findChild<QMessageBox*>("laserBox");
+    QVERIFY(box);
+    QVERIFY(box->isVisible());
+    QVERIFY2(box->text().contains("20 valid beams") || box->text().contains("valid beams"),
+             qPrintable(box->text()));
+    box->accept();
+    stepToEnd(*window);
+    QCOMPARE(window->session().latestFrame()->primary->trajectory.size(), std::size_t{60});
+  }
+
+  void noLaserDrawsNoGreySquare() {
+    // Odometry alone: dead reckoning's grid holds nothing and is not drawn.
+    const auto file = dataDir_ / "odometry.clf";
+    {
+      std::ofstream log(file);
+      for (int i = 0; i < 60; ++i) {
+        const double t = 100.0 + 0.1 * i;
+        log << "ODOM " << 0.05 * i << " 0 " << 0.01 * i << " 0.5 0 0 " << t << " nohost " << t
+            << '\n';
+      }
+    }
+    auto window = openWindow(file, {1400, 900});
+    QVERIFY(window);
+    QCOMPARE(window->settings().primaryEngine, std::string("dr"));
+    stepToEnd(*window);
+    QVERIFY(window->session().latestFrame()->primary->trajectory.size() > 10);
+    const QImage view = window->mapView()->viewWidget()->grabImage();
+    const int grey = unknownGreyPixels(view);
+    QVERIFY2(
+        grey < view.width() * view.height() / 100,
+        qPrintable(
+            QString("%1 unknown-grey pixels of %2").arg(grey).arg(view.width() * view.height())));
+    saveScreen(*window, "05b_odometry_only.png");
+  }
+
+  void ucsdPr2RunsDeadReckoningAlone() {
+    PFSLAM_DATA_FILE(folder, "ucsd_pr2");
+    auto window = openWindow(folder, {1400, 900});
+    QVERIFY(window);
+    QCOMPARE(window->settings().primaryEngine, std::string("dr"));
+    stepToEnd(*window);
+    const RunFramePtr frame = window->session().latestFrame();
+    QVERIFY(frame->primary->trajectory.size() > 100);
+    const QImage view = window->mapView()->viewWidget()->grabImage();
+    QVERIFY(unknownGreyPixels(view) < view.width() * view.height() / 100);
+    saveScreen(*window, "05_ucsd_pr2_dr_only.png");
+  }
+
+  void smallScreenFitsWithEveryPlotTabReachable() {
+    test::TempDir logDir;
+    auto window = openWindow(test::writeRoomLog(logDir.path(), "room", 40), {1024, 700});
+    QVERIFY(window);
+    QTest::qWait(200);
+    // The window's least size fits 1024 × 700 (docks scroll or re-flow instead).
+    QVERIFY2(window->minimumSizeHint().height() <= 700 && window->minimumSizeHint().width() <= 1024,
+             qPrintable(QString("minimum %1 x %2")
+                            .arg(window->minimumSizeHint().width())
+                            .arg(window->minimumSizeHint().height())));
+    QCOMPARE(window->size(), QSize(1024, 700));
+    if (const QScreen* screen = window->screen(); screen->availableGeometry().height() <= 700)
+      QVERIFY(screen->availableGeometry().contains(window->frameGeometry()));
+    // Plots and playback under the map, the plots wide enough for every tab.
+    auto* plotsDock = window->findChild<QDockWidget*>("plotsDock");
+    QCOMPARE(window->dockWidgetArea(plotsDock), Qt::BottomDockWidgetArea);
+    QTabWidget* tabs = window->plotsPanel()->tabs();
+    QTabBar* bar = tabs->tabBar();
+    const int error = static_cast<int>(PlotKind::Error);
+    QVERIFY(bar->isVisible());
+    QVERIFY2(bar->rect().contains(bar->tabRect(error)),
+             qPrintable(QString("Error tab at %1..%2 of a %3 px bar")
+                            .arg(bar->tabRect(error).left())
+                            .arg(bar->tabRect(error).right())
+                            .arg(bar->width())));
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(error).center());
+    QCOMPARE(tabs->currentIndex(), error);
+    QVERIFY2(
+        window->plotsPanel()->viewWidget(PlotKind::Error)->height() >= 120,
+        qPrintable(QString::number(window->plotsPanel()->viewWidget(PlotKind::Error)->height())));
+    QVERIFY(window->mapView()->height() >= 200);
+    saveScreen(*window, "08_1024x700.png");
+  }
+};
+
+QTEST_MAIN(TestWorkbenchDatasets)
+#include "test_workbench_datasets.moc"

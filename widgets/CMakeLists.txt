@@ -8,6 +8,7 @@ add_library(pfslam_scene STATIC
   scene/engine_labels.cpp
   scene/figure_export.cpp
   scene/history_recorder.cpp
+  scene/map_figure.cpp
   scene/map_scene.cpp
   scene/offscreen_render.cpp
   scene/run_figures.cpp

@@ -15,3 +15,5 @@ pfslam_add_test(test_figure_baselines SOURCES test_figure_baselines.cpp
   LIBS pfslam_scene_fixtures Qt6::Test opencv_imgcodecs opencv_imgproc LABELS scene TIMEOUT 120 GL)
 pfslam_add_test(test_vtk_view_widget SOURCES test_vtk_view_widget.cpp
   LIBS pfslam_scene_fixtures pfslam_vtkview Qt6::Test Qt6::Widgets LABELS scene TIMEOUT 120 GL)
+pfslam_add_test(test_map_figure SOURCES test_map_figure.cpp
+  LIBS pfslam_scene_fixtures Qt6::Test LABELS scene TIMEOUT 120 GL)

@@ -28,7 +28,7 @@ FigureOptions smallFigures() {
   FigureOptions o;
   o.width = 800;
   o.height = 600;
-  o.fontSize = 16;
+  o.dpi = 100.0;  // 10 pt = 14 px
   return o;
 }
 

@@ -163,6 +163,14 @@ class TestRunsPanel : public QObject {
     QCOMPARE(scores->item(row, 2)->text(), QString::number(b - a, 'f', 4));
     window->plotsPanel()->errorAxesBox()->setCurrentIndex(static_cast<int>(ErrorAxes::PerSeries));
     saveScreen(*window, "06_two_runs_ab.png");
+    // The exported map figure shows A and B too (legend beside the map).
+    const char* screens = std::getenv("PFSLAM_SCREENS_DIR");
+    const std::filesystem::path figure =
+        (screens ? std::filesystem::path(screens) : dataDir_.path()) / "06b_ab_map_figure.png";
+    window->writeFigure({FigureSource::MapView, FigureFormat::Png, 1600, 1200, 150.0, figure});
+    const QImage exported(QString::fromStdString(figure.string()));
+    QCOMPARE(exported.size(), QSize(1600, 1200));
+    QVERIFY(colourPixels(exported, runOverlayColour(true, 0)) > 100);  // B's line and legend
 
     // Re-apply run A's parameters: the form shows its seed and particles, the run restarts.
     const std::size_t started = window->session().runsStarted();

@@ -289,6 +289,19 @@ void MapScene::setRunOverlays(const std::vector<RunOverlay>& overlays) {
   d.updateLegend();
 }
 
+const std::vector<LegendEntry>& MapScene::legendEntries() const {
+  return impl_->legend.entries();
+}
+
+bool MapScene::particleColourRange(double& lo, double& hi) const {
+  return impl_->particles.cloudShown(lo, hi);
+}
+
+void MapScene::cancelPendingFit() {
+  impl_->fitted = true;
+  impl_->fitPending = false;
+}
+
 void MapScene::setTitle(const std::string& title) {
   impl_->title->SetInput(title.c_str());
   impl_->title->SetVisibility(!title.empty());

@@ -13,6 +13,7 @@
 #include <array>
 #include <memory>
 
+#include "scene/legend_entry.h"
 #include "scene/run_overlay.h"
 #include "scene/scene_input.h"
 #include "scene/scene_options.h"
@@ -48,6 +49,13 @@ class MapScene {
 
   // Recorded runs' trajectories drawn over the map, listed in the legend (empty = none).
   void setRunOverlays(const std::vector<RunOverlay>& overlays);
+
+  // What the legend lists (whether or not the in-view legend box is shown).
+  const std::vector<LegendEntry>& legendEntries() const;
+  // True when a particle cloud is drawn; its colour range (weight × N) in lo, hi.
+  bool particleColourRange(double& lo, double& hi) const;
+  // The camera is set by the caller from now on: no fit on the first data or pending.
+  void cancelPendingFit();
 
   // Optional caption drawn at the top centre (e.g. "Particle filter"); empty = none.
   void setTitle(const std::string& title);

@@ -1,21 +1,31 @@
 #include "scene/run_figures.h"
 
+#include <algorithm>
+
 #include <vtkRenderer.h>
 
 #include "common/error.h"
 #include "scene/charts.h"
+#include "scene/engine_labels.h"
 #include "scene/figure_export.h"
+#include "scene/map_figure.h"
 #include "scene/map_scene.h"
 #include "scene/offscreen_render.h"
 
 namespace pfslam {
 namespace {
 
+int fontPixels(const FigureOptions& options) {
+  return figureFontPixels(options.fontPoints, options.dpi);
+}
+
 SceneOptions figureSceneOptions(const FigureOptions& options) {
   SceneOptions s;
-  s.fontSize = options.fontSize;
-  s.trajectoryWidth = 3.0;
-  s.scanPointSize = 4.0;
+  s.fontSize = fontPixels(options);
+  // Line widths and points scale with the DPI as the text does (3 px at 150 dpi).
+  const double scale = options.dpi / 150.0;
+  s.trajectoryWidth = std::max(1.5, 3.0 * scale);
+  s.scanPointSize = std::max(2.0, 4.0 * scale);
   return s;
 }
 
@@ -27,11 +37,26 @@ void setUpMapScene(MapScene& scene, const RunFigureInputs& in, const FigureOptio
   input.secondary = in.primary ? in.compared : nullptr;
   input.groundTruth = in.groundTruth;
   scene.update(input);
-  scene.fitCamera();
+}
+
+MapFigureStyle figureStyle(const FigureOptions& options, std::string title) {
+  MapFigureStyle style;
+  style.title = std::move(title);
+  style.dpi = options.dpi;
+  style.fontPoints = options.fontPoints;
+  return style;
+}
+
+std::string mapTitle(const RunFigureInputs& in) {
+  if (in.primary && in.compared)
+    return "Map of " + engineLabel(in.primary->engine) + ", with " +
+           engineLabel(in.compared->engine);
+  const SnapshotPtr shown = in.primary ? in.primary : in.compared;
+  return shown ? "Map of " + engineLabel(shown->engine) : "Map";
 }
 
 ChartFigure& styled(ChartFigure& chart, const FigureOptions& options) {
-  chart.setFontSize(options.fontSize);
+  chart.setFontSize(fontPixels(options));
   return chart;
 }
 
@@ -40,7 +65,9 @@ ChartFigure& styled(ChartFigure& chart, const FigureOptions& options) {
 cv::Mat renderMapFigure(const RunFigureInputs& in, const FigureOptions& options) {
   MapScene scene;
   setUpMapScene(scene, in, options);
-  return renderToImage(scene, options.width, options.height);
+  const MapFigure figure({{&scene, ""}}, figureStyle(options, mapTitle(in)), options.width,
+                         options.height);
+  return renderToImage(figure.renderers(), options.width, options.height);
 }
 
 cv::Mat renderComparisonFigure(const RunFigureInputs& in, const FigureOptions& options) {
@@ -56,16 +83,13 @@ cv::Mat renderComparisonFigure(const RunFigureInputs& in, const FigureOptions& o
   dr.groundTruth = pf.groundTruth = in.groundTruth;
   left.update(dr);
   right.update(pf);
-  left.setTitle("Dead reckoning");
-  right.setTitle("Particle filter");
-  // Same world box on both sides, so that the scale bars agree.
-  Bounds2 bounds = left.dataBounds();
-  bounds.include(right.dataBounds());
-  left.fitCamera(bounds);
-  right.fitCamera(bounds);
-  left.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
-  right.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
-  return renderToImage({left.renderer(), right.renderer()}, 2 * options.width, options.height);
+  // Same world box and scale on both sides (MapFigure), one legend beside them.
+  const MapFigure figure(
+      {{&left, engineLabel(in.compared->engine)}, {&right, engineLabel(in.primary->engine)}},
+      figureStyle(options, "Side by side: " + engineLabel(in.compared->engine) + " and " +
+                               engineLabel(in.primary->engine)),
+      2 * options.width, options.height);
+  return renderToImage(figure.renderers(), 2 * options.width, options.height);
 }
 
 cv::Mat renderNeffFigure(const RunHistory& history, const FigureOptions& options) {
@@ -99,9 +123,11 @@ std::vector<std::filesystem::path> writeRunFigures(const std::filesystem::path& 
     if (options.vector) {
       MapScene scene;
       setUpMapScene(scene, in, options);
+      const MapFigure figure({{&scene, ""}}, figureStyle(options, mapTitle(in)), options.width,
+                             options.height);
       for (auto [format, name] :
            {std::pair{VectorFormat::Svg, "map.svg"}, {VectorFormat::Pdf, "map.pdf"}}) {
-        writeVectorFigure({scene.renderer()}, options.width, options.height, format, folder / name);
+        writeVectorFigure(figure.renderers(), options.width, options.height, format, folder / name);
         written.push_back(folder / name);
       }
     }

@@ -2,8 +2,9 @@
 // The figures of one run, rendered headless with the same scene and chart code as the
 // GUI (used by `pfslam run --figures` and the baseline tests):
 //   map.png (+ .svg, .pdf)  grid, trajectories (PF, DR, ground truth), scan, particles,
-//                           robot, legend, scale bar
-//   comparison.png          dead reckoning beside the particle filter, same scale
+//                           robot; axes in metres, title, legend and weight colour bar
+//                           beside the map (scene/map_figure.h)
+//   comparison.png          dead reckoning beside the particle filter, same scale and axes
 //   neff.png                N_eff over time, resampling steps marked
 //   timing.png              wall time per scan and phase
 //   error.png               position error against ground truth (simulated runs)
@@ -30,9 +31,9 @@ struct RunFigureInputs {
 struct FigureOptions {
   int width = 1600;  // pixels (the comparison figure is twice as wide)
   int height = 1200;
-  double dpi = 150.0;  // written into the PNGs
-  int fontSize = 22;   // pixels
-  bool vector = true;  // also write map.svg and map.pdf
+  double dpi = 150.0;        // written into the PNGs
+  double fontPoints = 10.0;  // text size; pixels = points × dpi / 72 (21 px at 150 dpi)
+  bool vector = true;        // also write map.svg and map.pdf
 };
 
 cv::Mat renderMapFigure(const RunFigureInputs& in, const FigureOptions& options);

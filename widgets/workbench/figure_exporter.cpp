@@ -7,10 +7,12 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "bridge/vtk_view_widget.h"
 #include "common/error.h"
 #include "scene/charts.h"
 #include "scene/engine_labels.h"
 #include "scene/figure_export.h"
+#include "scene/map_figure.h"
 #include "scene/map_scene.h"
 #include "scene/offscreen_render.h"
 #include "workbench/map_view.h"
@@ -24,8 +26,8 @@ namespace {
 constexpr double kFigureFontPt = 10.0;
 
 int figureFontPixels(const FigureRequest& request) {
-  const double dpi = request.format == FigureFormat::Png ? request.dpi : 96.0;
-  return std::max(8, static_cast<int>(std::lround(kFigureFontPt * dpi / 72.0)));
+  return pfslam::figureFontPixels(kFigureFontPt,
+                                  request.format == FigureFormat::Png ? request.dpi : 96.0);
 }
 
 void writeRenderers(const std::vector<vtkRenderer*>& renderers, const FigureRequest& request) {
@@ -50,7 +52,19 @@ FigureFormat formatForPath(const std::filesystem::path& path, FigureFormat fallb
   return fallback;
 }
 
-void exportMapFigure(const MapView& view, const FigureRequest& request) {
+// The world box the live view shows (metres): its camera over its (half) viewport.
+Bounds2 shownBox(const MapView& view) {
+  vtkCamera* camera = view.camera();
+  double f[3];
+  camera->GetFocalPoint(f);
+  const VtkViewWidget* widget = view.viewWidget();
+  double aspect = static_cast<double>(std::max(1, widget->width())) / std::max(1, widget->height());
+  if (view.layout() == MapLayout::SideBySide) aspect *= 0.5;
+  const double halfH = camera->GetParallelScale(), halfW = halfH * aspect;
+  return {f[0] - halfW, f[0] + halfW, f[1] - halfH, f[1] + halfH};
+}
+
+void exportMapFigure(const MapView& view, const FigureRequest& request, const std::string& title) {
   MapScene primary;
   MapScene compared;
   primary.fitOnFirstData = false;
@@ -59,26 +73,29 @@ void exportMapFigure(const MapView& view, const FigureRequest& request) {
   options.fontSize = figureFontPixels(request);
   primary.setOptions(options);
   compared.setOptions(options);
-  std::vector<vtkRenderer*> renderers;
+  MapFigureStyle style;
+  style.title = title;
+  style.dpi = request.format == FigureFormat::Png ? request.dpi : 96.0;
+  style.fontPoints = kFigureFontPt;
+  style.view = shownBox(view);  // the part of the map shown in the window
+  std::vector<MapFigurePanel> panels;
   if (view.layout() == MapLayout::SideBySide) {
     compared.update(view.comparedInput());
     primary.update(view.primaryInput());
     const RunFramePtr frame = view.frame();
-    compared.setTitle(frame && frame->compared ? engineLabel(frame->compared->engine)
-                                               : "Dead reckoning");
-    primary.setTitle(frame && frame->primary ? engineLabel(frame->primary->engine)
-                                             : "Particle filter");
-    compared.renderer()->SetViewport(0.0, 0.0, 0.5, 1.0);
-    primary.renderer()->SetViewport(0.5, 0.0, 1.0, 1.0);
-    compared.renderer()->SetActiveCamera(primary.renderer()->GetActiveCamera());
-    renderers = {compared.renderer(), primary.renderer()};
+    panels = {{&compared,
+               frame && frame->compared ? engineLabel(frame->compared->engine) : "Dead reckoning"},
+              {&primary,
+               frame && frame->primary ? engineLabel(frame->primary->engine) : "Particle filter"}};
   } else {
     primary.update(view.overlayInput());
-    renderers = {primary.renderer()};
+    panels = {{&primary, ""}};
   }
-  // The camera as shown in the window (pan and zoom kept).
-  primary.renderer()->GetActiveCamera()->DeepCopy(view.camera());
-  writeRenderers(renderers, request);
+  primary.setRunOverlays(view.runOverlays());  // runs A and B, as in the window
+  if (request.width < 16 || request.height < 16)
+    throw Error(request.target.string() + ": figure size must be at least 16×16 pixels");
+  const MapFigure figure(std::move(panels), style, request.width, request.height);
+  writeRenderers(figure.renderers(), request);
 }
 
 void exportChartFigure(const FigureRequest& request, const RunHistory& pf, const RunHistory& dr,

@@ -5,6 +5,7 @@
 // from the same data, so the GUI's view is never detached. Files are written
 // atomically by scene's writers; errors throw pfslam::Error naming the file.
 #include <filesystem>
+#include <string>
 
 #include "plots/plots_panel.h"
 #include "slam/run_history.h"
@@ -29,7 +30,9 @@ struct FigureRequest {
 // The format implied by a file name's extension (.png, .svg, .pdf), or `fallback`.
 FigureFormat formatForPath(const std::filesystem::path& path, FigureFormat fallback);
 
-void exportMapFigure(const MapView& view, const FigureRequest& request);
+// `title`: over the map (e.g. the dataset and engines); may be empty.
+void exportMapFigure(const MapView& view, const FigureRequest& request,
+                     const std::string& title = {});
 void exportChartFigure(const FigureRequest& request, const RunHistory& pf, const RunHistory& dr,
                        const SnapshotPtr& snapshot);
 

@@ -10,6 +10,7 @@
 #include "export/map_writer.h"
 #include "export/tum_writer.h"
 #include "panels/parameters_panel.h"
+#include "scene/engine_labels.h"
 #include "texture/texture_export.h"
 #include "workbench/export_dialog.h"
 #include "workbench/figure_exporter.h"
@@ -25,7 +26,17 @@ RunFramePtr MainWindow::shownFrame() const {
 
 void MainWindow::writeFigure(const FigureRequest& request) {
   if (request.source == FigureSource::MapView) {
-    exportMapFigure(*mapView_, request);
+    // Titled by the dataset and the engines shown ("intel: Rao-Blackwellized PF and Dead
+    // reckoning").
+    std::string title;
+    const DatasetPtr dataset = session_->dataset();
+    const RunFramePtr frame = shownFrame();
+    if (dataset) {
+      title = dataset->name;
+      if (frame && frame->primary) title += ": " + engineLabel(frame->primary->engine);
+      if (frame && frame->compared) title += " and " + engineLabel(frame->compared->engine);
+    }
+    exportMapFigure(*mapView_, request, title);
     return;
   }
   const RunFramePtr frame = shownFrame();

@@ -209,6 +209,7 @@ Bounds2 MapView::fitBounds() const {
 }
 
 void MapView::setRunOverlays(const std::vector<RunOverlay>& overlays) {
+  runOverlays_ = overlays;
   primaryScene_->setRunOverlays(overlays);
   view_->update();
 }

@@ -56,6 +56,7 @@ class MapView : public QWidget {
   // Recorded runs' trajectories over the primary map (the Runs panel's A and B); empty =
   // none. Kept across frames and datasets until replaced.
   void setRunOverlays(const std::vector<RunOverlay>& overlays);
+  const std::vector<RunOverlay>& runOverlays() const { return runOverlays_; }
   bool follows() const { return follow_; }
 
   // What the views show now (for exports, which render their own scenes from it).
@@ -107,6 +108,7 @@ class MapView : public QWidget {
   QTimer gridTimer_;         // shows the newest grid when frames stop coming
   bool fitOnData_ = true;    // fit both maps when the first data arrives
   bool follow_ = false;
+  std::vector<RunOverlay> runOverlays_;
 };
 
 }  // namespace pfslam

@@ -56,9 +56,15 @@ void LegendLayer::setEntries(const std::vector<LegendEntry>& entries) {
            entries[i].symbol == entries_[i].symbol;
   if (same) return;
   entries_ = entries;
-  actor_->SetNumberOfEntries(static_cast<int>(entries_.size()));
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    const LegendEntry& e = entries_[i];
+  fill(actor_, entries_, textColour_);
+  actor_->SetVisibility(visible_ && !entries_.empty());
+}
+
+void LegendLayer::fill(vtkLegendBoxActor* actor, const std::vector<LegendEntry>& entries,
+                       const Rgb& textColour) {
+  actor->SetNumberOfEntries(static_cast<int>(entries.size()));
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const LegendEntry& e = entries[i];
     vtkSmartPointer<vtkPolyData> symbol = e.symbol == LegendSymbol::Line  ? makeLineSymbol()
                                           : e.symbol == LegendSymbol::Dot ? makeDotSymbol()
                                                                           : makeDart();
@@ -69,9 +75,9 @@ void LegendLayer::setEntries(const std::vector<LegendEntry>& entries) {
                                   static_cast<unsigned char>(255 * e.colour[2])};
     for (vtkIdType c = 0; c < symbol->GetNumberOfCells(); ++c) colours->InsertNextTypedTuple(rgb);
     symbol->GetCellData()->SetScalars(colours);
-    actor_->SetEntry(static_cast<int>(i), symbol, e.label.c_str(), textColour_.data());
+    Rgb text = textColour;  // VTK takes a non-const pointer
+    actor->SetEntry(static_cast<int>(i), symbol, e.label.c_str(), text.data());
   }
-  actor_->SetVisibility(visible_ && !entries_.empty());
 }
 
 void LegendLayer::refresh(vtkRenderer* renderer, double topPixels) {

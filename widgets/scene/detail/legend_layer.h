@@ -6,6 +6,7 @@
 
 #include <vtkNew.h>
 
+#include "scene/legend_entry.h"
 #include "scene/scene_options.h"
 
 class vtkLegendBoxActor;
@@ -13,13 +14,8 @@ class vtkRenderer;
 
 namespace pfslam::detail {
 
-enum class LegendSymbol { Line, Dot, Dart };
-
-struct LegendEntry {
-  std::string label;
-  LegendSymbol symbol = LegendSymbol::Line;
-  Rgb colour{0.0, 0.0, 0.0};
-};
+using pfslam::LegendEntry;
+using pfslam::LegendSymbol;
 
 class LegendLayer {
  public:
@@ -31,6 +27,10 @@ class LegendLayer {
   const std::vector<LegendEntry>& entries() const { return entries_; }
   // Places the box for the renderer's current viewport size, `topPixels` below the top.
   void refresh(vtkRenderer* renderer, double topPixels);
+  // Entries of `entries` as symbols with their colour (vtkLegendBoxActor::SetEntry), for
+  // any legend box (the figure legend uses it too).
+  static void fill(vtkLegendBoxActor* actor, const std::vector<LegendEntry>& entries,
+                   const Rgb& textColour);
 
  private:
   bool visible_ = true;

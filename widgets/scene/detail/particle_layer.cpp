@@ -110,6 +110,13 @@ void ParticleLayer::apply(const SceneOptions& options) {
   updateVisibility();
 }
 
+bool ParticleLayer::cloudShown(double& lo, double& hi) const {
+  const double* range = lut_->GetRange();
+  lo = range[0];
+  hi = range[1];
+  return visible_ && polyData_->GetNumberOfPoints() > 1;
+}
+
 void ParticleLayer::updateVisibility() {
   // One "particle" is an engine's single pose (dead reckoning): the robot marker shows
   // it; a cloud and a weight bar need at least two.

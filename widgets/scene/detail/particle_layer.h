@@ -28,6 +28,9 @@ class ParticleLayer {
   void set(const std::vector<Pose2>& particles, const std::vector<double>& weights);
   void apply(const SceneOptions& options);
   Bounds2 bounds() const { return bounds_; }
+  // True when a cloud is drawn (visible, at least two particles); its colour range
+  // (relative weight w·N) in lo, hi.
+  bool cloudShown(double& lo, double& hi) const;
 
  private:
   void updateVisibility();

@@ -1,6 +1,7 @@
 # Qt Test suites registered with CTest. pfslam_add_test(name SOURCES ... LIBS ...
 # LABELS ... TIMEOUT s [GL]) builds one test executable; GL tests need an X server
-# (scripts/test runs ctest under xvfb-run).
+# (scripts/test runs ctest under xvfb-run). Workbench windows save finished runs into
+# PFSLAM_PROJECT_DIR (under the build folder), not into the user's data location.
 add_library(pfslam_test_support STATIC support/test_data.cpp support/temp_dir.cpp
   support/room_log.cpp)
 target_include_directories(pfslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,7 +17,7 @@ function(pfslam_add_test name)
     set(T_TIMEOUT 120)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "PFSLAM_BINARY_DIR=${PROJECT_BINARY_DIR};PFSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PFSLAM_BINARY_DIR=${PROJECT_BINARY_DIR};PFSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PFSLAM_PROJECT_DIR=${PROJECT_BINARY_DIR}/test-output/workbench-project")
 endfunction()
 
 add_subdirectory(core)

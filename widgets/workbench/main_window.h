@@ -56,7 +56,8 @@ class MainWindow : public QMainWindow {
   // Lists the runs of a project folder in the Runs dock (created when absent); new runs
   // are saved there. Remembered for the next start.
   void openProject(const QString& dir);
-  // "project" in the user's data location: the project until another is opened.
+  // $PFSLAM_PROJECT_DIR, else "project" in the user's data location: the project until
+  // another is opened.
   static QString defaultProjectDir();
 
   // Exports (throw pfslam::Error naming the file on failure); the File menu's slots

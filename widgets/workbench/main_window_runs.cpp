@@ -2,8 +2,8 @@
 // to the project folder with a map thumbnail and listed; runs chosen as A and B are
 // overlaid on the map and in the Error plot; a run's parameters (and engines, where the
 // open dataset allows them) are applied to the form and the run restarts with them.
-// The project folder is the last one opened (File ▸ Open project…), else "project" in
-// the user's data location.
+// The project folder is the last one opened (File ▸ Open project…), else
+// $PFSLAM_PROJECT_DIR, else "project" in the user's data location.
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -42,6 +42,9 @@ std::vector<RunOverlay> overlaysOf(const RunRecordPtr& a, const RunRecordPtr& b)
 }  // namespace
 
 QString MainWindow::defaultProjectDir() {
+  // PFSLAM_PROJECT_DIR overrides (the test suites point it into the build folder).
+  const QString fromEnvironment = qEnvironmentVariable("PFSLAM_PROJECT_DIR");
+  if (!fromEnvironment.isEmpty()) return fromEnvironment;
   return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/project";
 }
 

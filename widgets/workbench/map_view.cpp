@@ -208,6 +208,12 @@ Bounds2 MapView::fitBounds() const {
   return bounds;
 }
 
+void MapView::setRunOverlays(const std::vector<RunOverlay>& overlays) {
+  runOverlays_ = overlays;
+  primaryScene_->setRunOverlays(overlays);
+  view_->update();
+}
+
 void MapView::setFollow(bool follow) {
   follow_ = follow;
   if (follow_) keepRobotInView();

@@ -89,6 +89,8 @@ class SlamWorker : public QObject {
   void statsAvailable(pfslam::StepBatchPtr batch);
   void runningChanged(bool running);
   void runFinished();
+  // The record of the run that just reached its end (once per run; before runFinished).
+  void runRecorded(pfslam::FinishedRunPtr run);
   void runFailed(const QString& message);
   // `error` is empty on success.
   void reportWritten(const QString& file, const QString& error);
@@ -101,9 +103,14 @@ class SlamWorker : public QObject {
     std::shared_ptr<std::vector<StepStats>> primaryTap;
     std::shared_ptr<std::vector<StepStats>> comparedTap;
   };
-  static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings);
-  // The dataset family's preset over the current settings (engines kept, full range).
-  RunSettings settingsFor(const Dataset& dataset, QString& preset, QString& warning) const;
+  // Throws ConfigError when an engine cannot run on the dataset (no LiDAR, or the
+  // particle filters on a laser `laserProblem` rules out).
+  static PreparedRun prepareRun(const DatasetPtr& dataset, const RunSettings& settings,
+                                const std::string& laserProblem);
+  // The dataset family's preset over the current settings (engines kept, full range;
+  // dead reckoning alone when the dataset has no LiDAR or an unusable one).
+  RunSettings settingsFor(const Dataset& dataset, const std::string& laserProblem, QString& preset,
+                          QString& warning) const;
   void beginRun(PreparedRun prepared);
   void tick();
   // Feeds one event; false (and the run paused) when an engine threw.
@@ -113,6 +120,8 @@ class SlamWorker : public QObject {
   void flushStats();
   void setRunning(bool running);
   void restartPacing();
+  // At the end of the run: emits runRecorded (once per run) and runFinished.
+  void finishRun();
 
   std::shared_ptr<FrameMailbox> mailbox_;
   std::shared_ptr<SnapshotHistory> history_;
@@ -126,7 +135,11 @@ class SlamWorker : public QObject {
   double pacingStartT_ = 0.0;  // dataset time when pacing (re)started
   DatasetPtr dataset_;
   RelationsPtr relations_;
+  QString datasetPath_;       // as opened ("demo")
+  QString preset_;            // preset file the dataset's run started from
+  std::string laserProblem_;  // the open dataset's (OpenedDataset::laserProblem)
   RunSettings settings_;
+  bool recorded_ = false;  // the current run's record was sent
   std::unique_ptr<RunSession> session_;
   std::shared_ptr<std::vector<StepStats>> primaryTap_;
   std::shared_ptr<std::vector<StepStats>> comparedTap_;

@@ -5,7 +5,9 @@
 #include <matio.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
+#include <functional>
 #include <numbers>
 
 #include "datasets/open_dataset.h"
@@ -85,15 +87,11 @@ std::string dimsElement(std::uint32_t rows, std::uint32_t cols) {
   return {reinterpret_cast<const char*>(words), sizeof(words)};
 }
 
-// Replaces every `from` by `to` (same length) in the MAT v5 file `bytes`, also inside
-// its compressed (miCOMPRESSED, type 15) elements, which are inflated, patched and
-// deflated again; returns how many were replaced.
-int patchMat(std::string& bytes, const std::string& from, const std::string& to) {
+// Applies `edit` to the data elements of the MAT v5 file `bytes` (after its 128-byte
+// header), also inside its compressed (miCOMPRESSED, type 15) elements, which are
+// inflated, edited and deflated again; returns the sum of what `edit` returned.
+int editMat(std::string& bytes, const std::function<int(std::string&)>& edit) {
   int n = 0;
-  const auto patch = [&](std::string& s) {
-    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1), ++n)
-      s.replace(at, to.size(), to);
-  };
   std::string out = bytes.substr(0, 128);
   for (std::size_t offset = 128; offset + 8 <= bytes.size();) {
     std::uint32_t tag[2];
@@ -106,7 +104,7 @@ int patchMat(std::string& bytes, const std::string& from, const std::string& to)
       uncompress(reinterpret_cast<Bytef*>(plain.data()), &plainSize,
                  reinterpret_cast<const Bytef*>(body.data()), body.size());
       plain.resize(plainSize);
-      patch(plain);
+      n += edit(plain);
       std::string packed(compressBound(plain.size()), '\0');
       uLongf packedSize = packed.size();
       compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize,
@@ -114,12 +112,41 @@ int patchMat(std::string& bytes, const std::string& from, const std::string& to)
       body = packed.substr(0, packedSize);
       tag[1] = static_cast<std::uint32_t>(body.size());
     } else {
-      patch(body);
+      n += edit(body);
     }
     out.append(reinterpret_cast<const char*>(tag), 8).append(body);
   }
   bytes = out;
   return n;
+}
+
+// Replaces every `from` by `to` (same length) in the MAT v5 file `bytes`; returns how
+// many were replaced.
+int patchMat(std::string& bytes, const std::string& from, const std::string& to) {
+  return editMat(bytes, [&](std::string& s) {
+    int n = 0;
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1), ++n)
+      s.replace(at, to.size(), to);
+    return n;
+  });
+}
+
+// Cuts every element that holds `marker` `keep` bytes after the marker's end (inside a
+// compressed element: its inflated stream ends there); returns how many were cut.
+int cutMatAfter(std::string& bytes, const std::string& marker, std::size_t keep) {
+  return editMat(bytes, [&](std::string& s) {
+    const std::size_t at = s.find(marker);
+    if (at == std::string::npos) return 0;
+    s.resize(std::min(s.size(), at + marker.size() + keep));
+    return 1;
+  });
+}
+
+// The field-name-length sub-element of a struct as libmatio writes it (small element:
+// miINT32, 4 bytes, 16 = the longest of t, scan, delta_pose rounded up to 8 + 8).
+std::string fieldNameLengthElement(std::uint32_t length) {
+  const std::uint32_t words[2] = {(4u << 16) | 5u, length};
+  return {reinterpret_cast<const char*>(words), sizeof(words)};
 }
 
 Dataset load(const std::filesystem::path& p) {
@@ -206,45 +233,47 @@ class TestThorLoader : public QObject {
     writeJoint(tmp / "train_joint2.mat", {1.0, 0.5}, {0, 0}, {0, 0});
     PFSLAM_EXPECT_DATA_ERROR(load(tmp.path()), "train_joint2.mat", "'ts'", "time stamp 1");
   }
-  // fuzz_mat's crash input (tests/io/fuzz_regressions/mat_huge_dims.mat, 402 bytes):
-  // 'head_angles' declares 1811939330 × 3 doubles. Before: libmatio allocated the
-  // 43.5 GB (0xa20000030 bytes) it declares before reading (ASan: out of memory); after:
-  // a DataError naming the variable, the dimensions and the file size, nothing allocated.
+  // fuzz_mat's crash input, rebuilt: an uncompressed joint file whose 'head_angles'
+  // declares 1811939330 × 3 doubles. Before: libmatio allocated the 43.5 GB
+  // (0xa20000030 bytes) it declares before reading (ASan: out of memory); after: a
+  // DataError naming the variable, the dimensions and the file size, nothing allocated.
   void fuzzCrashHugeDimensions() {
-    const auto input =
-        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
-        "tests/io/fuzz_regressions/mat_huge_dims.mat";
-    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
     TempDir tmp;
-    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
-    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat", "'head_angles'",
-                             "declares dimensions 1811939330 x 3", "file holds 402 bytes");
+    const auto file = tmp / "train_joint0.mat";
+    writeJoint(file, {0.1, 0.2, 0.3}, {0.1, 0.1, 0.1}, {0, 0, 0}, MAT_COMPRESSION_NONE);
+    std::string bytes = readBytes(file);
+    QCOMPARE(patchMat(bytes, dimsElement(2, 3), dimsElement(1811939330u, 3)), 1);
+    writeText(file, bytes);
+    const std::string size = "file holds " + std::to_string(bytes.size()) + " bytes";
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "'head_angles'",
+                             "declares dimensions 1811939330 x 3", size.c_str());
   }
-  // fuzz_mat's timeout input (mat_v4_fallback_timeout.mat, 1312 bytes, no v5 header):
-  // before, libmatio's MAT v4 fallback in Mat_Open sized and filled 1.4 GB (34 s);
-  // after, a DataError before libmatio opens it.
+  // fuzz_mat's timeout input, rebuilt: a compressed joint file whose first 117 bytes
+  // (the header text and part of the subsystem offset) are gone, so no v5 header. Before,
+  // libmatio's MAT v4 fallback in Mat_Open sized and filled 1.4 GB (34 s); after, a
+  // DataError before libmatio opens it.
   void fuzzTimeoutHeaderlessFile() {
-    const auto input =
-        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
-        "tests/io/fuzz_regressions/mat_v4_fallback_timeout.mat";
-    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
     TempDir tmp;
-    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
-    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_joint0.mat"), "train_joint0.mat",
-                             "not a MATLAB v5/v7.3 .mat file");
+    const auto file = tmp / "train_joint0.mat";
+    writeJoint(file, {0.1, 0.2, 0.3}, {0.1, 0.1, 0.1}, {0, 0, 0});
+    QCOMPARE(load(file).joints.size(), std::size_t(3));
+    writeText(file, readBytes(file).substr(117));
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "not a MATLAB v5/v7.3 .mat file");
   }
-  // fuzz_mat's crash input (mat_null_field_name.mat): a lidar struct whose field names
-  // libmatio leaves null; before, its by-name lookup read address 0 (SEGV); after, the
-  // loader refuses the file with a DataError naming it.
+  // fuzz_mat's crash input, rebuilt: a compressed lidar struct whose inflated stream ends
+  // inside the field names, so libmatio reports 3 fields and a null name table. Before,
+  // the by-name lookup read address 0 (SEGV); after, the loader refuses the file with a
+  // DataError naming it.
   void fuzzCrashNullFieldName() {
-    const auto input =
-        std::filesystem::path(qEnvironmentVariable("PFSLAM_SOURCE_DIR").toStdString()) /
-        "tests/io/fuzz_regressions/mat_null_field_name.mat";
-    QVERIFY2(std::filesystem::is_regular_file(input), input.c_str());
     TempDir tmp;
-    std::filesystem::copy_file(input, tmp / "train_lidar0.mat");
-    std::filesystem::copy_file(input, tmp / "train_joint0.mat");
-    PFSLAM_EXPECT_DATA_ERROR(load(tmp / "train_lidar0.mat"), "train_");
+    const auto file = tmp / "train_lidar0.mat";
+    writeLidar(file, threeScans());
+    writeJoint(tmp / "train_joint0.mat", {10.0, 10.1, 10.2}, {0, 0, 0}, {0, 0, 0});
+    QCOMPARE(load(file).scans.size(), std::size_t(3));
+    std::string bytes = readBytes(file);
+    QCOMPARE(cutMatAfter(bytes, fieldNameLengthElement(16), 24), 1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat");
   }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may

@@ -167,6 +167,27 @@ put("ground_truth", "folder", archive({"groundtruth.json": json.dumps(gt).encode
 # Options: every shipped preset and a few --set assignments.
 for f in sorted(glob.glob(os.path.join(root, "resources", "presets", "*.json"))):
     put("options_json", os.path.basename(f), open(f, "rb").read())
-put("options_json", "set.txt", b"filter.particles=100\n")
-put("options_json", "set_nested.txt", b"rbpf.match.searchHalfCells=2\n")
+# `--set` seeds: one per key of the option schema (`pfslam options --json`, written by
+# scripts/fuzz-corpus as writers/options.json) at its default, and one preset with every
+# key at its default. Without the CLI, a few keys known to be in the schema; when the
+# schema is there, a seed key missing from it is an error (the schema changed).
+fixed_keys = {"filter.particles": 100, "rbpf.searchHalfCells": 2, "mapping.resolution": 0.05}
+schema_file = os.path.join(writers, "options.json") if writers else ""
+if schema_file and os.path.exists(schema_file):
+    schema = {o["key"]: o.get("default") for o in json.load(open(schema_file))}
+    stale = sorted(k for k in fixed_keys if k not in schema)
+    if stale:
+        sys.exit("fuzz_corpus.py: seed keys not in `pfslam options --json`: " + ", ".join(stale))
+else:
+    schema = fixed_keys
+preset = {}
+for i, (key, default) in enumerate(sorted(schema.items())):
+    value = json.dumps(default)
+    put("options_json", "set_%03d.txt" % i, "%s=%s\n" % (key, value))
+    node = preset
+    *parents, leaf = key.split(".")
+    for p in parents:
+        node = node.setdefault(p, {})
+    node[leaf] = default
+put("options_json", "all_defaults.json", json.dumps(preset, indent=1))
 print("fuzz-corpus: %d targets in %s" % (len(os.listdir(out)), out))

@@ -22,7 +22,8 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PfslamWarnings)
 
-if(PFSLAM_SANITIZE)
+# ASan + UBSan (the `asan` preset: clang, tests and fuzz targets in one tree).
+if(PFSLAM_SANITIZE OR PFSLAM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -31,11 +32,12 @@ if(PFSLAM_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
-# Fuzzing (the `fuzz` preset): everything instrumented for coverage, ASan and UBSan;
-# fuzz/ links the libFuzzer driver into its targets.
-if(PFSLAM_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+# Fuzzing: core/ is compiled with libFuzzer's coverage instrumentation as well
+# (-fsanitize=fuzzer-no-link, core/CMakeLists.txt), fuzz/ links the libFuzzer driver
+# into its targets. The tests of the same tree link those libraries without the driver:
+# core is compiled once for the ASan suites and the fuzzers.
+if(PFSLAM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PFSLAM_FUZZ needs clang (the asan preset sets it)")
 endif()
 
 find_package(Threads REQUIRED)
@@ -67,6 +69,11 @@ add_subdirectory(core)
 add_subdirectory(sweep)
 if(PFSLAM_BUILD_GUI)
   add_subdirectory(widgets)
+  # Unity builds (CMAKE_UNITY_BUILD, the sanitizer presets): slam_worker.cpp includes
+  # TBB before any Qt header (TBB's profiling.h declares a member named `emit`, Qt's
+  # keyword macro), so it stays a translation unit of its own.
+  set_source_files_properties(widgets/workbench/slam_worker.cpp DIRECTORY widgets
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 add_subdirectory(app)
 add_subdirectory(resources)

@@ -20,3 +20,15 @@ target_link_libraries(pfslam_core INTERFACE
   pfslam_common pfslam_geometry pfslam_data pfslam_io pfslam_export pfslam_sim
   pfslam_datasets pfslam_motion
   pfslam_mapping pfslam_observation pfslam_filter pfslam_texture pfslam_eval pfslam_slam)
+
+# PFSLAM_FUZZ (the asan preset): libFuzzer's coverage instrumentation (edge counters and
+# comparison tracing) on the code fuzz/ explores: the parsers (common, data, io, eval,
+# datasets) and the option parser in slam. Not on the simulator, mapping, matching and
+# engines: their loops would only make the same tree's ASan test suites slower.
+if(PFSLAM_FUZZ)
+  foreach(target pfslam_common pfslam_data pfslam_io pfslam_eval pfslam_datasets)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  set_source_files_properties(slam/slam_options.cpp slam/preset_migration.cpp DIRECTORY slam
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()

@@ -1,13 +1,10 @@
-# libFuzzer targets, one per parser (-DPFSLAM_FUZZ=ON with clang; `scripts/fuzz [SECONDS]`
-# builds the `fuzz` preset and runs them all on their corpora). With PFSLAM_FUZZ the
-# whole of core/ is compiled with coverage instrumentation, ASan and UBSan (top-level
-# CMakeLists.txt), so the targets link the real libraries. Targets that read files
+# libFuzzer targets, one per parser (-DPFSLAM_FUZZ=ON with clang, the `asan` preset;
+# `scripts/fuzz [SECONDS]` builds target pfslam_fuzzers there and runs them all on their
+# corpora). With PFSLAM_FUZZ core/ is compiled with coverage instrumentation, and
+# everything with ASan and UBSan (top-level CMakeLists.txt), so the targets link the
+# same libraries the asan test suites do. Targets that read files
 # write their input to /dev/shm first (fuzz_files.h). Seed corpora: the small committed
 # ones in fuzz/corpus/ plus those scripts/fuzz-corpus generates in build/fuzz/corpus/.
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "PFSLAM_FUZZ needs clang (CC=clang CXX=clang++)")
-endif()
-
 add_custom_target(pfslam_fuzzers)
 function(pfslam_add_fuzzer name)
   add_executable(${name} ${name}.cpp)

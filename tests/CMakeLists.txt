@@ -15,6 +15,11 @@ function(pfslam_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  # Sanitizer trees (asan, tsan presets) run the same code 5-15 times slower (measured:
+  # the demo simulation in test_loader_registry 8 s -> 120+ s under ASan at load 8).
+  if(PFSLAM_SANITIZE OR PFSLAM_FUZZ OR PFSLAM_TSAN)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "PFSLAM_BINARY_DIR=${PROJECT_BINARY_DIR};PFSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -126,7 +126,7 @@ const matvar_t* lidarField(const matvar_t* lidar, std::size_t i, const char* nam
   return structField(lidar, name, i);
 }
 
-std::size_t elementCount(const matvar_t* v) {
+std::size_t valueCount(const matvar_t* v) {
   std::size_t n = 1;
   for (int r = 0; r < v->rank; ++r) n *= v->dims[r];
   return n;
@@ -168,7 +168,7 @@ void loadLidar(const fs::path& file, Dataset& d, const ProgressFn& progress,
   if (lidar->class_type != MAT_C_STRUCT && lidar->class_type != MAT_C_CELL) {
     throw DataError(where + ": expected a struct array (or cell array of structs)");
   }
-  const std::size_t n = elementCount(lidar.get());
+  const std::size_t n = valueCount(lidar.get());
   Pose2 odom;
   d.scans.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -208,7 +208,7 @@ void joinHeadAngles(Dataset& d) {
   }
 }
 
-void fillRobot(RobotModel& r) {
+void fillThorRobot(RobotModel& r) {
   r.name = "thor";
   r.motionSource = MotionSource::Odometry;
   r.bodyHeight = ThorLoader::kBodyHeight;
@@ -236,7 +236,7 @@ Dataset ThorLoader::load(const std::string& path, const LoadOptions& options,
   d.name = "thor-" + files.key;
   d.format = name();
   d.sourcePath = path;
-  fillRobot(d.robot);
+  fillThorRobot(d.robot);
   std::string missing;
   if (!files.joint.empty()) {
     loadJoints(files.joint, d);

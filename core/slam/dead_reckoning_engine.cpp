@@ -2,17 +2,10 @@
 
 #include <chrono>
 
+#include "common/elapsed_ms.h"
 #include "motion/motion_model.h"
 
 namespace pfslam {
-namespace {
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 DeadReckoningEngine::DeadReckoningEngine(const SlamOptions& options)
     : options_(options), map_(options) {}
@@ -38,12 +31,12 @@ StepStats DeadReckoningEngine::step(const Event& event) {
       map_.addPose(event.t, pose_);
       lastPoseT_ = event.t;
     }
-    stats.predictMs = msSince(start);
+    stats.predictMs = elapsedMs(start);
   } else if (event.kind == EventKind::Scan && dataset_) {
     map_.prepare(*dataset_, event.index);
     map_.integrate(event.t, pose_);
     stats.updated = true;
-    stats.mapMs = msSince(start);
+    stats.mapMs = elapsedMs(start);
   }
   stats.bestPose = pose_;
   last_ = stats;

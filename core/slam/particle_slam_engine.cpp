@@ -7,6 +7,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "common/elapsed_ms.h"
 #include "filter/resampler.h"
 #include "motion/motion_model.h"
 
@@ -14,10 +15,6 @@ namespace pfslam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -78,7 +75,7 @@ void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, St
     RandomStream random(options_.seed, step, i);
     poses[i] = predictPose(poses[i], sampleIncrement(increment, options_.motion, random));
   }
-  stats.predictMs = msSince(start);
+  stats.predictMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
@@ -90,7 +87,7 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
   }
   const auto mapStart = Clock::now();
   map_.integrate(event.t, particles_.poses()[best_]);
-  stats.mapMs = msSince(mapStart);
+  stats.mapMs = elapsedMs(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
   flushImages(stats);
@@ -118,7 +115,7 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   particles_.normalise();
   best_ = particles_.bestIndex();
   if (options_.correlation.wideMatch) wideRecover();
-  stats.updateMs = msSince(start);
+  stats.updateMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::wideRecover() {
@@ -157,7 +154,7 @@ void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
     best_ = newBest;
     stats.resampled = true;
   }
-  stats.resampleMs = msSince(start);
+  stats.resampleMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {

@@ -7,7 +7,7 @@ add_library(pfslam_runs STATIC
   run_record.cpp
   run_capture.cpp
   run_store.cpp)
-target_include_directories(pfslam_runs PUBLIC ${PROJECT_SOURCE_DIR}/core)
+pfslam_target_headers(pfslam_runs)
 target_link_libraries(pfslam_runs
   PUBLIC pfslam_geometry pfslam_eval nlohmann_json::nlohmann_json
   PRIVATE pfslam_slam pfslam_data pfslam_export pfslam_io pfslam_common pfslam_warnings)

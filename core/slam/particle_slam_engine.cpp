@@ -8,16 +8,13 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "common/elapsed_ms.h"
 #include "motion/motion_model.h"
 
 namespace pfslam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 bool revisitsOn(const CorrelationOptions& o) {
   return o.wideMatch && o.wideRevisitDistance > 0.0;
@@ -86,7 +83,7 @@ void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, St
     RandomStream random(options_.seed, step, i);
     poses[i] = predictPose(poses[i], sampleIncrement(increment, options_.motion, random));
   }
-  stats.predictMs = msSince(start);
+  stats.predictMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
@@ -99,7 +96,7 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
   const auto mapStart = Clock::now();
   if (map_.integrate(event.t, filter_.best()) && revisitsOn(options_.correlation))
     stamps_.stamp(scan.hits, filter_.best(), pathLength_, options_.correlation.wideRevisitRange);
-  stats.mapMs = msSince(mapStart);
+  stats.mapMs = elapsedMs(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
   flushImages(stats);
@@ -125,7 +122,7 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   }
   filter_.normalise();
   if (options_.correlation.wideMatch) wideRecover();
-  stats.updateMs = msSince(start);
+  stats.updateMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::wideRecover() {
@@ -160,7 +157,7 @@ void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
   const ResampleOutcome outcome = filter_.resampleIfDue(step);
   stats.neff = outcome.neff;
   stats.resampled = outcome.resampled;
-  stats.resampleMs = msSince(start);
+  stats.resampleMs = elapsedMs(start);
 }
 
 void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {

@@ -8,6 +8,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "common/elapsed_ms.h"
 #include "filter/random_stream.h"
 #include "geometry/angle.h"
 #include "motion/motion_model.h"
@@ -17,10 +18,6 @@ namespace pfslam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 template <class Body>
 void forEachParticle(std::size_t n, Body&& body) {
@@ -73,7 +70,7 @@ StepStats RbpfEngine::step(const Event& event) {
     odometry_ = odometry_ * u;
     gate_.addIncrement(u);
     pathLength_ += std::hypot(u.x, u.y);
-    stats.predictMs = msSince(start);
+    stats.predictMs = elapsedMs(start);
   } else if (event.kind == EventKind::Scan) {
     scanStep(event, stats);
     if (texture_.pending() && scans_.size() >= 2)
@@ -121,7 +118,7 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
   const auto start = Clock::now();
   const Pose2 since = stats.updated ? Pose2{} : motionSinceUpdate();
-  if (!stats.updated) stats.updateMs = msSince(start);  // the intermediate refinement
+  if (!stats.updated) stats.updateMs = elapsedMs(start);  // the intermediate refinement
   scans_.push_back({event.t, odometry_, update, since});
 }
 
@@ -181,7 +178,7 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
     p.pose = r.pose;
     filter_.weigh(i, rbpf_.weightGain * r.logEta);
   });
-  stats.updateMs = msSince(start);
+  stats.updateMs = elapsedMs(start);
   const auto mapStart = Clock::now();
   forEachParticle(particles.size(), [&](std::size_t i) {
     RbpfParticle& p = particles[i];
@@ -189,7 +186,7 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
     p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
     p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
   });
-  stats.mapMs = msSince(mapStart);
+  stats.mapMs = elapsedMs(mapStart);
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
   resample(step, stats);
@@ -214,7 +211,7 @@ void RbpfEngine::resample(std::size_t step, StepStats& stats) {
   const ResampleOutcome outcome = filter_.resampleIfDue(step);
   stats.neff = outcome.neff;
   stats.resampled = outcome.resampled;
-  stats.resampleMs = msSince(start);
+  stats.resampleMs = elapsedMs(start);
 }
 
 std::size_t RbpfEngine::distinctTiles() const {

@@ -275,6 +275,36 @@ class TestThorLoader : public QObject {
     writeText(file, bytes);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat");
   }
+  // fuzz_mat's out-of-memory input (a long run), rebuilt: a compressed lidar struct
+  // whose dimensions declare 1 × 100000000 elements of 3 fields. Before: libmatio's
+  // Mat_VarReadInfo allocated a pointer and a header per element × field before reading
+  // them (the fuzzed 3.5 KB file: calloc of 5.3 GB); after: a DataError naming the
+  // element and the count, before libmatio reads it.
+  void fuzzHugeStructDeclaration() {
+    TempDir tmp;
+    std::vector<LidarElement> five = threeScans();
+    five.push_back({10.3, rampScan(4.0), {0.0, 0.0, 0.0}});
+    five.push_back({10.4, rampScan(5.0), {0.0, 0.0, 0.0}});
+    const auto file = tmp / "train_lidar0.mat";
+    writeLidar(file, five);
+    writeJoint(tmp / "train_joint0.mat", {10.0, 10.2, 10.4}, {0, 0, 0}, {0, 0, 0});
+    QCOMPARE(load(file).scans.size(), std::size_t(5));
+    std::string bytes = readBytes(file);
+    QCOMPARE(patchMat(bytes, dimsElement(1, 5), dimsElement(1, 100000000)), 1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "data element at byte 128",
+                             "declares a cell or struct array of 300000000 entries");
+    // The fuzzed file's own lie: a dims sub-element declaring 0x4ef3fffd bytes, i.e.
+    // 331153407 dimensions (libmatio: calloc of 5.3 GB for them).
+    writeLidar(file, five);
+    bytes = readBytes(file);
+    const std::uint32_t hugeRank[4] = {5, 0x4ef3fffdu, 1, 5};
+    QCOMPARE(patchMat(bytes, dimsElement(1, 5),
+                      std::string(reinterpret_cast<const char*>(hugeRank), sizeof(hugeRank))),
+             1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "declares 331153407 dimensions");
+  }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may
   // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.

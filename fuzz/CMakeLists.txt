@@ -4,7 +4,7 @@
 # everything with ASan and UBSan (top-level CMakeLists.txt), so the targets link the
 # same libraries the asan test suites do. Targets that read files
 # write their input to /dev/shm first (fuzz_files.h). Seed corpora: the small committed
-# ones in fuzz/corpus/ plus those scripts/fuzz-corpus generates in build/fuzz/corpus/.
+# ones in fuzz/corpus/ plus those scripts/fuzz-corpus generates in build/asan/corpus/.
 add_custom_target(pfslam_fuzzers)
 function(pfslam_add_fuzzer name)
   add_executable(${name} ${name}.cpp)

@@ -4,6 +4,8 @@
 // camera frames texture the floor as in the "pf" engine.
 #include <QtTest>
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "eval/trajectory_metrics.h"
 #include "options_fixture.h"
@@ -94,7 +96,10 @@ class TestRbpfEngine : public QObject {
     // ancestor is stored per particle (here every update changes the ~half of each map
     // that the 270° scan sees, so about half the tiles are distinct per ancestor).
     QVERIFY(distinct < total * 3 / 4);
-    QVERIFY(particles[0].map.sharedTileCount() > 0);
+    // Some particle holds tiles another holds too; which one depends on the draws (the
+    // asan preset's clang -O1 build: particle 0 shares none, 886 of 1199 tiles distinct).
+    QVERIFY(std::any_of(particles.begin(), particles.end(),
+                        [](const auto& p) { return p.map.sharedTileCount() > 0; }));
     // Copies of one parent drawn by the last resampling share every tile.
     std::size_t twins = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
+
+#include "common/error.h"
 
 namespace pfslam {
 namespace {
@@ -9,12 +12,38 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kProgressEvery = 256;
 
+// A time window that leaves a LiDAR dataset without scans is a mistake, not an empty run
+// (the loaders refuse the same window in the CLI: io/load_options.cpp). Times in the
+// message are seconds after the dataset's first time stamp.
+void checkWindowHoldsScans(const Dataset& dataset, const std::vector<Event>& events,
+                           const EventStreamOptions& o) {
+  const bool windowed =
+      o.startTime > EventStreamOptions{}.startTime || o.endTime < EventStreamOptions{}.endTime;
+  if (!windowed || dataset.scans.empty()) return;
+  if (std::any_of(events.begin(), events.end(),
+                  [](const Event& e) { return e.kind == EventKind::Scan; }))
+    return;
+  const double start = dataset.startTime();
+  double lastScan = 0.0;
+  for (const Scan& scan : dataset.scans) lastScan = std::max(lastScan, scan.t - start);
+  std::ostringstream msg;
+  msg << "time range " << std::max(0.0, o.startTime - start) << " to ";
+  if (o.endTime < EventStreamOptions{}.endTime)
+    msg << o.endTime - start;
+  else
+    msg << "the end";
+  msg << " s after the first time stamp holds none of the " << dataset.scans.size()
+      << " scans (they end at " << lastScan << " s)";
+  throw ConfigError(msg.str());
+}
+
 }  // namespace
 
 RunSession::RunSession(DatasetPtr dataset, std::vector<std::unique_ptr<SlamEngine>> engines,
                        const EventStreamOptions& streamOptions)
     : dataset_(std::move(dataset)), engines_(std::move(engines)) {
   events_ = buildEventStream(*dataset_, streamOptions);
+  checkWindowHoldsScans(*dataset_, events_, streamOptions);
   restart();
 }
 

@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSettings>
@@ -26,6 +27,7 @@
 #include "bridge/vtk_view_widget.h"
 #include "export/map_writer.h"
 #include "io/tum_reader.h"
+#include "panels/dataset_panel.h"
 #include "panels/parameters_panel.h"
 #include "support/temp_dir.h"
 #include "workbench/main_window.h"
@@ -247,6 +249,28 @@ class TestWorkbenchWindow : public QObject {
     QCOMPARE(window.session().latestFrame()->done, doneBefore);
     // Still usable: the run goes on.
     QVERIFY(stepUpdates(window, 3));
+  }
+
+  // A run start past the end of the dataset (the demo's scans end near 150 s): a message
+  // naming the range and where the scans end, and the run in progress is kept. Before,
+  // the run restarted with 0 events and finished at once, with no message.
+  void startPastTheEndShowsErrorAndKeepsRun() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(openDemo(window));
+    QVERIFY(stepUpdates(window, 2));
+    const std::size_t doneBefore = window.session().latestFrame()->done;
+    window.datasetPanel()->timeBeginField()->setValue(50000.0);
+    QMessageBox* box = nullptr;
+    QVERIFY(QTest::qWaitFor(
+        [&] { return (box = window.findChild<QMessageBox*>("errorBox")) != nullptr; }, kWaitMs));
+    QVERIFY2(box->text().contains("time range 50000 to the end s"), qPrintable(box->text()));
+    QVERIFY2(box->text().contains("holds none of the"), qPrintable(box->text()));
+    QVERIFY2(box->text().contains("scans (they end at 1"), qPrintable(box->text()));
+    box->close();
+    QCOMPARE(window.session().latestFrame()->done, doneBefore);
+    QVERIFY(stepUpdates(window, 3));  // the kept run still steps
   }
 
   void closingMidRunStopsTheThread() {

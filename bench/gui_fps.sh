@@ -2,7 +2,8 @@
 # Measures the workbench's responsiveness while the demo runs at full speed: map view
 # frames per second and UI event-loop latency (pfslam-workbench --measure-fps), under
 # xvfb-run with Mesa's software renderer, with a throw-away settings folder (the saved
-# window geometry of the user does not apply). Prints the machine load before and after,
+# window geometry of the user does not apply; finished runs go to a throw-away project
+# folder). Prints the machine load before and after,
 # since the figures depend on it. Exit status 1 when the map renders under 20 frames/s.
 # Builds nothing: PFSLAM_WORKBENCH points at the executable (default build/release).
 # Usage: bench/gui_fps.sh [SECONDS (default 20)] [WIDTHxHEIGHT screen (default 1920x1080)]
@@ -18,7 +19,7 @@ settings="$(mktemp -d)"
 trap 'rm -rf "$settings"' EXIT
 
 echo "machine: $(nproc) cores; before: $(uptime)"
-out="$(XDG_CONFIG_HOME="$settings" LIBGL_ALWAYS_SOFTWARE="${LIBGL_ALWAYS_SOFTWARE:-1}" \
+out="$(XDG_CONFIG_HOME="$settings" PFSLAM_PROJECT_DIR="$settings/project" LIBGL_ALWAYS_SOFTWARE="${LIBGL_ALWAYS_SOFTWARE:-1}" \
   xvfb-run -a -s "-screen 0 ${screen}x24 -noreset" "$bin" --measure-fps "$seconds" "$@")"
 echo "$out"
 echo "after: $(uptime)"

@@ -11,6 +11,7 @@
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkPlot.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
@@ -185,19 +186,41 @@ class TestCharts : public QObject {
           n += colourDistance(image.at<cv::Vec3b>(r, c), ScenePalette{}.pfTrajectory) <= 40;
       return n;
     };
-    auto logActive = [&](bool log) {
+    // Log: the axis is labelled in decades (0.001: dead reckoning starts at 0 … 100).
+    auto decades = [&](bool log) {
       ChartFigure chart;
       chart.setLogScaleY(log);
       buildErrorChart(chart, {&pf, &dr});
       renderToImage(chart, 600, 400);  // the axes are laid out as the chart draws
-      return chart.chart()->GetAxis(vtkAxis::LEFT)->GetLogScaleActive();
+      vtkAxis* axis = chart.chart()->GetAxis(vtkAxis::LEFT);
+      QStringList labels;
+      for (vtkIdType i = 0; i < axis->GetTickLabels()->GetNumberOfValues(); ++i)
+        labels << QString::fromStdString(axis->GetTickLabels()->GetValue(i));
+      return labels;
     };
-    QVERIFY(!logActive(false));
-    QVERIFY(logActive(true));
+    QVERIFY(!decades(false).contains("0.01"));
+    QCOMPARE(decades(true), (QStringList{"0.001", "0.01", "0.1", "1", "10", "100"}));
     // Linear: 2.5 cm of 75 m lies on the axis; log: about 30 % of the way up the plot.
     const int linear = pfPixelsInPlotBody(false), logarithmic = pfPixelsInPlotBody(true);
     QVERIFY2(linear < 20 && logarithmic > 300,
              qPrintable(QString("pf line pixels: linear %1, log %2").arg(linear).arg(logarithmic)));
+  }
+
+  void logAxisPlacesRelationPointsAtTheirValues() {
+    // Points (one per relation) on the log axis sit at log10 of their error: 2 cm below
+    // the 0.1 tick, 30 m above the 10 tick (vtkAxis' own log scale drew both at 1).
+    RelationSeries rbpf{"rbpf", {10.0, 20.0}, {0.02, 0.03}, {}, 0.0};
+    RelationSeries dr{"dr", {10.0, 20.0}, {5.0, 30.0}, {}, 0.0};
+    ChartFigure chart;
+    chart.setLogScaleY(true);
+    buildRelationsChart(chart, {rbpf, dr});
+    vtkTable* table = chart.chart()->GetPlot(0)->GetInput();
+    QVERIFY(std::abs(table->GetValue(0, 1).ToDouble() - std::log10(0.02)) < 1e-12);
+    vtkTable* drTable = chart.chart()->GetPlot(1)->GetInput();
+    QVERIFY(std::abs(drTable->GetValue(1, 1).ToDouble() - std::log10(30.0)) < 1e-12);
+    vtkAxis* axis = chart.chart()->GetAxis(vtkAxis::LEFT);
+    QCOMPARE(axis->GetMinimum(), -2.0);
+    QCOMPARE(axis->GetMaximum(), 2.0);
   }
 
   void perSeriesAxesGiveEachMagnitudeItsOwnAxis() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <vtkAxis.h>
@@ -16,6 +17,7 @@
 #include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
@@ -89,6 +91,7 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
     styleText(a->GetLabelProperties(), static_cast<int>(0.85 * fontSize));
     a->SetBehavior(vtkAxis::AUTO);
     a->SetLogScale(false);
+    a->SetCustomTickPositions(nullptr, nullptr);
     a->GetGridPen()->SetColorF(0.85, 0.85, 0.85);
   }
   chart->SetShowLegend(false);
@@ -175,8 +178,10 @@ void drawErrorLines(ChartFigure& figure, std::vector<ErrorLine> lines, double or
   double lo = std::numeric_limits<double>::infinity(), hi[2] = {0.0, 0.0};
   for (std::size_t i = 0; i < drawn.size(); ++i) {
     ErrorLine& d = drawn[i];
+    // Log: the values' decimal logarithm on a linear axis labelled in powers of ten
+    // (vtkAxis' own log scale misplaces point plots: every value below 1 drew at 1).
     if (axes == ErrorAxes::Log)
-      for (double& v : d.value) v = std::max(v, ChartFigure::kLogFloor);
+      for (double& v : d.value) v = std::log10(std::max(v, ChartFigure::kLogFloor));
     lo = std::min(lo, *std::min_element(d.value.begin(), d.value.end()));
     hi[right[i]] = std::max(hi[right[i]], *std::max_element(d.value.begin(), d.value.end()));
     const std::string label = right[i] ? d.label + " (right axis)" : d.label;
@@ -193,7 +198,19 @@ void drawErrorLines(ChartFigure& figure, std::vector<ErrorLine> lines, double or
     }
     if (right[i]) chart->SetPlotCorner(plot, 1);  // bottom and right axes
   }
-  if (axes == ErrorAxes::Log) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  if (axes == ErrorAxes::Log && !drawn.empty()) {
+    const double first = std::floor(lo), last = std::max(first + 1.0, std::ceil(hi[0]));
+    fixAxis(chart, vtkAxis::LEFT, first, last);
+    vtkNew<vtkDoubleArray> positions;
+    vtkNew<vtkStringArray> labels;
+    for (double k = first; k <= last + 1e-9; k += 1.0) {
+      positions->InsertNextValue(k);
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", std::pow(10.0, k));
+      labels->InsertNextValue(text);
+    }
+    chart->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(positions, labels);
+  }
   if (axes == ErrorAxes::PerSeries && !drawn.empty()) {
     const std::string yTitle = chart->GetAxis(vtkAxis::LEFT)->GetTitle();
     fixAxis(chart, vtkAxis::LEFT, 0.0, 1.05 * std::max(hi[0], 1e-6));

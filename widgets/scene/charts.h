@@ -21,10 +21,10 @@ class vtkChartXY;
 namespace pfslam {
 
 // The y axes of error charts: one shared linear or logarithmic axis (values floored at
-// ChartFigure::kLogFloor), or one linear axis per group of series of like magnitude —
-// the series sorted by their largest value are split at the largest ratio between
-// neighbours, the smaller ones on the left axis, the larger on the right (a filter's
-// centimetres and dead reckoning's metres each fill their own axis).
+// ChartFigure::kLogFloor; drawn as log10 on an axis labelled 0.001, 0.01, …), or one linear axis
+// per group of series of like magnitude — the series sorted by their largest value are split at the
+// largest ratio between neighbours, the smaller ones on the left axis, the larger on the right (a
+// filter's centimetres and dead reckoning's metres each fill their own axis).
 enum class ErrorAxes { Linear = 0, Log = 1, PerSeries = 2 };
 
 class ChartFigure {

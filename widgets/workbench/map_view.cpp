@@ -205,6 +205,14 @@ void MapView::applyInputs(bool refreshGrid) {
 Bounds2 MapView::fitBounds() const {
   Bounds2 bounds = primaryScene_->dataBounds();
   if (layout_ == MapLayout::SideBySide) bounds.include(comparedScene_->dataBounds());
+  // Before the first scan the data may be a particle cloud at the start pose (or one
+  // map tile): show at least kMinFitMetres around it, not a dart filling the view.
+  if (!bounds.empty()) {
+    const double cx = 0.5 * (bounds.xmin + bounds.xmax), cy = 0.5 * (bounds.ymin + bounds.ymax);
+    const double half = 0.5 * kMinFitMetres;
+    bounds.include(cx - half, cy - half);
+    bounds.include(cx + half, cy + half);
+  }
   return bounds;
 }
 

@@ -35,6 +35,8 @@ class MapView : public QWidget {
   // A new grid image (a texture upload) at most this often while frames stream in;
   // the newest grid is always shown once the frames pause.
   static constexpr int kGridRefreshMs = 200;
+  // A fit shows at least this many metres in x and y.
+  static constexpr double kMinFitMetres = 8.0;
 
   explicit MapView(QWidget* parent = nullptr);
   ~MapView() override;

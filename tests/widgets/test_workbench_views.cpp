@@ -109,21 +109,38 @@ class TestWorkbenchViews : public QObject {
     // Pan away, then F: both maps show the same place at the same scale, in one frame.
     map->camera()->SetFocalPoint(40.0, 40.0, 0.0);
     window->actions().fit->trigger();
-    // The first frame after F already shows both maps fitted: the walls (black cells,
-    // between the legends at the top and the colour bar at the bottom right, whose
-    // labels are dark too: rows 25-80 % of a narrow view) of the left map (dead reckoning, exact
-    // odometry here) match the right map's.
+    // The first frame after F already shows both maps fitted: the mapped room (every
+    // pixel that differs from the unknown cells' grey between the legends at the top and
+    // the colour bar at the bottom) has the same place and size in both halves, to a few
+    // pixels. (Counting dark wall pixels compared what is drawn over the walls, scan end
+    // points and particles, more than the fit.)
     const QImage frame = map->viewWidget()->grabImage();
     const int half = frame.width() / 2;
-    auto darkIn = [&](int x0, int x1) {
-      int n = 0;
+    auto roomIn = [&](int x0, int x1) {
+      const int unknown = qGray(frame.pixel(x0 + 2, frame.height() / 4));
+      QRect box;
       for (int yy = frame.height() / 4; yy < frame.height() * 4 / 5; ++yy)
-        for (int xx = x0; xx < x1; ++xx) n += qGray(frame.pixel(xx, yy)) < 40 ? 1 : 0;
-      return n;
+        for (int xx = x0; xx < x1; ++xx)
+          if (std::abs(qGray(frame.pixel(xx, yy)) - unknown) > 40) box |= QRect(xx - x0, yy, 1, 1);
+      return box;
     };
-    const int leftDark = darkIn(0, half), rightDark = darkIn(half, frame.width());
-    QVERIFY2(rightDark > 50 && std::abs(leftDark - rightDark) < 0.3 * rightDark,
-             qPrintable(QString("dark pixels left %1, right %2").arg(leftDark).arg(rightDark)));
+    const QRect leftRoom = roomIn(0, half), rightRoom = roomIn(half, frame.width());
+    const QString boxes = QString("room left %1,%2 %3x%4, right %5,%6 %7x%8")
+                              .arg(leftRoom.x())
+                              .arg(leftRoom.y())
+                              .arg(leftRoom.width())
+                              .arg(leftRoom.height())
+                              .arg(rightRoom.x())
+                              .arg(rightRoom.y())
+                              .arg(rightRoom.width())
+                              .arg(rightRoom.height());
+    QVERIFY2(rightRoom.width() > half / 4 && rightRoom.height() > 50, qPrintable(boxes));
+    const int tolerance = std::max(4, half / 50);
+    QVERIFY2(std::abs(leftRoom.left() - rightRoom.left()) <= tolerance &&
+                 std::abs(leftRoom.right() - rightRoom.right()) <= tolerance &&
+                 std::abs(leftRoom.top() - rightRoom.top()) <= tolerance &&
+                 std::abs(leftRoom.bottom() - rightRoom.bottom()) <= tolerance,
+             qPrintable(boxes));
     vtkRenderer* left = map->comparedScene().renderer();
     vtkRenderer* right = map->primaryScene().renderer();
     QCOMPARE(left->GetActiveCamera(), right->GetActiveCamera());

@@ -14,7 +14,6 @@
 #include <QMimeData>
 #include <QScreen>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -48,9 +47,6 @@ QWidget* scrolling(QWidget* content) {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  // As wide as the panel needs (it never scrolls sideways), with room for the bar.
-  scroll->setMinimumWidth(content->minimumSizeHint().width() +
-                          scroll->verticalScrollBar()->sizeHint().width());
   return scroll;
 }
 

@@ -56,8 +56,14 @@ CameraYaml readCameraYaml(const fs::path& file) {
     c.D = yamlMatrix(f, "distortion_coefficients", 1, 5, file);
     c.R = yamlMatrix(f, "rectification_matrix", 3, 3, file);
     c.P = yamlMatrix(f, "projection_matrix", 3, 4, file);
+  } catch (const DataError&) {
+    throw;
   } catch (const cv::Exception& e) {
     throw DataError(quotedPath(file) + ": malformed OpenCV YAML: " + e.msg);
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser also lets std::length_error out of some corrupt files (found
+    // by fuzz_kaist_folder: a key written ":aadt" inside a matrix).
+    throw DataError(quotedPath(file) + ": malformed OpenCV YAML: " + e.what());
   }
   if (c.width <= 0 || c.height <= 0) {
     throw DataError(quotedPath(file) + ": expected positive image_width and image_height");

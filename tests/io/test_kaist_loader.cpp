@@ -171,6 +171,16 @@ class TestKaistLoader : public QObject {
     writeText(tmp / "run/param/left_camera.yaml", "%YAML:1.0\n---\nimage_width: [1280\n");
     PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
                              "left_camera.yaml");
+    // fuzz_kaist_folder's crash: "data:" mutated to ":aadt" made cv::FileStorage throw
+    // std::length_error, not cv::Exception, and the process ended in std::terminate.
+    writeText(tmp / "run/param/left_camera.yaml",
+              "%YAML:1.0\n---\nimage_width: 1280\nimage_height: 560\n"
+              "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+              "   :aadt [ 8.1690378992770002e+02, 5.0510166700000003e-01,\n"
+              "       6.0850726281690004e+02, 0., 8.1156803828490001e+02,\n"
+              "       2.6:47599764440002e+02, 0., 0., 1. ]\n");
+    PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
+                             "left_camera.yaml", "malformed OpenCV YAML");
     std::filesystem::remove(tmp / "run/param/Vehicle2Lidar.txt");
     PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
                              "Vehicle2Lidar.txt", "no such file");

@@ -106,7 +106,13 @@ class TestRunsPanel : public QObject {
     // Second run: another seed and particle count (the run restarts with the edit).
     qobject_cast<QSpinBox*>(window->parametersPanel()->field("seed"))->setValue(5);
     qobject_cast<QSpinBox*>(window->parametersPanel()->field("filter.particles"))->setValue(12);
-    QVERIFY(QTest::qWaitFor([&] { return window->session().latestFrame()->done == 0; }, kWaitMs));
+    // The restart clears the frame before the new run posts its first one: null is "not yet".
+    QVERIFY(QTest::qWaitFor(
+        [&] {
+          const auto frame = window->session().latestFrame();
+          return frame && frame->done == 0;
+        },
+        kWaitMs));
     QVERIFY(runToEnd(*window, 2));
     QCOMPARE(runs->runs().size(), std::size_t{2});
     const RunRecordPtr first = runs->runs()[0], second = runs->runs()[1];

@@ -76,7 +76,7 @@ struct DeclaredHeader {
   std::size_t entries = 0;
 };
 
-DeclaredHeader declaredHeader(const std::string& m, bool swap) {
+DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) {
   const auto u32 = [&](std::size_t at) -> std::uint64_t {
     if (at + 4 > m.size()) return 0;
     const auto b = [&](std::size_t k) {
@@ -105,8 +105,13 @@ DeclaredHeader declaredHeader(const std::string& m, bool swap) {
   };
   const std::uint64_t matClass = u32(16) & 0xff;
   std::uint64_t bytes = 0;
+  const std::size_t dimsTag = at;
   const std::size_t dims = next(bytes);
   d.rank = bytes / 4;
+  // In a compressed element libmatio (1.5, InflateRankDims) sizes its dims buffer from
+  // the tag's second word even when the first is a small-format tag, so the larger
+  // reading is what it would allocate (a fuzzed tag 0x50000005 0x50000008: 5.3 GB).
+  if (compressed) d.rank = std::max<std::size_t>(d.rank, u32(dimsTag + 4) / 4);
   if (matClass != MAT_C_CELL && matClass != MAT_C_STRUCT) return d;
   std::size_t entries = 1;
   for (std::uint64_t k = 0; k < d.rank && dims + 4 * k + 4 <= m.size(); ++k)
@@ -129,7 +134,7 @@ DeclaredHeader declaredHeader(const std::string& m, bool swap) {
 // 1.3 GB) or one header per element × field of a 1e8-element struct.
 void checkDeclaredHeader(std::FILE* f, long offset, std::uint32_t type, std::uint32_t bytes,
                          bool swap, const std::filesystem::path& path) {
-  const DeclaredHeader d = declaredHeader(matrixHead(f, offset, type, bytes), swap);
+  const DeclaredHeader d = declaredHeader(matrixHead(f, offset, type, bytes), swap, type == 15);
   const std::size_t room = type == 15 ? unpackLimit().capFor(bytes) : bytes;
   std::string what;
   if (d.rank > room / 4)

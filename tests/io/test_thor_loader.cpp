@@ -304,6 +304,19 @@ class TestThorLoader : public QObject {
              1);
     writeText(file, bytes);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "declares 331153407 dimensions");
+    // The CI fuzz smoke's input (3.5 KB): a dims tag 0x50000005 0x50000008 — small format
+    // to a reader of the tag's first word (type 5, 20480 bytes), but libmatio sizes its
+    // dims buffer from the second word in a compressed element: calloc(0x50000008, 4),
+    // 5.3 GB. Before: no error here (ASan: out of memory); after: refused first.
+    writeLidar(file, five);
+    bytes = readBytes(file);
+    const std::uint32_t smallFormatLie[4] = {0x50000005u, 0x50000008u, 1, 5};
+    QCOMPARE(patchMat(bytes, dimsElement(1, 5),
+                      std::string(reinterpret_cast<const char*>(smallFormatLie),
+                                  sizeof(smallFormatLie))),
+             1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "declares 335544322 dimensions");
   }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may

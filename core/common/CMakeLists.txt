@@ -10,4 +10,5 @@ target_compile_features(pfslam_common PUBLIC cxx_std_20)
 target_compile_definitions(pfslam_common PRIVATE
   PFSLAM_VERSION_STRING="${PROJECT_VERSION}"
   PFSLAM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-target_link_libraries(pfslam_common PUBLIC Threads::Threads PRIVATE pfslam_warnings)
+# TBB is public: common/parallel_for.h is the one way core code runs parallel loops.
+target_link_libraries(pfslam_common PUBLIC Threads::Threads TBB::tbb PRIVATE pfslam_warnings)

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <tbb/parallel_for.h>
-
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "geometry/angle.h"
 #include "sim/sim_random.h"
 
@@ -59,7 +58,7 @@ std::vector<Scan> simulateLaser(const SimWorld& world, const SimPath& path, cons
   const Scan geometry = scanGeometry(c);
   const double perMetre = std::round(1.0 / c.resolution);
   std::vector<Scan> scans(times.size(), geometry);
-  tbb::parallel_for(std::size_t{0}, times.size(), [&](std::size_t k) {
+  parallelFor(0, times.size(), 1, [&](std::size_t k) {
     SimRandom rng = makeStream(seed, SimStream::Lidar, 0x5C0000 + k);
     Scan& s = scans[k];
     s.t = times[k];

@@ -5,9 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "geometry/angle.h"
 #include "sim/sim_random.h"
 
@@ -147,7 +146,8 @@ RgbdImages renderRgbd(const SimWorld& world, const RobotModel& robot, const Pose
   const WallFan depthFan(world, depthCam, width, height, 1.5 * o.maxDepth);
   const WallFan rgbFan(world, rgbCam, width, height, 1.5 * kRgbMaxDepth);
   RgbdImages out{cv::Mat(height, width, CV_16UC1), cv::Mat(height, width, CV_8UC3)};
-  tbb::parallel_for(0, height, [&](int row) {
+  parallelFor(0, static_cast<std::size_t>(height), 1, [&](std::size_t rowIndex) {
+    const int row = static_cast<int>(rowIndex);
     SimRandom rng =
         makeStream(seed, SimStream::Kinect, (frameIndex << 12) ^ static_cast<std::uint64_t>(row));
     auto* disparity = out.disparity.ptr<std::uint16_t>(row);

@@ -5,9 +5,8 @@
 #include <limits>
 #include <numbers>
 
-#include <tbb/parallel_for.h>
-
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "geometry/angle.h"
 #include "sim/sim_random.h"
 #include "sim/sim_robot.h"
@@ -106,7 +105,7 @@ std::vector<Scan> simulateScans(const SimWorld& world, const SimPath& path, cons
   std::vector<Scan> scans(times.size());
   const Pose2 mount = robot.lidarPose2();
   const float fov = static_cast<float>(degToRad(o.lidarFovDeg));
-  tbb::parallel_for(std::size_t{0}, times.size(), [&](std::size_t k) {
+  parallelFor(0, times.size(), 1, [&](std::size_t k) {
     SimRandom rng = makeStream(seed, SimStream::Lidar, k);
     Scan& s = scans[k];
     s.t = times[k];

@@ -4,11 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include "common/elapsed_ms.h"
+#include "common/parallel_for.h"
 #include "motion/motion_model.h"
 
 namespace pfslam {
@@ -107,12 +106,11 @@ void ParticleSlamEngine::correlate(StepStats& stats) {
   const auto& hits = map_.preparedScan().hits;
   const OccupancyGrid& grid = map_.grid();
   auto& poses = filter_.states();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size()),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      CorrelationWorkspace& work = workspaces_->perThread.local();
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        matches_[i] = matcher_.match(grid, hits, poses[i], work);
-                    });
+  parallelForRange(0, poses.size(), 1, [&](std::size_t first, std::size_t last) {
+    CorrelationWorkspace& work = workspaces_->perThread.local();
+    for (std::size_t i = first; i != last; ++i)
+      matches_[i] = matcher_.match(grid, hits, poses[i], work);
+  });
   // w_i ← w_i · softmax(score_i / T): in log weights the softmax denominator is a
   // constant that normalise() removes.
   const double inverseTemperature = 1.0 / options_.correlation.temperature;

@@ -5,10 +5,8 @@
 #include <cmath>
 #include <unordered_set>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "common/elapsed_ms.h"
+#include "common/parallel_for.h"
 #include "filter/random_stream.h"
 #include "geometry/angle.h"
 #include "motion/motion_model.h"
@@ -21,10 +19,7 @@ using Clock = std::chrono::steady_clock;
 
 template <class Body>
 void forEachParticle(std::size_t n, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                    });
+  parallelFor(0, n, 1, std::forward<Body>(body));
 }
 
 MotionGateThresholds gateOf(const RbpfOptions& o) {

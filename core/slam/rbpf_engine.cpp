@@ -1,6 +1,5 @@
 #include "slam/rbpf_engine.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <unordered_set>

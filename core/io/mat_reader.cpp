@@ -68,12 +68,14 @@ std::string matrixHead(std::FILE* f, long offset, std::uint32_t type, std::uint3
 }
 
 // What a miMATRIX header declares that libmatio's Mat_VarReadInfo allocates before it
-// reads anything: the dimensions (rank = the dims sub-element's bytes / 4), and for cell
-// and struct arrays one pointer and one header per cell or element × field. Zero where
-// the header is too short to tell. `m` starts at the miMATRIX tag.
+// reads anything: the dimensions (rank = the dims sub-element's bytes / 4), the name,
+// for structs the field names, and for cell and struct arrays one pointer and one header
+// per cell or element × field. Zero where the header is too short to tell. `m` starts
+// at the miMATRIX tag.
 struct DeclaredHeader {
   std::size_t rank = 0;
   std::size_t entries = 0;
+  std::uint64_t largestSubElement = 0;  // bytes: dims, name, field names
 };
 
 DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) {
@@ -101,6 +103,7 @@ DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) 
       bytes = u32(at + 4);
       at += 8 + (bytes + 7) / 8 * 8;
     }
+    d.largestSubElement = std::max(d.largestSubElement, bytes);
     return data;
   };
   const std::uint64_t matClass = u32(16) & 0xff;
@@ -112,11 +115,11 @@ DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) 
   // the tag's second word even when the first is a small-format tag, so the larger
   // reading is what it would allocate (a fuzzed tag 0x50000005 0x50000008: 5.3 GB).
   if (compressed) d.rank = std::max<std::size_t>(d.rank, u32(dimsTag + 4) / 4);
+  next(bytes);  // name
   if (matClass != MAT_C_CELL && matClass != MAT_C_STRUCT) return d;
   std::size_t entries = 1;
   for (std::uint64_t k = 0; k < d.rank && dims + 4 * k + 4 <= m.size(); ++k)
     entries = saturatingMul(entries, u32(dims + 4 * k));
-  next(bytes);  // name
   if (matClass == MAT_C_CELL) {
     d.entries = entries;
     return d;
@@ -131,7 +134,8 @@ DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) 
 // allocates it: each dimension takes 4 bytes of the element, each cell or struct field
 // entry at least an 8-byte tag (a compressed element may inflate to the unpack limit).
 // Fuzzed 3.5 KB files made Mat_VarReadInfo calloc 5.3 GB (a dims sub-element declaring
-// 1.3 GB) or one header per element × field of a 1e8-element struct.
+// 1.3 GB), malloc 3.3 GB for a name declaring 0xc4110802 bytes, or one header per
+// element × field of a 1e8-element struct.
 void checkDeclaredHeader(std::FILE* f, long offset, std::uint32_t type, std::uint32_t bytes,
                          bool swap, const std::filesystem::path& path) {
   const DeclaredHeader d = declaredHeader(matrixHead(f, offset, type, bytes), swap, type == 15);
@@ -139,6 +143,9 @@ void checkDeclaredHeader(std::FILE* f, long offset, std::uint32_t type, std::uin
   std::string what;
   if (d.rank > room / 4)
     what = std::to_string(d.rank) + " dimensions";
+  else if (d.largestSubElement > room)
+    what = "a sub-element (name, dimensions or field names) of " +
+           std::to_string(d.largestSubElement) + " bytes";
   else if (d.entries > room / 8)
     what = "a cell or struct array of " + std::to_string(d.entries) + " entries";
   if (what.empty()) return;

@@ -318,6 +318,27 @@ class TestThorLoader : public QObject {
     writeText(file, bytes);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "declares 335544322 dimensions");
   }
+  // The CI fuzz smoke's second input (3.5 KB), rebuilt: a joint file whose 'head_angles'
+  // name sub-element declares 0xc4110802 bytes. Before: Mat_VarReadInfo mallocs the 3.3 GB
+  // for the name (ASan: out of memory); after: refused first, uncompressed or compressed.
+  void fuzzHugeName() {
+    TempDir tmp;
+    const auto file = tmp / "train_joint0.mat";
+    const auto tagged = [](std::uint32_t bytes) {
+      const std::uint32_t tag[2] = {1, bytes};  // miINT8, then the name's 11 bytes
+      return std::string(reinterpret_cast<const char*>(tag), sizeof(tag)) + "head_angles";
+    };
+    for (const matio_compression c : {MAT_COMPRESSION_NONE, MAT_COMPRESSION_ZLIB}) {
+      writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, c);
+      QCOMPARE(load(file).joints.size(), std::size_t(3));
+      std::string bytes = readBytes(file);
+      QCOMPARE(patchMat(bytes, tagged(11), tagged(0xc4110802u)), 1);
+      writeText(file, bytes);
+      PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte",
+                               "declares a sub-element (name, dimensions or field names) of "
+                               "3289450498 bytes");
+    }
+  }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may
   // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.

@@ -14,6 +14,7 @@ add_library(pfslam_io STATIC
   ece276a_loader.cpp
   ground_truth_reader.cpp
   mat_reader.cpp
+  mat_element_check.cpp
   thor_loader.cpp
   kaist_param.cpp
   stamped_csv.cpp

@@ -1,7 +1,6 @@
 #include "io/mat_reader.h"
 
 #include <matio.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "io/mat_element_check.h"
 #include "io/quoted_path.h"
 #include "io/unpack_limit.h"
 
@@ -41,118 +41,6 @@ void silenceMatioOnce() {
     return true;
   }();
   (void)silenced;
-}
-
-// The first bytes of a data element's miMATRIX, from its tag on: up to 4 KiB of an
-// uncompressed element (type 14), or of a compressed one's (type 15) inflated stream, as
-// far as it inflates. Empty for other elements.
-std::string matrixHead(std::FILE* f, long offset, std::uint32_t type, std::uint32_t bytes) {
-  if (type != 14 && type != 15) return {};
-  std::string raw(type == 14 ? std::min<std::uint64_t>(8 + std::uint64_t{bytes}, 4096)
-                             : std::min<std::uint32_t>(bytes, 1024),
-                  '\0');
-  std::fseek(f, type == 14 ? offset : offset + 8, SEEK_SET);
-  raw.resize(std::fread(raw.data(), 1, raw.size(), f));
-  if (type == 14) return raw;
-  std::string out(4096, '\0');
-  z_stream z{};
-  if (inflateInit(&z) != Z_OK) return {};
-  z.next_in = reinterpret_cast<Bytef*>(raw.data());
-  z.avail_in = static_cast<uInt>(raw.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  inflate(&z, Z_SYNC_FLUSH);  // an error mid-stream keeps what was inflated
-  out.resize(out.size() - z.avail_out);
-  inflateEnd(&z);
-  return out;
-}
-
-// What a miMATRIX header declares that libmatio's Mat_VarReadInfo allocates before it
-// reads anything: the dimensions (rank = the dims sub-element's bytes / 4), the name,
-// for structs the field names, and for cell and struct arrays one pointer and one header
-// per cell or element × field. Zero where the header is too short to tell. `m` starts
-// at the miMATRIX tag.
-struct DeclaredHeader {
-  std::size_t rank = 0;
-  std::size_t entries = 0;
-  std::uint64_t largestSubElement = 0;  // bytes: dims, name, field names
-};
-
-DeclaredHeader declaredHeader(const std::string& m, bool swap, bool compressed) {
-  const auto u32 = [&](std::size_t at) -> std::uint64_t {
-    if (at + 4 > m.size()) return 0;
-    const auto b = [&](std::size_t k) {
-      return std::uint32_t{static_cast<unsigned char>(m[at + k])};
-    };
-    return swap ? (b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3)
-                : (b(3) << 24) | (b(2) << 16) | (b(1) << 8) | b(0);
-  };
-  DeclaredHeader d;
-  if (u32(0) != 14) return d;
-  // Sub-elements after the array flags (read as 16 bytes whatever their tag says):
-  // [type, bytes] tags, or the small format (bytes in the upper half of the type).
-  std::size_t at = 24;
-  const auto next = [&](std::uint64_t& bytes) -> std::size_t {
-    const std::uint64_t tag = u32(at);
-    std::size_t data = at + 8;
-    if ((tag >> 16) != 0) {
-      bytes = tag >> 16;
-      data = at + 4;
-      at += 8;
-    } else {
-      bytes = u32(at + 4);
-      at += 8 + (bytes + 7) / 8 * 8;
-    }
-    d.largestSubElement = std::max(d.largestSubElement, bytes);
-    return data;
-  };
-  const std::uint64_t matClass = u32(16) & 0xff;
-  std::uint64_t bytes = 0;
-  const std::size_t dimsTag = at;
-  const std::size_t dims = next(bytes);
-  d.rank = bytes / 4;
-  // In a compressed element libmatio (1.5, InflateRankDims) sizes its dims buffer from
-  // the tag's second word even when the first is a small-format tag, so the larger
-  // reading is what it would allocate (a fuzzed tag 0x50000005 0x50000008: 5.3 GB).
-  if (compressed) d.rank = std::max<std::size_t>(d.rank, u32(dimsTag + 4) / 4);
-  next(bytes);  // name
-  if (matClass != MAT_C_CELL && matClass != MAT_C_STRUCT) return d;
-  std::size_t entries = 1;
-  for (std::uint64_t k = 0; k < d.rank && dims + 4 * k + 4 <= m.size(); ++k)
-    entries = saturatingMul(entries, u32(dims + 4 * k));
-  if (matClass == MAT_C_CELL) {
-    d.entries = entries;
-    return d;
-  }
-  const std::uint64_t nameLength = u32(next(bytes));
-  next(bytes);  // field names
-  d.entries = nameLength == 0 ? 0 : saturatingMul(entries, bytes / nameLength);
-  return d;
-}
-
-// Refuses a header that declares more than its element can hold, before libmatio
-// allocates it: each dimension takes 4 bytes of the element, each cell or struct field
-// entry at least an 8-byte tag (a compressed element may inflate to the unpack limit).
-// Fuzzed 3.5 KB files made Mat_VarReadInfo calloc 5.3 GB (a dims sub-element declaring
-// 1.3 GB), malloc 3.3 GB for a name declaring 0xc4110802 bytes, or one header per
-// element × field of a 1e8-element struct.
-void checkDeclaredHeader(std::FILE* f, long offset, std::uint32_t type, std::uint32_t bytes,
-                         bool swap, const std::filesystem::path& path) {
-  const DeclaredHeader d = declaredHeader(matrixHead(f, offset, type, bytes), swap, type == 15);
-  const std::size_t room = type == 15 ? unpackLimit().capFor(bytes) : bytes;
-  std::string what;
-  if (d.rank > room / 4)
-    what = std::to_string(d.rank) + " dimensions";
-  else if (d.largestSubElement > room)
-    what = "a sub-element (name, dimensions or field names) of " +
-           std::to_string(d.largestSubElement) + " bytes";
-  else if (d.entries > room / 8)
-    what = "a cell or struct array of " + std::to_string(d.entries) + " entries";
-  if (what.empty()) return;
-  std::fclose(f);
-  throw DataError(quotedPath(path) + ": the data element at byte " + std::to_string(offset) +
-                  " declares " + what + ", more than its " + std::to_string(bytes) +
-                  " bytes can hold");
 }
 
 // MAT v5 layout: a 128-byte header (endian indicator "IM" at byte 126 on little-endian
@@ -187,7 +75,11 @@ void checkV5Elements(const std::filesystem::path& path) {
                       std::to_string(offset) + " declares " + std::to_string(bytes) +
                       " bytes but the file ends at byte " + std::to_string(size));
     }
-    checkDeclaredHeader(f, offset, type, bytes, swap, path);
+    if (const auto what = checkMatElement(f, offset, type, bytes, swap)) {
+      std::fclose(f);
+      throw DataError(quotedPath(path) + ": the data element at byte " + std::to_string(offset) +
+                      " " + *what);
+    }
     offset += 8 + padded;
   }
   std::fclose(f);

@@ -339,6 +339,22 @@ class TestThorLoader : public QObject {
                                "3289450498 bytes");
     }
   }
+  // The CI fuzz smoke's third input (3.5 KB), rebuilt: the lidar struct's 'scan' fields
+  // declare 1 × 1869635373 doubles in their few KB. Before: Mat_VarReadInfo, which reads
+  // struct fields whole, malloced 15 GB for one (ASan: out of memory); after: the nested
+  // field is refused with its count and the bytes that hold it.
+  void fuzzHugeNestedField() {
+    TempDir tmp;
+    const auto file = tmp / "train_lidar0.mat";
+    writeLidar(file, threeScans());
+    writeJoint(tmp / "train_joint0.mat", {10.0, 10.2}, {0, 0}, {0, 0});
+    QCOMPARE(load(file).scans.size(), std::size_t(3));
+    std::string bytes = readBytes(file);
+    QCOMPARE(patchMat(bytes, dimsElement(1, ThorLoader::kBeams), dimsElement(1, 1869635373)), 3);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_lidar0.mat", "data element at byte 128",
+                             "declares a struct field or cell of 1869635373 elements in");
+  }
   // The same lie written from scratch, uncompressed and zlib-compressed: a valid joint file
   // whose head_angles header is patched to declare far more than the file holds (or may
   // unpack to: 64 MiB at least, io/unpack_limit.h). The unpatched file loads.

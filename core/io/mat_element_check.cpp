@@ -6,21 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <limits>
 
+#include "common/saturating_math.h"
 #include "io/unpack_limit.h"
 
 namespace pfslam {
 namespace {
 
 constexpr int kMaxDepth = 32;  // libmatio recurses once per level; real files nest a few
-constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
-
-std::uint64_t saturatingMul(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t r = 0;
-  return __builtin_mul_overflow(a, b, &r) ? kMax : r;
-}
-
 // The element's bytes from its miMATRIX tag on: read from the file (miMATRIX) or
 // inflated from it (miCOMPRESSED), through a 64 KiB buffer; position() counts them.
 class ElementStream {
@@ -206,7 +199,7 @@ std::optional<std::string> Walker::dimensions(std::uint64_t end, std::uint64_t& 
   unsigned char b[4];
   for (std::uint64_t k = 0; k < dims.bytes / 4; ++k) {
     if (!s_.take(b, 4)) return ended_ = true, std::nullopt;
-    entries = saturatingMul(entries, word(b));
+    entries = saturatingMul<std::uint64_t>(entries, word(b));
   }
   if (!s_.take(nullptr, (dims.bytes + 7) / 8 * 8 - dims.bytes / 4 * 4)) ended_ = true;
   return std::nullopt;
@@ -230,7 +223,7 @@ std::optional<std::string> Walker::children(std::uint64_t end, std::uint32_t mat
     if (!names.small && names.bytes > end - std::min(end, s_.position()))
       return subElement(names.bytes);
     if (!skipData(names)) return std::nullopt;
-    count = nameLength == 0 ? 0 : saturatingMul(entries, names.bytes / nameLength);
+    count = nameLength == 0 ? 0 : saturatingMul<std::uint64_t>(entries, names.bytes / nameLength);
   }
   // Each field or cell is an array of at least its 8-byte tag.
   if (count > (end - std::min(end, s_.position())) / 8)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/saturating_math.h"
 #include "io/mat_element_check.h"
 #include "io/quoted_path.h"
 #include "io/unpack_limit.h"
@@ -23,16 +24,6 @@ void copyAs(const void* data, std::vector<double>& out) {
 }
 
 constexpr std::size_t kNoLimit = std::numeric_limits<std::size_t>::max();
-
-std::size_t saturatingMul(std::size_t a, std::size_t b) {
-  std::size_t r = 0;
-  return __builtin_mul_overflow(a, b, &r) ? kNoLimit : r;
-}
-
-std::size_t saturatingAdd(std::size_t a, std::size_t b) {
-  std::size_t r = 0;
-  return __builtin_add_overflow(a, b, &r) ? kNoLimit : r;
-}
 
 // libmatio logs read problems to stderr; they surface here as DataErrors instead.
 void silenceMatioOnce() {
@@ -101,7 +92,7 @@ bool hasV5Header(const std::filesystem::path& path) {
 
 std::size_t elementCount(const matvar_t* var) {
   std::size_t n = 1;
-  for (int r = 0; r < var->rank; ++r) n = saturatingMul(n, var->dims[r]);
+  for (int r = 0; r < var->rank; ++r) n = saturatingMul<std::size_t>(n, var->dims[r]);
   return n;
 }
 
@@ -124,23 +115,24 @@ std::size_t declaredMinBytes(matvar_t* var, int depth, const std::string& where)
   switch (var->class_type) {
     case MAT_C_STRUCT: {
       const std::size_t fields = Mat_VarGetNumberOfFields(var);
-      std::size_t bytes = saturatingMul(saturatingMul(n, fields), 8);
+      std::size_t bytes = saturatingMul<std::size_t>(saturatingMul<std::size_t>(n, fields), 8);
       if (bytes == kNoLimit || var->data == nullptr) return bytes;
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t f = 0; f < fields; ++f) {
           matvar_t* field = Mat_VarGetStructFieldByIndex(var, f, i);
           if (field != nullptr)
-            bytes = saturatingAdd(bytes, declaredMinBytes(field, depth + 1, where));
+            bytes = saturatingAdd<std::size_t>(bytes, declaredMinBytes(field, depth + 1, where));
         }
       }
       return bytes;
     }
     case MAT_C_CELL: {
-      std::size_t bytes = saturatingMul(n, 8);
+      std::size_t bytes = saturatingMul<std::size_t>(n, 8);
       if (bytes == kNoLimit || var->data == nullptr) return bytes;
       for (std::size_t i = 0; i < n; ++i) {
         matvar_t* cell = Mat_VarGetCell(var, static_cast<int>(i));
-        if (cell != nullptr) bytes = saturatingAdd(bytes, declaredMinBytes(cell, depth + 1, where));
+        if (cell != nullptr)
+          bytes = saturatingAdd<std::size_t>(bytes, declaredMinBytes(cell, depth + 1, where));
       }
       return bytes;
     }
@@ -151,7 +143,7 @@ std::size_t declaredMinBytes(matvar_t* var, int depth, const std::string& where)
     case MAT_C_OPAQUE:
       return 0;
     default:
-      return var->isComplex ? saturatingMul(n, 2) : n;
+      return var->isComplex ? saturatingMul<std::size_t>(n, 2) : n;
   }
 }
 

@@ -180,28 +180,33 @@ std::optional<std::string> Walker::header(std::uint64_t end, std::uint32_t& matC
   return std::nullopt;
 }
 
+// The dimensions as libmatio (1.5) consumes them, which is what positions the rest:
+// in a compressed element (InflateRankDims) the byte count is the tag's second word
+// even when the first is a small-format tag (a fuzzed tag 0x50000005 0x50000008:
+// calloc of 5.3 GB), padded to 8; in an uncompressed one (ReadRankDims) only a
+// full-format miINT32 tag has dimensions, bytes / 4 of them, followed by 4 bytes of
+// padding when that count is odd — whatever the byte count says (a fuzzed count of 3
+// made it read the name tag from the next 4 bytes: malloc of 2.6 GB).
 std::optional<std::string> Walker::dimensions(std::uint64_t end, std::uint64_t& entries) {
   Tag dims;
   if (!readTag(dims)) return std::nullopt;
   const std::uint64_t room = end - std::min(end, s_.position());
-  // In a compressed element libmatio (1.5, InflateRankDims) sizes its dims buffer from
-  // the tag's second word even when the first is a small-format tag (a fuzzed tag
-  // 0x50000005 0x50000008: calloc of 5.3 GB), so the larger reading is checked.
-  const std::uint64_t bytes =
-      compressed_ ? std::max<std::uint64_t>(dims.bytes, dims.second) : dims.bytes;
-  if (bytes > room + (dims.small ? 4 : 0))
-    return "declares " + std::to_string(bytes / 4) + " dimensions";
-  entries = 1;
-  if (dims.small) {
-    if (dims.bytes >= 4) entries = dims.second;
-    return std::nullopt;
+  std::uint64_t rank = 0, consumed = 0;
+  if (compressed_) {
+    rank = dims.second / 4;
+    consumed = (std::uint64_t{dims.second} + 7) / 8 * 8;
+  } else if (!dims.small && dims.type == 5) {
+    rank = dims.second / 4;
+    consumed = rank * 4 + (rank % 2 == 1 ? 4 : 0);
   }
+  if (consumed > room) return "declares " + std::to_string(rank) + " dimensions";
+  entries = 1;
   unsigned char b[4];
-  for (std::uint64_t k = 0; k < dims.bytes / 4; ++k) {
+  for (std::uint64_t k = 0; k < rank; ++k) {
     if (!s_.take(b, 4)) return ended_ = true, std::nullopt;
     entries = saturatingMul<std::uint64_t>(entries, word(b));
   }
-  if (!s_.take(nullptr, (dims.bytes + 7) / 8 * 8 - dims.bytes / 4 * 4)) ended_ = true;
+  if (!s_.take(nullptr, consumed - rank * 4)) ended_ = true;
   return std::nullopt;
 }
 

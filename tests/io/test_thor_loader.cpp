@@ -339,6 +339,25 @@ class TestThorLoader : public QObject {
                                "3289450498 bytes");
     }
   }
+  // The CI fuzz smoke's fourth input (185 bytes), rebuilt: an uncompressed head_angles
+  // whose dims tag declares 3 bytes. libmatio reads 3 / 4 = 0 dimensions and then the
+  // name tag from the dims' data, here (miINT8, 0x9c000003 bytes). Before: a walk that
+  // skipped the 3 bytes padded to 8 read the real name and let libmatio malloc 2.6 GB;
+  // after: the walk follows libmatio and refuses the name.
+  void fuzzDimsByteCountNotAWordMultiple() {
+    TempDir tmp;
+    const auto file = tmp / "train_joint0.mat";
+    writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, MAT_COMPRESSION_NONE);
+    std::string bytes = readBytes(file);
+    const std::uint32_t lie[4] = {5, 3, 1, 0x9c000003u};
+    QCOMPARE(patchMat(bytes, dimsElement(2, 3),
+                      std::string(reinterpret_cast<const char*>(lie), sizeof(lie))),
+             1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte 128",
+                             "declares a sub-element (name, dimensions or field names) of "
+                             "2617245699 bytes");
+  }
   // The CI fuzz smoke's third input (3.5 KB), rebuilt: the lidar struct's 'scan' fields
   // declare 1 × 1869635373 doubles in their few KB. Before: Mat_VarReadInfo, which reads
   // struct fields whole, malloced 15 GB for one (ASan: out of memory); after: the nested

@@ -37,12 +37,18 @@ std::optional<GroundTruth> readSimGroundTruth(const fs::path& folder) {
   const fs::path file = folder / "groundtruth.json";
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;
+  // A folder of that name opens as a stream whose first read throws
+  // std::ios_base::failure (EISDIR; found by fuzz_ground_truth), so it is refused here.
+  if (!fs::is_regular_file(file, ec)) throw DataError(quotedPath(file) + ": not a regular file");
   std::ifstream in(file);
+  if (!in) throw DataError(quotedPath(file) + ": cannot be opened for reading");
   nlohmann::json j;
   try {
     in >> j;
   } catch (const nlohmann::json::exception& e) {
     throw DataError(quotedPath(file) + ": not valid JSON (" + e.what() + ")");
+  } catch (const std::ios_base::failure& e) {
+    throw DataError(quotedPath(file) + ": read error (" + e.what() + ")");
   }
   if (!j.is_object() || field<std::string>(j, "format", file) != "pfslam-sim-groundtruth" ||
       field<int>(j, "version", file) != 1) {

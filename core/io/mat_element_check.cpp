@@ -210,10 +210,15 @@ std::optional<std::string> Walker::dimensions(std::uint64_t end, std::uint64_t& 
   return std::nullopt;
 }
 
-// A struct's field names, then its fields, or a cell array's cells: nested arrays.
+// A struct's field names, then its fields, or a cell array's (or function handle's)
+// cells: nested arrays.
 std::optional<std::string> Walker::children(std::uint64_t end, std::uint32_t matClass,
                                             std::uint64_t entries, int depth) {
-  if (matClass != MAT_C_STRUCT && matClass != MAT_C_CELL) return std::nullopt;
+  // A function handle is read like a cell array (libmatio's ReadNextFunctionHandle: one
+  // pointer per element, then each element as an array; a fuzzed 336-byte file declared
+  // 1 x 4294964995, malloc of 34 GB).
+  if (matClass != MAT_C_STRUCT && matClass != MAT_C_CELL && matClass != MAT_C_FUNCTION)
+    return std::nullopt;
   std::uint64_t count = entries;
   if (matClass == MAT_C_STRUCT) {
     Tag lengthTag, names;

@@ -18,3 +18,5 @@ pfslam_add_test(test_unpack_limit SOURCES test_unpack_limit.cpp
   LIBS pfslam_io PkgConfig::LIBZIP BZip2::BZip2 ZLIB::ZLIB LABELS io TIMEOUT 60)
 pfslam_add_test(test_dataset_cache SOURCES test_dataset_cache.cpp
   LIBS pfslam_datasets LABELS io TIMEOUT 60)
+pfslam_add_test(test_ground_truth_reader SOURCES test_ground_truth_reader.cpp
+  LIBS pfslam_io LABELS io TIMEOUT 60)

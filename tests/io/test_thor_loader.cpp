@@ -358,6 +358,26 @@ class TestThorLoader : public QObject {
                              "declares a sub-element (name, dimensions or field names) of "
                              "2617245699 bytes");
   }
+  // The CI fuzz smoke's fifth input (336 bytes), rebuilt: an uncompressed head_angles
+  // whose class byte says function handle (16) and whose dims say 1 x 4294964995.
+  // Before: libmatio read it as one, allocating a pointer per element (34 GB); after:
+  // refused like a cell array of that many entries.
+  void fuzzFunctionHandleClass() {
+    TempDir tmp;
+    const auto file = tmp / "train_joint0.mat";
+    writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, MAT_COMPRESSION_NONE);
+    std::string bytes = readBytes(file);
+    const std::uint32_t doubleFlags[4] = {6, 8, MAT_C_DOUBLE, 0},
+                        handleFlags[4] = {6, 8, MAT_C_FUNCTION, 0};
+    const auto asBytes = [](const std::uint32_t* w) {
+      return std::string(reinterpret_cast<const char*>(w), 16);
+    };
+    QVERIFY(patchMat(bytes, asBytes(doubleFlags) + dimsElement(2, 3),
+                     asBytes(handleFlags) + dimsElement(1, 4294964995u)) >= 1);
+    writeText(file, bytes);
+    PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte 128",
+                             "declares a cell or struct array of 4294964995 entries");
+  }
   // The CI fuzz smoke's third input (3.5 KB), rebuilt: the lidar struct's 'scan' fields
   // declare 1 × 1869635373 doubles in their few KB. Before: Mat_VarReadInfo, which reads
   // struct fields whole, malloced 15 GB for one (ASan: out of memory); after: the nested

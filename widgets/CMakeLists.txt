@@ -57,6 +57,7 @@ add_library(pfslam_widgets STATIC
   workbench/frame_mailbox.cpp
   workbench/main_window.cpp
   workbench/main_window_exports.cpp
+  workbench/main_window_layout.cpp
   workbench/main_window_runs.cpp
   workbench/main_window_sweeps.cpp
   workbench/opened_dataset.cpp

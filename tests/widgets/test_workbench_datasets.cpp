@@ -4,7 +4,9 @@
 // reckoning map (an unobserved grid) is not drawn as a grey square; the shared ucsd_pr2
 // folder (no LiDAR) runs dead reckoning alone (skipped without ../shared/data); at
 // 1024 × 700 the window fits the screen's area, the plots move under the map and every
-// plot tab, the Error tab included, is reachable.
+// plot tab, the Error tab included, is reachable; at 2560 × 1440 the map and the plots
+// share the width, Playback is only as tall as its controls and a fitted map is fitted
+// again to the larger view.
 #include <QtTest>
 
 #include <QDockWidget>
@@ -162,6 +164,59 @@ class TestWorkbenchDatasets : public QObject {
     const QImage view = window->mapView()->viewWidget()->grabImage();
     QVERIFY(unknownGreyPixels(view) < view.width() * view.height() / 100);
     saveScreen(*window, "05_ucsd_pr2_dr_only.png");
+  }
+
+  void largeScreenSharesSpaceBetweenMapAndPlots() {
+    test::TempDir logDir;
+    auto window = openWindow(test::writeRoomLog(logDir.path(), "room", 40), {1600, 1000});
+    QVERIFY(window);
+    stepToEnd(*window);
+    window->actions().fit->trigger();
+    QTest::qWait(100);
+    window->resize(2560, 1440);
+    QTest::qWait(400);
+    QCOMPARE(window->size(), QSize(2560, 1440));
+    auto* plots = window->findChild<QDockWidget*>("plotsDock");
+    auto* playback = window->findChild<QDockWidget*>("playbackDock");
+    QCOMPARE(window->dockWidgetArea(plots), Qt::RightDockWidgetArea);
+    MapView* map = window->mapView();
+    const QString sizes = QString("map %1 x %2, plots %3 x %4, playback %5 x %6 (needs %7)")
+                              .arg(map->width())
+                              .arg(map->height())
+                              .arg(plots->width())
+                              .arg(plots->height())
+                              .arg(playback->width())
+                              .arg(playback->height())
+                              .arg(playback->sizeHint().height());
+    // The map at least half the width, the plots a quarter; the old layout kept the
+    // plots column at its first width (≈ 460 px, 18 %) and gave the rest to the map.
+    QVERIFY2(map->width() >= window->width() / 2, qPrintable(sizes));
+    QVERIFY2(plots->width() >= window->width() / 4, qPrintable(sizes));
+    // Playback no taller than its controls need (it was a quarter of the column, mostly
+    // empty); the plots take the rest of the column.
+    QVERIFY2(playback->height() <= playback->sizeHint().height() + 24, qPrintable(sizes));
+    QVERIFY2(plots->height() >= window->height() * 3 / 5, qPrintable(sizes));
+    // The map fitted before the resize is fitted to the new view: the mapped part of the
+    // room (every pixel that differs from the unknown cells' grey across the middle rows;
+    // wider than tall, so its width bounds the fit) spans most of the view's width,
+    // centred; the rendered frame is the view's size.
+    saveScreen(*window, "09_2560x1440.png");
+    VtkViewWidget* view = map->viewWidget();
+    const QImage frame = view->grabImage();
+    QCOMPARE(frame.size(), view->size() * view->devicePixelRatio());
+    const int unknown = qGray(frame.pixel(2, frame.height() / 2));
+    int left = frame.width(), right = -1;
+    for (int y = frame.height() * 2 / 5; y < frame.height() * 3 / 5; ++y)
+      for (int x = 0; x < frame.width(); ++x)
+        if (std::abs(qGray(frame.pixel(x, y)) - unknown) > 40)
+          left = std::min(left, x), right = std::max(right, x);
+    const QString room = QString("mapped from x = %1 to %2 in a %3 px frame")
+                             .arg(left)
+                             .arg(right)
+                             .arg(frame.width());
+    QVERIFY2(right - left >= frame.width() * 4 / 5, qPrintable(room));
+    QVERIFY2(std::abs((left + right) / 2 - frame.width() / 2) <= frame.width() / 20,
+             qPrintable(room));
   }
 
   void smallScreenFitsWithEveryPlotTabReachable() {

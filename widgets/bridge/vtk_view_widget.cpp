@@ -5,6 +5,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QPainter>
+#include <QResizeEvent>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <cmath>
@@ -179,6 +180,7 @@ QImage VtkViewWidget::grabImage() {
 }
 
 void VtkViewWidget::fitView() {
+  fitted_ = true;
   updateWindowSize();
   for (const auto& r : renderers_) fit_(r);
   update();
@@ -313,6 +315,7 @@ void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
   lastPos_ = event->position();
   const int* size = dragRenderer_->GetSize();
   panCamera2d(dragRenderer_, delta.x(), -delta.y(), size[1]);  // Qt's y grows downwards
+  fitted_ = false;
   update();
   emit cameraChanged();
   event->accept();
@@ -332,6 +335,11 @@ void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event) {
   event->accept();
 }
 
+void VtkViewWidget::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  if (navigation2d_ && fitted_ && !renderers_.empty()) fitView();
+}
+
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {
   if (!navigation2d_) return QWidget::wheelEvent(event);
   updateWindowSize();
@@ -344,6 +352,7 @@ void VtkViewWidget::wheelEvent(QWheelEvent* event) {
   // One wheel notch (120 units) zooms by 1.2×.
   const double factor = std::pow(1.2, event->angleDelta().y() / 120.0);
   zoomCamera2d(renderer, factor, vx, vy, vw, vh);
+  fitted_ = false;
   update();
   emit cameraChanged();
   event->accept();

@@ -57,6 +57,10 @@ class VtkViewWidget : public QWidget {
 
   // Mouse navigation (pan, zoom, fit) on the renderers' cameras. Charts turn it off.
   void setNavigation2d(bool enabled) { navigation2d_ = enabled; }
+  // With navigation on: true after fitView() until the user pans or zooms. While true, a
+  // resize fits again, so the data fills the new size (a maximised window) instead of
+  // keeping the old view's scale in a larger widget.
+  bool isFitted() const { return fitted_; }
 
   vtkGenericOpenGLRenderWindow* renderWindow() const;
 
@@ -96,6 +100,7 @@ class VtkViewWidget : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   // Renderer under a point in device pixels (y up), with the viewport's pixel size and
@@ -117,6 +122,7 @@ class VtkViewWidget : public QWidget {
   std::vector<vtkSmartPointer<vtkRenderer>> renderers_;
   std::function<void(vtkRenderer*)> fit_;
   bool navigation2d_ = true;
+  bool fitted_ = true;  // the cameras are as the last fit left them (isFitted())
   bool dragging_ = false;
   vtkRenderer* dragRenderer_ = nullptr;
   QPointF lastPos_;

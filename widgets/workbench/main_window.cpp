@@ -123,46 +123,11 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(dataset, params);
   tabifyDockWidget(params, display);
   dataset->raise();
-  auto* playback =
-      makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
+  makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
   auto* plots = makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
-  resizeDocks({dataset, playback}, {420, 460}, Qt::Horizontal);
-  resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
   buildSweepsDock(plots);
   buildRunsDock(display);
   dataset->raise();
-}
-
-void MainWindow::reflowDocks() {
-  // Below kCompactWidth the right column would leave the map and the plots' tabs too
-  // narrow: playback and plots move under the map (side by side), and back above it.
-  auto* playback = findChild<QDockWidget*>("playbackDock");
-  auto* plots = findChild<QDockWidget*>("plotsDock");
-  if (!playback || !plots || playback->isFloating() || plots->isFloating()) return;
-  const bool compact = width() < kCompactWidth;
-  const Qt::DockWidgetArea wanted = compact ? Qt::BottomDockWidgetArea : Qt::RightDockWidgetArea;
-  if (dockWidgetArea(plots) == wanted && dockWidgetArea(playback) == wanted) return;
-  const Qt::DockWidgetArea from = compact ? Qt::RightDockWidgetArea : Qt::BottomDockWidgetArea;
-  if (dockWidgetArea(plots) != from || dockWidgetArea(playback) != from) return;  // user's own
-  addDockWidget(wanted, playback);
-  splitDockWidget(playback, plots, compact ? Qt::Horizontal : Qt::Vertical);
-  // The Sweeps dock stays a tab beside the plots.
-  if (auto* sweeps = findChild<QDockWidget*>("sweepsDock"); sweeps && !sweeps->isFloating()) {
-    tabifyDockWidget(plots, sweeps);
-    plots->raise();
-  }
-  if (compact) {
-    resizeDocks({playback, plots}, {width() / 3, 2 * width() / 3}, Qt::Horizontal);
-    resizeDocks({plots}, {height() * 2 / 5}, Qt::Vertical);
-  } else {
-    resizeDocks({playback, plots}, {height() / 4, 3 * height() / 4}, Qt::Vertical);
-    resizeDocks({plots}, {width() / 4}, Qt::Horizontal);
-  }
-}
-
-void MainWindow::resizeEvent(QResizeEvent* event) {
-  QMainWindow::resizeEvent(event);
-  reflowDocks();
 }
 
 void MainWindow::buildMenus() {
@@ -300,7 +265,7 @@ void MainWindow::connectSession() {
 void MainWindow::restoreWindowState() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  restoredDocks_ = restoreState(settings.value("window/state").toByteArray());
 }
 
 void MainWindow::openPath(const QString& path, bool autoRun) {

@@ -43,6 +43,13 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   static constexpr int kCompactWidth = 1300;  // logical pixels
+  // Wide layout: the left column's share of the window's width (between the two
+  // limits, logical pixels) and the plots column's share.
+  static constexpr double kLeftShare = 0.17, kPlotsShare = 0.28;
+  static constexpr int kLeftMinWidth = 300, kLeftMaxWidth = 520;
+  // A resize by more than this fraction of the width or height re-proportions the docks
+  // (a maximised window, another screen); smaller ones keep what the user dragged.
+  static constexpr double kLargeResize = 0.25;
 
   explicit MainWindow(const StartupOptions& startup = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -91,6 +98,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -104,7 +112,14 @@ class MainWindow : public QMainWindow {
   void applyRun(const RunRecordPtr& run);
   // Playback and plots: a column right of the map on wide windows, a row under it
   // below kCompactWidth (1024 × 700 keeps the map and every plot tab visible).
+  // main_window_layout.cpp.
   void reflowDocks();
+  // Dock sizes as shares of the window: on first show (unless a saved layout was
+  // restored), when reflowDocks() moved the docks and after a large resize. Wide: the
+  // left column kLeftShare, the plots column kPlotsShare, the map the rest; Playback
+  // only as tall as its controls, the plots the rest of the column. Compact: playback
+  // and plots share the row under the map 1 : 2, the row 2/5 of the height.
+  void proportionDocks();
   void buildMenus();
   void connectPanels();
   void connectSession();
@@ -158,6 +173,9 @@ class MainWindow : public QMainWindow {
   RunSettings settings_;
   QString datasetPath_;
   long long lastPaintCount_ = 0;
+  bool restoredDocks_ = false;  // restoreState() applied a saved dock layout
+  bool shown_ = false;          // showEvent() has laid out the docks once
+  QSize proportionedFor_;       // the window size proportionDocks() last laid out
 };
 
 }  // namespace pfslam

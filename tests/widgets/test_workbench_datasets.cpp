@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStyle>
 #include <QTabBar>
 #include <QTabWidget>
 
@@ -73,6 +74,14 @@ std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& path, QSize 
       },
       kWaitMs);
   return open ? std::move(window) : nullptr;
+}
+
+// The tab bar of a group of tabbed docks, found by the title of one of its tabs.
+QTabBar* dockTabBar(QMainWindow& window, const QString& title) {
+  for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == title) return bar;
+  return nullptr;
 }
 
 void saveScreen(QWidget& window, const char* name) {
@@ -251,6 +260,31 @@ class TestWorkbenchDatasets : public QObject {
         qPrintable(QString::number(window->plotsPanel()->viewWidget(PlotKind::Error)->height())));
     QVERIFY(window->mapView()->height() >= 200);
     saveScreen(*window, "08_1024x700.png");
+    // The left column's dock tabs (Dataset, Parameters, Display, Runs) show their whole
+    // titles: no tab is shorter along the bar than its title and the style's padding
+    // (an elided "Paramet…" was).
+    QTabBar* left = dockTabBar(*window, "Dataset");
+    QVERIFY(left);
+    QVERIFY(left->isVisible());
+    const bool vertical =
+        left->shape() == QTabBar::RoundedWest || left->shape() == QTabBar::RoundedEast ||
+        left->shape() == QTabBar::TriangularWest || left->shape() == QTabBar::TriangularEast;
+    const int padding = left->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, left);
+    for (int i = 0; i < left->count(); ++i) {
+      const QRect tab = left->tabRect(i);
+      const int along = vertical ? tab.height() : tab.width();
+      const int needed = left->fontMetrics().horizontalAdvance(left->tabText(i)) + padding;
+      QVERIFY2(along >= needed && left->rect().contains(tab),
+               qPrintable(QString("tab '%1': %2 px of the %3 its title needs, at %4,%5 in a "
+                                  "%6 x %7 bar")
+                              .arg(left->tabText(i))
+                              .arg(along)
+                              .arg(needed)
+                              .arg(tab.x())
+                              .arg(tab.y())
+                              .arg(left->width())
+                              .arg(left->height())));
+    }
   }
 };
 

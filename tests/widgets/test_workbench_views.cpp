@@ -3,7 +3,8 @@
 // scale; a new dataset is fitted on open; Follow keeps the robot in view; Space, S and R
 // act while a number field has the focus (Enter commits the field); the plots draw up to
 // the step the map shows (one time cursor) and a click on a plot seeks the run there;
-// the cursor readout and the measure tool report metres in the map frame.
+// the cursor readout and the measure tool report metres in the map frame; "Scan k of N"
+// counts the scans of the time range set.
 #include <QtTest>
 
 #include <QAction>
@@ -24,6 +25,7 @@
 #include <vtkVariant.h>
 
 #include "bridge/vtk_view_widget.h"
+#include "panels/dataset_panel.h"
 #include "panels/parameters_panel.h"
 #include "panels/playback_panel.h"
 #include "plots/plots_panel.h"
@@ -253,6 +255,26 @@ class TestWorkbenchViews : public QObject {
     QVERIFY(!window->playbackPanel()->followsLive());
     // The cursor moved with it: every time chart now ends at the seeked step.
     QCOMPARE(neff.timeCursor(), seeked->t);
+  }
+
+  void scanCountIsThatOfTheTimeRange() {
+    auto window = openWindow();
+    QVERIFY(window);
+    QLabel* step = window->playbackPanel()->stepLabel();
+    QVERIFY(stepUpdates(*window, 1));
+    QVERIFY2(step->text().contains("of 120 "), qPrintable(step->text()));
+    // From 2 s to 5 s after the first time stamp (999.99 s, the first odometry record):
+    // the scans at 1000.0 + 0.1 i s for i = 20 … 49, 30 of the log's 120.
+    DatasetPanel* dataset = window->datasetPanel();
+    dataset->timeBeginField()->setValue(2.0);
+    dataset->timeEndField()->setValue(5.0);
+    window->actions().runPause->trigger();
+    QVERIFY(waitForFrame(*window, [](const RunFrame& f) {
+      return f.tBegin > 1001.9 && f.total > 0 && f.done == f.total;
+    }));
+    QTest::qWait(2 * SessionController::kRepaintMs);
+    QVERIFY2(step->text().startsWith("Scan ") && step->text().contains(" of 30 "),
+             qPrintable(step->text()));
   }
 
   void cursorReadoutAndMeasureToolInMetres() {

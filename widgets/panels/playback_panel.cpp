@@ -69,7 +69,7 @@ PlaybackPanel::PlaybackPanel(const PlaybackActions& actions, QWidget* parent)
   progress_->setToolTip(tr("Events processed in the selected time range"));
   time_->setToolTip(tr("Dataset time of the current step, from the start of the run"));
   step_->setToolTip(
-      tr("Scan updates done of the scans in the dataset, and events "
+      tr("Scan updates done of the scans in the selected time range, and events "
          "(odometry, IMU, scans, images) processed of the events in the run"));
   eta_->setToolTip(tr("Estimated wall-clock time to the end of the run"));
 

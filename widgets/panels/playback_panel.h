@@ -35,13 +35,15 @@ class PlaybackPanel : public QWidget {
   // True while the slider is at the newest recorded frame (the view follows the run).
   bool followsLive() const;
   void resetTimeline();
-  // Scans in the dataset: the step label says "scan k of N" beside the event count.
+  // Scans in the run's time range: the step label says "scan k of N" beside the event
+  // count.
   void setScanCount(std::size_t scans) { scans_ = scans; }
   // Moves the timeline to recorded frame `index` (as a user's drag does: scrubbed()).
   void showRecorded(int index);
 
   QSlider* timeline() const { return timeline_; }
   QComboBox* speedBox() const { return speed_; }
+  QLabel* stepLabel() const { return step_; }
 
  signals:
   void speedChanged(double factor);

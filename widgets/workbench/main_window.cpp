@@ -312,7 +312,6 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   if (dataset->groundTruth)
     mapView_->setGroundTruth(std::shared_ptr<const GroundTruth>(dataset, &*dataset->groundTruth));
   playbackPanel_->resetTimeline();
-  playbackPanel_->setScanCount(dataset->scans.size());
   setWindowTitle(tr("%1 — PF-SLAM Workbench").arg(QString::fromStdString(dataset->name)));
   // A first-time user sees the start of the run: say how to start it.
   statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s — press Space (Run) to start, S to "
@@ -330,6 +329,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   const QStringList kept =
       parametersPanel_->setPresetKeepingEdits(opened.settings.slam, opened.preset);
   settings_ = opened.settings;
+  playbackPanel_->setScanCount(settings_.scansInRange(*dataset));
   showRunCost();
   datasetPanel_->showSettings(settings_);
   displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
@@ -451,6 +451,9 @@ void MainWindow::applySettings() {
   settings_.slam = parametersPanel_->options();
   datasetPanel_->applyTo(settings_);
   showThresholds();
+  // "Scan k of N": N counts the scans of the time range run, not of the whole dataset.
+  if (const DatasetPtr dataset = session_->dataset())
+    playbackPanel_->setScanCount(settings_.scansInRange(*dataset));
   session_->setSettings(settings_);
 }
 

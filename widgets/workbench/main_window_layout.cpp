@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QResizeEvent>
 #include <QShowEvent>
+#include <QTabBar>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,15 @@ namespace {
 bool largeChange(QSize before, QSize now, double share) {
   return std::abs(now.width() - before.width()) > share * before.width() ||
          std::abs(now.height() - before.height()) > share * before.height();
+}
+
+// The width the tabs of `dock`'s tab group need to show their whole titles (0 when
+// the dock is not tabbed). Dock tab bars are the main window's direct children.
+int tabTitlesWidth(const QMainWindow& window, const QDockWidget* dock) {
+  for (const QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == dock->windowTitle()) return bar->sizeHint().width();
+  return 0;
 }
 
 }  // namespace
@@ -56,18 +66,22 @@ void MainWindow::proportionDocks() {
   // In the column Playback's controls need their own height only (a taller dock was
   // empty space at 1440 px); side by side with the plots it takes the row's height.
   playback->setMaximumHeight(column ? playback->sizeHint().height() : QWIDGETSIZE_MAX);
+  // The left column shows its tabs' whole titles (Dataset, Parameters, Display, Runs:
+  // elided to "Paramet…" at 1024 px), up to 2/5 of the window.
+  const int tabs = std::min(tabTitlesWidth(*this, left), 2 * w / 5);
+  const bool leftDocked = !left->isFloating() && dockWidgetArea(left) == Qt::LeftDockWidgetArea;
   if (dockWidgetArea(plots) == Qt::BottomDockWidgetArea) {
+    if (leftDocked) resizeDocks({left}, {std::max(kLeftMinWidth, tabs)}, Qt::Horizontal);
     resizeDocks({playback, plots}, {w / 3, 2 * w / 3}, Qt::Horizontal);
     resizeDocks({plots}, {h * 2 / 5}, Qt::Vertical);
     return;
   }
-  const int leftWidth =
-      std::clamp(static_cast<int>(std::lround(kLeftShare * w)), kLeftMinWidth, kLeftMaxWidth);
+  const int leftWidth = std::max(tabs, std::clamp(static_cast<int>(std::lround(kLeftShare * w)),
+                                                  kLeftMinWidth, kLeftMaxWidth));
   const int plotsWidth = static_cast<int>(std::lround(kPlotsShare * w));
   QList<QDockWidget*> docks;
   QList<int> widths;
-  if (!left->isFloating() && dockWidgetArea(left) == Qt::LeftDockWidgetArea)
-    docks.append(left), widths.append(leftWidth);
+  if (leftDocked) docks.append(left), widths.append(leftWidth);
   if (!plots->isFloating() && dockWidgetArea(plots) == Qt::RightDockWidgetArea)
     docks.append(plots), widths.append(plotsWidth);
   if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);

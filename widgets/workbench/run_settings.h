@@ -2,6 +2,7 @@
 // RunSettings: everything that determines an estimate — the SLAM options (a preset plus
 // the panels' edits), the time range of the run and the engines compared. Changing any
 // of it restarts the run.
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -26,6 +27,16 @@ struct RunSettings {
   // The comparison engine actually run (empty when none or the same as the primary).
   std::string comparison() const {
     return comparisonEngine == primaryEngine ? std::string() : comparisonEngine;
+  }
+
+  // Scans of `dataset` inside the time range (the scan events the run steps through,
+  // the same bounds as buildEventStream's).
+  std::size_t scansInRange(const Dataset& dataset) const {
+    const EventStreamOptions range = streamOptions(dataset);
+    std::size_t n = 0;
+    for (const Scan& scan : dataset.scans)
+      n += scan.t >= range.startTime && scan.t <= range.endTime;
+    return n;
   }
 
   // The event-stream options for `dataset` (absolute dataset clock).

@@ -2,7 +2,8 @@
 // timing lines and error lines appear in their colours where the data puts them; long
 // series are decimated to the pixel columns (envelope kept); the log error axis lifts a
 // centimetre error off the axis beside metres of drift; the time cursor cuts the series
-// and maps pixels back to times; the legend lists only series drawn (issue 15, 5 and 6).
+// and maps pixels back to times; the legend lists only series drawn (issue 15, 5 and 6);
+// the x-axis title of a 600 × 400 export is drawn once, whole (no sliver of it below).
 #include <QtTest>
 
 #include <cstdlib>
@@ -83,6 +84,38 @@ class TestCharts : public QObject {
     const cv::Mat e = renderToImage(error, 600, 400);
     QVERIFY(columnsWith(e, ScenePalette{}.pfTrajectory) > 300);
     QVERIFY(columnsWith(e, ScenePalette{}.drTrajectory) > 300);
+  }
+
+  void xAxisTitleIsDrawnOnceAndWhole() {
+    // The exports render with 8 samples per pixel. The ink rows under the plot, across the
+    // middle third of the width (tick labels, then the axis title), end with the title: a
+    // run of rows as tall as text, clear of the image's foot; a run of one or two rows
+    // under it is a sliver of the title drawn again (it was, at the default 16 px text).
+    const RoomRun run = makeRoomRun();
+    for (int font : {12, 14, 16, 20}) {
+      ChartFigure error;
+      error.setFontSize(font);
+      buildErrorChart(error, {&run.primaryHistory, &run.comparedHistory});
+      const cv::Mat image = renderToImage(error, 600, 400);
+      auto inked = [&](int row) {
+        for (int c = image.cols / 3; c < 2 * image.cols / 3; ++c) {
+          const cv::Vec3b p = image.at<cv::Vec3b>(row, c);
+          if (p[0] + p[1] + p[2] < 3 * 230) return true;
+        }
+        return false;
+      };
+      int last = image.rows - 1;
+      while (last > 0 && !inked(last)) --last;
+      int first = last;
+      while (first > 0 && inked(first - 1)) --first;
+      const QString where = QString("%1 px text: the lowest ink rows are %2..%3 of %4")
+                                .arg(font)
+                                .arg(first)
+                                .arg(last)
+                                .arg(image.rows);
+      QVERIFY2(last - first + 1 >= font / 2, qPrintable(where));
+      QVERIFY2(last < image.rows - 2, qPrintable(where));
+    }
   }
 
   void timeAxesCountFromTheRunStart() {

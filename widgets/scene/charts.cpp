@@ -65,6 +65,20 @@ void styleText(vtkTextProperty* text, int size, bool bold = false) {
   text->ShadowOff();
 }
 
+// Titles (the chart's and the axes') get a 1 px frame in the chart's white: VTK draws
+// text as a textured quad whose texture repeats, and a multisampled export (8 samples)
+// samples the half-covered pixels under the quad's bottom edge past the image, i.e. its
+// top row again; where glyphs touch that row (16 px text) a sliver of the x-axis title
+// showed under it, a clipped second title at the foot of a 600 × 400 chart. With the
+// frame that row is white. (Tick labels keep no frame: 2 px taller labels made VTK drop
+// every other tick.)
+void styleTitle(vtkTextProperty* text, int size, bool bold = false) {
+  styleText(text, size, bold);
+  text->FrameOn();
+  text->SetFrameColor(1.0, 1.0, 1.0);
+  text->SetFrameWidth(1);
+}
+
 // Resets the chart and sets its title, axis titles and font sizes.
 constexpr const char* kTimeAxis = "time since start (s)";
 
@@ -83,11 +97,11 @@ void prepare(ChartFigure& figure, const std::string& title, const std::string& x
   chart->ClearPlots();
   figure.setTimeOrigin(std::numeric_limits<double>::quiet_NaN());
   chart->SetTitle(title);
-  styleText(chart->GetTitleProperties(), static_cast<int>(1.2 * fontSize), true);
+  styleTitle(chart->GetTitleProperties(), static_cast<int>(1.2 * fontSize), true);
   for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT, vtkAxis::RIGHT}) {
     vtkAxis* a = chart->GetAxis(axis);
     a->SetTitle(axis == vtkAxis::BOTTOM ? xTitle : axis == vtkAxis::LEFT ? yTitle : "");
-    styleText(a->GetTitleProperties(), fontSize);
+    styleTitle(a->GetTitleProperties(), fontSize);
     styleText(a->GetLabelProperties(), static_cast<int>(0.85 * fontSize));
     a->SetBehavior(vtkAxis::AUTO);
     a->SetLogScale(false);

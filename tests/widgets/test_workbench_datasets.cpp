@@ -207,8 +207,9 @@ class TestWorkbenchDatasets : public QObject {
     QVERIFY2(plots->height() >= window->height() * 3 / 5, qPrintable(sizes));
     // The map fitted before the resize is fitted to the new view: the mapped part of the
     // room (every pixel that differs from the unknown cells' grey across the middle rows;
-    // wider than tall, so its width bounds the fit) spans most of the view's width,
-    // centred; the rendered frame is the view's size.
+    // wider than tall, so its width bounds the fit) spans 90 % of the view's width,
+    // centred (94 % measured; kept at the old scale it spanned 85 %); the rendered frame
+    // is the view's size.
     saveScreen(*window, "09_2560x1440.png");
     VtkViewWidget* view = map->viewWidget();
     const QImage frame = view->grabImage();
@@ -223,7 +224,7 @@ class TestWorkbenchDatasets : public QObject {
                              .arg(left)
                              .arg(right)
                              .arg(frame.width());
-    QVERIFY2(right - left >= frame.width() * 4 / 5, qPrintable(room));
+    QVERIFY2(right - left >= frame.width() * 9 / 10, qPrintable(room));
     QVERIFY2(std::abs((left + right) / 2 - frame.width() / 2) <= frame.width() / 20,
              qPrintable(room));
   }

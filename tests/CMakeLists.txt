@@ -43,5 +43,9 @@ add_subdirectory(app)
 add_subdirectory(sweep)
 if(PFSLAM_BUILD_GUI)
   add_subdirectory(scene)
+  # The workbench window as the GUI tests open it (support/workbench_window.h).
+  add_library(pfslam_workbench_test_support STATIC support/workbench_window.cpp)
+  target_link_libraries(pfslam_workbench_test_support PUBLIC pfslam_test_support pfslam_widgets
+    PRIVATE pfslam_warnings)
   add_subdirectory(widgets)
 endif()

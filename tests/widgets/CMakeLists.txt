@@ -21,15 +21,15 @@ pfslam_add_test(test_export_restart SOURCES test_export_restart.cpp
 # Issue 15: fit side by side, fit on open, follow, one-key shortcuts in number fields,
 # the plots' time cursor and click-to-seek.
 pfslam_add_test(test_workbench_views SOURCES test_workbench_views.cpp
-  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+  LIBS pfslam_workbench_test_support LABELS widgets TIMEOUT 600 GL)
 # The run-cost estimate and the question before a heavy run (run_cost_guard.h).
 pfslam_add_test(test_run_cost_guard SOURCES test_run_cost_guard.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 60 GL)
 # Issue 15: run history (saved to the project folder, listed again by a new window), A/B
 # on the map and in the Error plot with scores side by side, parameters re-applied.
 pfslam_add_test(test_runs_panel SOURCES test_runs_panel.cpp
-  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+  LIBS pfslam_workbench_test_support LABELS widgets TIMEOUT 600 GL)
 # Issue 15: an unusable laser (dead reckoning alone, the reason said), no grey square for an
 # unobserved grid, ucsd_pr2 (no LiDAR; needs ../shared/data), the window at 1024 × 700.
 pfslam_add_test(test_workbench_datasets SOURCES test_workbench_datasets.cpp
-  LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
+  LIBS pfslam_workbench_test_support LABELS widgets TIMEOUT 600 GL)

@@ -24,6 +24,7 @@
 #include "scene/engine_labels.h"
 #include "support/room_log.h"
 #include "support/temp_dir.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/map_view.h"
 #include "workbench/session_controller.h"
@@ -31,8 +32,6 @@
 using namespace pfslam;
 
 namespace {
-
-constexpr int kWaitMs = 120000;
 
 int colourPixels(const QImage& image, const Rgb& colour) {
   int n = 0;
@@ -46,11 +45,6 @@ int colourPixels(const QImage& image, const Rgb& colour) {
   return n;
 }
 
-void saveScreen(QWidget& window, const char* name) {
-  if (const char* dir = std::getenv("PFSLAM_SCREENS_DIR"))
-    window.grab().save(QString("%1/%2").arg(dir, name));
-}
-
 }  // namespace
 
 class TestRunsPanel : public QObject {
@@ -62,37 +56,17 @@ class TestRunsPanel : public QObject {
   test::TempDir settingsDir_, dataDir_, project_;
   std::filesystem::path log_;
 
-  std::unique_ptr<MainWindow> openWindow() {
-    StartupOptions startup;
-    startup.path = QString::fromStdString(log_.string());
-    auto window = std::make_unique<MainWindow>(startup);
-    window->resize(1600, 1000);
-    window->show();
-    if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-    const bool open = QTest::qWaitFor(
-        [&] {
-          const RunFramePtr f = window->session().latestFrame();
-          return f && f->primary && f->total > 0;
-        },
-        kWaitMs);
-    return open ? std::move(window) : nullptr;
-  }
+  std::unique_ptr<MainWindow> openWindow() { return test::openWorkbench(log_, {1600, 1000}); }
 
   bool runToEnd(MainWindow& window, std::size_t runsWanted) {
     window.actions().runPause->trigger();
     return QTest::qWaitFor([&] { return window.runsPanel()->runs().size() >= runsWanted; },
-                           kWaitMs);
+                           test::kWorkbenchWaitMs);
   }
 
  private slots:
   void initTestCase() {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QString::fromStdString(settingsDir_.path().string()));
-    QCoreApplication::setOrganizationName("pfslam-tests");
-    QCoreApplication::setApplicationName("runs-panel-test");
-    QSettings().clear();
-    QSettings().setValue("runs/project", QString::fromStdString(project_.path().string()));
+    test::useTestSettings(settingsDir_.path(), "runs-panel-test", project_.path());
     log_ = test::writeRoomLog(dataDir_.path(), "room", 100);
   }
 
@@ -112,7 +86,7 @@ class TestRunsPanel : public QObject {
           const auto frame = window->session().latestFrame();
           return frame && frame->done == 0;
         },
-        kWaitMs));
+        test::kWorkbenchWaitMs));
     QVERIFY(runToEnd(*window, 2));
     QCOMPARE(runs->runs().size(), std::size_t{2});
     const RunRecordPtr first = runs->runs()[0], second = runs->runs()[1];
@@ -168,7 +142,7 @@ class TestRunsPanel : public QObject {
     QCOMPARE(scores->item(row, 1)->text(), QString::number(b, 'f', 4));
     QCOMPARE(scores->item(row, 2)->text(), QString::number(b - a, 'f', 4));
     window->plotsPanel()->errorAxesBox()->setCurrentIndex(static_cast<int>(ErrorAxes::PerSeries));
-    saveScreen(*window, "06_two_runs_ab.png");
+    test::saveScreen(*window, "06_two_runs_ab.png");
     // The exported map figure shows A and B too (legend beside the map).
     const char* screens = std::getenv("PFSLAM_SCREENS_DIR");
     const std::filesystem::path figure =
@@ -185,7 +159,8 @@ class TestRunsPanel : public QObject {
     QCOMPARE(window->parametersPanel()->options().seed, std::uint64_t{1});
     QCOMPARE(window->parametersPanel()->options().filter.particles,
              first->parameters.at("filter").at("particles").get<std::size_t>());
-    QVERIFY(QTest::qWaitFor([&] { return window->session().runsStarted() > started; }, kWaitMs));
+    QVERIFY(QTest::qWaitFor([&] { return window->session().runsStarted() > started; },
+                            test::kWorkbenchWaitMs));
     // Clearing A and B removes them from the map and the plot.
     runs->setA(-1);
     runs->setB(-1);

@@ -11,7 +11,6 @@
 
 #include <QDockWidget>
 #include <QMessageBox>
-#include <QSettings>
 #include <QStyle>
 #include <QTabBar>
 #include <QTabWidget>
@@ -23,6 +22,7 @@
 #include "support/room_log.h"
 #include "support/temp_dir.h"
 #include "support/test_data.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/map_view.h"
 #include "workbench/session_controller.h"
@@ -30,8 +30,6 @@
 using namespace pfslam;
 
 namespace {
-
-constexpr int kWaitMs = 120000;
 
 // A CARMEN log with a 20-beam laser (below the filters' 30 valid beams), 60 scans.
 std::filesystem::path writeSparseLaserLog(const std::filesystem::path& dir) {
@@ -60,33 +58,12 @@ int unknownGreyPixels(const QImage& image) {
   return n;
 }
 
-std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& path, QSize size) {
-  StartupOptions startup;
-  startup.path = QString::fromStdString(path.string());
-  auto window = std::make_unique<MainWindow>(startup);
-  window->resize(size);
-  window->show();
-  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-  const bool open = QTest::qWaitFor(
-      [&] {
-        const RunFramePtr f = window->session().latestFrame();
-        return f && f->primary && f->total > 0;
-      },
-      kWaitMs);
-  return open ? std::move(window) : nullptr;
-}
-
 // The tab bar of a group of tabbed docks, found by the title of one of its tabs.
 QTabBar* dockTabBar(QMainWindow& window, const QString& title) {
   for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
     for (int i = 0; i < bar->count(); ++i)
       if (bar->tabText(i) == title) return bar;
   return nullptr;
-}
-
-void saveScreen(QWidget& window, const char* name) {
-  if (const char* dir = std::getenv("PFSLAM_SCREENS_DIR"))
-    window.grab().save(QString("%1/%2").arg(dir, name));
 }
 
 }  // namespace
@@ -107,23 +84,17 @@ class TestWorkbenchDatasets : public QObject {
           const RunFramePtr f = window.session().latestFrame();
           return f && f->done == f->total;
         },
-        kWaitMs));
+        test::kWorkbenchWaitMs));
     QTest::qWait(300);  // the grid's deferred upload (MapView::kGridRefreshMs)
   }
 
  private slots:
   void initTestCase() {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QString::fromStdString(settingsDir_.path().string()));
-    QCoreApplication::setOrganizationName("pfslam-tests");
-    QCoreApplication::setApplicationName("workbench-datasets-test");
-    QSettings().clear();
-    QSettings().setValue("runs/project", QString::fromStdString(project_.path().string()));
+    test::useTestSettings(settingsDir_.path(), "workbench-datasets-test", project_.path());
   }
 
   void unusableLaserRunsDeadReckoningAndSaysWhy() {
-    auto window = openWindow(writeSparseLaserLog(dataDir_.path()), {1400, 900});
+    auto window = test::openWorkbench(writeSparseLaserLog(dataDir_.path()), {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     QVERIFY(window->settings().comparison().empty());
@@ -148,7 +119,7 @@ class TestWorkbenchDatasets : public QObject {
             << '\n';
       }
     }
-    auto window = openWindow(file, {1400, 900});
+    auto window = test::openWorkbench(file, {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     stepToEnd(*window);
@@ -159,12 +130,12 @@ class TestWorkbenchDatasets : public QObject {
         grey < view.width() * view.height() / 100,
         qPrintable(
             QString("%1 unknown-grey pixels of %2").arg(grey).arg(view.width() * view.height())));
-    saveScreen(*window, "05b_odometry_only.png");
+    test::saveScreen(*window, "05b_odometry_only.png");
   }
 
   void ucsdPr2RunsDeadReckoningAlone() {
     PFSLAM_DATA_FILE(folder, "ucsd_pr2");
-    auto window = openWindow(folder, {1400, 900});
+    auto window = test::openWorkbench(folder, {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     stepToEnd(*window);
@@ -172,12 +143,12 @@ class TestWorkbenchDatasets : public QObject {
     QVERIFY(frame->primary->trajectory.size() > 100);
     const QImage view = window->mapView()->viewWidget()->grabImage();
     QVERIFY(unknownGreyPixels(view) < view.width() * view.height() / 100);
-    saveScreen(*window, "05_ucsd_pr2_dr_only.png");
+    test::saveScreen(*window, "05_ucsd_pr2_dr_only.png");
   }
 
   void largeScreenSharesSpaceBetweenMapAndPlots() {
     test::TempDir logDir;
-    auto window = openWindow(test::writeRoomLog(logDir.path(), "room", 40), {1600, 1000});
+    auto window = test::openWorkbench(test::writeRoomLog(logDir.path(), "room", 40), {1600, 1000});
     QVERIFY(window);
     stepToEnd(*window);
     window->actions().fit->trigger();
@@ -210,7 +181,7 @@ class TestWorkbenchDatasets : public QObject {
     // wider than tall, so its width bounds the fit) spans 90 % of the view's width,
     // centred (94 % measured; kept at the old scale it spanned 85 %); the rendered frame
     // is the view's size.
-    saveScreen(*window, "09_2560x1440.png");
+    test::saveScreen(*window, "09_2560x1440.png");
     VtkViewWidget* view = map->viewWidget();
     const QImage frame = view->grabImage();
     QCOMPARE(frame.size(), view->size() * view->devicePixelRatio());
@@ -231,7 +202,7 @@ class TestWorkbenchDatasets : public QObject {
 
   void smallScreenFitsWithEveryPlotTabReachable() {
     test::TempDir logDir;
-    auto window = openWindow(test::writeRoomLog(logDir.path(), "room", 40), {1024, 700});
+    auto window = test::openWorkbench(test::writeRoomLog(logDir.path(), "room", 40), {1024, 700});
     QVERIFY(window);
     QTest::qWait(200);
     // The window's least size fits 1024 × 700 (docks scroll or re-flow instead).
@@ -260,7 +231,7 @@ class TestWorkbenchDatasets : public QObject {
         window->plotsPanel()->viewWidget(PlotKind::Error)->height() >= 120,
         qPrintable(QString::number(window->plotsPanel()->viewWidget(PlotKind::Error)->height())));
     QVERIFY(window->mapView()->height() >= 200);
-    saveScreen(*window, "08_1024x700.png");
+    test::saveScreen(*window, "08_1024x700.png");
     // The left column's dock tabs (Dataset, Parameters, Display, Runs) show their whole
     // titles: no tab is shorter along the bar than its title and the style's padding
     // (an elided "Paramet…" was).

@@ -10,7 +10,6 @@
 #include <QAction>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -32,6 +31,7 @@
 #include "scene/charts.h"
 #include "support/room_log.h"
 #include "support/temp_dir.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/map_tools.h"
 #include "workbench/map_view.h"
@@ -41,8 +41,6 @@
 using namespace pfslam;
 
 namespace {
-
-constexpr int kWaitMs = 120000;
 
 // World point shown at the centre of `renderer`'s viewport.
 std::pair<double, double> focal(vtkRenderer* renderer) {
@@ -57,7 +55,7 @@ bool waitForFrame(MainWindow& window, const std::function<bool(const RunFrame&)>
         const RunFramePtr f = window.session().latestFrame();
         return f && ready(*f);
       },
-      kWaitMs);
+      test::kWorkbenchWaitMs);
 }
 
 bool stepUpdates(MainWindow& window, std::size_t updates) {
@@ -79,26 +77,14 @@ class TestWorkbenchViews : public QObject {
   std::filesystem::path log_;
 
   std::unique_ptr<MainWindow> openWindow() {
-    StartupOptions startup;
-    startup.path = QString::fromStdString(log_.string());
-    auto window = std::make_unique<MainWindow>(startup);
-    window->resize(1400, 900);
-    window->show();
-    if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-    if (!waitForFrame(*window, [](const RunFrame& f) { return f.primary && f.total > 0; }))
-      return nullptr;
-    window->session().setSpeed(0.0);
+    auto window = test::openWorkbench(log_, {1400, 900});
+    if (window) window->session().setSpeed(0.0);
     return window;
   }
 
  private slots:
   void initTestCase() {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QString::fromStdString(settingsDir_.path().string()));
-    QCoreApplication::setOrganizationName("pfslam-tests");
-    QCoreApplication::setApplicationName("workbench-views-test");
-    QSettings().clear();
+    test::useTestSettings(settingsDir_.path(), "workbench-views-test");
     log_ = test::writeRoomLog(dataDir_.path(), "room", 120);
   }
 

@@ -4,12 +4,14 @@
 // reckoning map (an unobserved grid) is not drawn as a grey square; the shared ucsd_pr2
 // folder (no LiDAR) runs dead reckoning alone (skipped without ../shared/data); at
 // 1024 × 700 the window fits the screen's area, the plots move under the map and every
-// plot tab, the Error tab included, is reachable.
+// plot tab, the Error tab included, is reachable; at 2560 × 1440 the map and the plots
+// share the width, Playback is only as tall as its controls and a fitted map is fitted
+// again to the larger view.
 #include <QtTest>
 
 #include <QDockWidget>
 #include <QMessageBox>
-#include <QSettings>
+#include <QStyle>
 #include <QTabBar>
 #include <QTabWidget>
 
@@ -20,6 +22,7 @@
 #include "support/room_log.h"
 #include "support/temp_dir.h"
 #include "support/test_data.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/map_view.h"
 #include "workbench/session_controller.h"
@@ -27,8 +30,6 @@
 using namespace pfslam;
 
 namespace {
-
-constexpr int kWaitMs = 120000;
 
 // A CARMEN log with a 20-beam laser (below the filters' 30 valid beams), 60 scans.
 std::filesystem::path writeSparseLaserLog(const std::filesystem::path& dir) {
@@ -57,25 +58,12 @@ int unknownGreyPixels(const QImage& image) {
   return n;
 }
 
-std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& path, QSize size) {
-  StartupOptions startup;
-  startup.path = QString::fromStdString(path.string());
-  auto window = std::make_unique<MainWindow>(startup);
-  window->resize(size);
-  window->show();
-  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-  const bool open = QTest::qWaitFor(
-      [&] {
-        const RunFramePtr f = window->session().latestFrame();
-        return f && f->primary && f->total > 0;
-      },
-      kWaitMs);
-  return open ? std::move(window) : nullptr;
-}
-
-void saveScreen(QWidget& window, const char* name) {
-  if (const char* dir = std::getenv("PFSLAM_SCREENS_DIR"))
-    window.grab().save(QString("%1/%2").arg(dir, name));
+// The tab bar of a group of tabbed docks, found by the title of one of its tabs.
+QTabBar* dockTabBar(QMainWindow& window, const QString& title) {
+  for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == title) return bar;
+  return nullptr;
 }
 
 }  // namespace
@@ -96,23 +84,17 @@ class TestWorkbenchDatasets : public QObject {
           const RunFramePtr f = window.session().latestFrame();
           return f && f->done == f->total;
         },
-        kWaitMs));
+        test::kWorkbenchWaitMs));
     QTest::qWait(300);  // the grid's deferred upload (MapView::kGridRefreshMs)
   }
 
  private slots:
   void initTestCase() {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QString::fromStdString(settingsDir_.path().string()));
-    QCoreApplication::setOrganizationName("pfslam-tests");
-    QCoreApplication::setApplicationName("workbench-datasets-test");
-    QSettings().clear();
-    QSettings().setValue("runs/project", QString::fromStdString(project_.path().string()));
+    test::useTestSettings(settingsDir_.path(), "workbench-datasets-test", project_.path());
   }
 
   void unusableLaserRunsDeadReckoningAndSaysWhy() {
-    auto window = openWindow(writeSparseLaserLog(dataDir_.path()), {1400, 900});
+    auto window = test::openWorkbench(writeSparseLaserLog(dataDir_.path()), {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     QVERIFY(window->settings().comparison().empty());
@@ -137,7 +119,7 @@ class TestWorkbenchDatasets : public QObject {
             << '\n';
       }
     }
-    auto window = openWindow(file, {1400, 900});
+    auto window = test::openWorkbench(file, {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     stepToEnd(*window);
@@ -148,12 +130,12 @@ class TestWorkbenchDatasets : public QObject {
         grey < view.width() * view.height() / 100,
         qPrintable(
             QString("%1 unknown-grey pixels of %2").arg(grey).arg(view.width() * view.height())));
-    saveScreen(*window, "05b_odometry_only.png");
+    test::saveScreen(*window, "05b_odometry_only.png");
   }
 
   void ucsdPr2RunsDeadReckoningAlone() {
     PFSLAM_DATA_FILE(folder, "ucsd_pr2");
-    auto window = openWindow(folder, {1400, 900});
+    auto window = test::openWorkbench(folder, {1400, 900});
     QVERIFY(window);
     QCOMPARE(window->settings().primaryEngine, std::string("dr"));
     stepToEnd(*window);
@@ -161,12 +143,66 @@ class TestWorkbenchDatasets : public QObject {
     QVERIFY(frame->primary->trajectory.size() > 100);
     const QImage view = window->mapView()->viewWidget()->grabImage();
     QVERIFY(unknownGreyPixels(view) < view.width() * view.height() / 100);
-    saveScreen(*window, "05_ucsd_pr2_dr_only.png");
+    test::saveScreen(*window, "05_ucsd_pr2_dr_only.png");
+  }
+
+  void largeScreenSharesSpaceBetweenMapAndPlots() {
+    test::TempDir logDir;
+    auto window = test::openWorkbench(test::writeRoomLog(logDir.path(), "room", 40), {1600, 1000});
+    QVERIFY(window);
+    stepToEnd(*window);
+    window->actions().fit->trigger();
+    QTest::qWait(100);
+    window->resize(2560, 1440);
+    QTest::qWait(400);
+    QCOMPARE(window->size(), QSize(2560, 1440));
+    auto* plots = window->findChild<QDockWidget*>("plotsDock");
+    auto* playback = window->findChild<QDockWidget*>("playbackDock");
+    QCOMPARE(window->dockWidgetArea(plots), Qt::RightDockWidgetArea);
+    MapView* map = window->mapView();
+    const QString sizes = QString("map %1 x %2, plots %3 x %4, playback %5 x %6 (needs %7)")
+                              .arg(map->width())
+                              .arg(map->height())
+                              .arg(plots->width())
+                              .arg(plots->height())
+                              .arg(playback->width())
+                              .arg(playback->height())
+                              .arg(playback->sizeHint().height());
+    // The map at least half the width, the plots a quarter; the old layout kept the
+    // plots column at its first width (≈ 460 px, 18 %) and gave the rest to the map.
+    QVERIFY2(map->width() >= window->width() / 2, qPrintable(sizes));
+    QVERIFY2(plots->width() >= window->width() / 4, qPrintable(sizes));
+    // Playback no taller than its controls need (it was a quarter of the column, mostly
+    // empty); the plots take the rest of the column.
+    QVERIFY2(playback->height() <= playback->sizeHint().height() + 24, qPrintable(sizes));
+    QVERIFY2(plots->height() >= window->height() * 3 / 5, qPrintable(sizes));
+    // The map fitted before the resize is fitted to the new view: the mapped part of the
+    // room (every pixel that differs from the unknown cells' grey across the middle rows;
+    // wider than tall, so its width bounds the fit) spans 90 % of the view's width,
+    // centred (94 % measured; kept at the old scale it spanned 85 %); the rendered frame
+    // is the view's size.
+    test::saveScreen(*window, "09_2560x1440.png");
+    VtkViewWidget* view = map->viewWidget();
+    const QImage frame = view->grabImage();
+    QCOMPARE(frame.size(), view->size() * view->devicePixelRatio());
+    const int unknown = qGray(frame.pixel(2, frame.height() / 2));
+    int left = frame.width(), right = -1;
+    for (int y = frame.height() * 2 / 5; y < frame.height() * 3 / 5; ++y)
+      for (int x = 0; x < frame.width(); ++x)
+        if (std::abs(qGray(frame.pixel(x, y)) - unknown) > 40)
+          left = std::min(left, x), right = std::max(right, x);
+    const QString room = QString("mapped from x = %1 to %2 in a %3 px frame")
+                             .arg(left)
+                             .arg(right)
+                             .arg(frame.width());
+    QVERIFY2(right - left >= frame.width() * 9 / 10, qPrintable(room));
+    QVERIFY2(std::abs((left + right) / 2 - frame.width() / 2) <= frame.width() / 20,
+             qPrintable(room));
   }
 
   void smallScreenFitsWithEveryPlotTabReachable() {
     test::TempDir logDir;
-    auto window = openWindow(test::writeRoomLog(logDir.path(), "room", 40), {1024, 700});
+    auto window = test::openWorkbench(test::writeRoomLog(logDir.path(), "room", 40), {1024, 700});
     QVERIFY(window);
     QTest::qWait(200);
     // The window's least size fits 1024 × 700 (docks scroll or re-flow instead).
@@ -195,7 +231,32 @@ class TestWorkbenchDatasets : public QObject {
         window->plotsPanel()->viewWidget(PlotKind::Error)->height() >= 120,
         qPrintable(QString::number(window->plotsPanel()->viewWidget(PlotKind::Error)->height())));
     QVERIFY(window->mapView()->height() >= 200);
-    saveScreen(*window, "08_1024x700.png");
+    test::saveScreen(*window, "08_1024x700.png");
+    // The left column's dock tabs (Dataset, Parameters, Display, Runs) show their whole
+    // titles: no tab is shorter along the bar than its title and the style's padding
+    // (an elided "Paramet…" was).
+    QTabBar* left = dockTabBar(*window, "Dataset");
+    QVERIFY(left);
+    QVERIFY(left->isVisible());
+    const bool vertical =
+        left->shape() == QTabBar::RoundedWest || left->shape() == QTabBar::RoundedEast ||
+        left->shape() == QTabBar::TriangularWest || left->shape() == QTabBar::TriangularEast;
+    const int padding = left->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, left);
+    for (int i = 0; i < left->count(); ++i) {
+      const QRect tab = left->tabRect(i);
+      const int along = vertical ? tab.height() : tab.width();
+      const int needed = left->fontMetrics().horizontalAdvance(left->tabText(i)) + padding;
+      QVERIFY2(along >= needed && left->rect().contains(tab),
+               qPrintable(QString("tab '%1': %2 px of the %3 its title needs, at %4,%5 in a "
+                                  "%6 x %7 bar")
+                              .arg(left->tabText(i))
+                              .arg(along)
+                              .arg(needed)
+                              .arg(tab.x())
+                              .arg(tab.y())
+                              .arg(left->width())
+                              .arg(left->height())));
+    }
   }
 };
 

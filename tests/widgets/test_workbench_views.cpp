@@ -3,13 +3,13 @@
 // scale; a new dataset is fitted on open; Follow keeps the robot in view; Space, S and R
 // act while a number field has the focus (Enter commits the field); the plots draw up to
 // the step the map shows (one time cursor) and a click on a plot seeks the run there;
-// the cursor readout and the measure tool report metres in the map frame.
+// the cursor readout and the measure tool report metres in the map frame; "Scan k of N"
+// counts the scans of the time range set.
 #include <QtTest>
 
 #include <QAction>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -24,12 +24,14 @@
 #include <vtkVariant.h>
 
 #include "bridge/vtk_view_widget.h"
+#include "panels/dataset_panel.h"
 #include "panels/parameters_panel.h"
 #include "panels/playback_panel.h"
 #include "plots/plots_panel.h"
 #include "scene/charts.h"
 #include "support/room_log.h"
 #include "support/temp_dir.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/map_tools.h"
 #include "workbench/map_view.h"
@@ -39,8 +41,6 @@
 using namespace pfslam;
 
 namespace {
-
-constexpr int kWaitMs = 120000;
 
 // World point shown at the centre of `renderer`'s viewport.
 std::pair<double, double> focal(vtkRenderer* renderer) {
@@ -55,7 +55,7 @@ bool waitForFrame(MainWindow& window, const std::function<bool(const RunFrame&)>
         const RunFramePtr f = window.session().latestFrame();
         return f && ready(*f);
       },
-      kWaitMs);
+      test::kWorkbenchWaitMs);
 }
 
 bool stepUpdates(MainWindow& window, std::size_t updates) {
@@ -77,26 +77,14 @@ class TestWorkbenchViews : public QObject {
   std::filesystem::path log_;
 
   std::unique_ptr<MainWindow> openWindow() {
-    StartupOptions startup;
-    startup.path = QString::fromStdString(log_.string());
-    auto window = std::make_unique<MainWindow>(startup);
-    window->resize(1400, 900);
-    window->show();
-    if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-    if (!waitForFrame(*window, [](const RunFrame& f) { return f.primary && f.total > 0; }))
-      return nullptr;
-    window->session().setSpeed(0.0);
+    auto window = test::openWorkbench(log_, {1400, 900});
+    if (window) window->session().setSpeed(0.0);
     return window;
   }
 
  private slots:
   void initTestCase() {
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                       QString::fromStdString(settingsDir_.path().string()));
-    QCoreApplication::setOrganizationName("pfslam-tests");
-    QCoreApplication::setApplicationName("workbench-views-test");
-    QSettings().clear();
+    test::useTestSettings(settingsDir_.path(), "workbench-views-test");
     log_ = test::writeRoomLog(dataDir_.path(), "room", 120);
   }
 
@@ -253,6 +241,26 @@ class TestWorkbenchViews : public QObject {
     QVERIFY(!window->playbackPanel()->followsLive());
     // The cursor moved with it: every time chart now ends at the seeked step.
     QCOMPARE(neff.timeCursor(), seeked->t);
+  }
+
+  void scanCountIsThatOfTheTimeRange() {
+    auto window = openWindow();
+    QVERIFY(window);
+    QLabel* step = window->playbackPanel()->stepLabel();
+    QVERIFY(stepUpdates(*window, 1));
+    QVERIFY2(step->text().contains("of 120 "), qPrintable(step->text()));
+    // From 2 s to 5 s after the first time stamp (999.99 s, the first odometry record):
+    // the scans at 1000.0 + 0.1 i s for i = 20 … 49, 30 of the log's 120.
+    DatasetPanel* dataset = window->datasetPanel();
+    dataset->timeBeginField()->setValue(2.0);
+    dataset->timeEndField()->setValue(5.0);
+    window->actions().runPause->trigger();
+    QVERIFY(waitForFrame(*window, [](const RunFrame& f) {
+      return f.tBegin > 1001.9 && f.total > 0 && f.done == f.total;
+    }));
+    QTest::qWait(2 * SessionController::kRepaintMs);
+    QVERIFY2(step->text().startsWith("Scan ") && step->text().contains(" of 30 "),
+             qPrintable(step->text()));
   }
 
   void cursorReadoutAndMeasureToolInMetres() {

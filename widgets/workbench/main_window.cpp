@@ -123,46 +123,11 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(dataset, params);
   tabifyDockWidget(params, display);
   dataset->raise();
-  auto* playback =
-      makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
+  makeDock(this, tr("Playback"), "playbackDock", playbackPanel_, Qt::RightDockWidgetArea);
   auto* plots = makeDock(this, tr("Plots"), "plotsDock", plotsPanel_, Qt::RightDockWidgetArea);
-  resizeDocks({dataset, playback}, {420, 460}, Qt::Horizontal);
-  resizeDocks({playback, plots}, {260, 700}, Qt::Vertical);
   buildSweepsDock(plots);
   buildRunsDock(display);
   dataset->raise();
-}
-
-void MainWindow::reflowDocks() {
-  // Below kCompactWidth the right column would leave the map and the plots' tabs too
-  // narrow: playback and plots move under the map (side by side), and back above it.
-  auto* playback = findChild<QDockWidget*>("playbackDock");
-  auto* plots = findChild<QDockWidget*>("plotsDock");
-  if (!playback || !plots || playback->isFloating() || plots->isFloating()) return;
-  const bool compact = width() < kCompactWidth;
-  const Qt::DockWidgetArea wanted = compact ? Qt::BottomDockWidgetArea : Qt::RightDockWidgetArea;
-  if (dockWidgetArea(plots) == wanted && dockWidgetArea(playback) == wanted) return;
-  const Qt::DockWidgetArea from = compact ? Qt::RightDockWidgetArea : Qt::BottomDockWidgetArea;
-  if (dockWidgetArea(plots) != from || dockWidgetArea(playback) != from) return;  // user's own
-  addDockWidget(wanted, playback);
-  splitDockWidget(playback, plots, compact ? Qt::Horizontal : Qt::Vertical);
-  // The Sweeps dock stays a tab beside the plots.
-  if (auto* sweeps = findChild<QDockWidget*>("sweepsDock"); sweeps && !sweeps->isFloating()) {
-    tabifyDockWidget(plots, sweeps);
-    plots->raise();
-  }
-  if (compact) {
-    resizeDocks({playback, plots}, {width() / 3, 2 * width() / 3}, Qt::Horizontal);
-    resizeDocks({plots}, {height() * 2 / 5}, Qt::Vertical);
-  } else {
-    resizeDocks({playback, plots}, {height() / 4, 3 * height() / 4}, Qt::Vertical);
-    resizeDocks({plots}, {width() / 4}, Qt::Horizontal);
-  }
-}
-
-void MainWindow::resizeEvent(QResizeEvent* event) {
-  QMainWindow::resizeEvent(event);
-  reflowDocks();
 }
 
 void MainWindow::buildMenus() {
@@ -300,7 +265,7 @@ void MainWindow::connectSession() {
 void MainWindow::restoreWindowState() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  restoredDocks_ = restoreState(settings.value("window/state").toByteArray());
 }
 
 void MainWindow::openPath(const QString& path, bool autoRun) {
@@ -347,7 +312,6 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   if (dataset->groundTruth)
     mapView_->setGroundTruth(std::shared_ptr<const GroundTruth>(dataset, &*dataset->groundTruth));
   playbackPanel_->resetTimeline();
-  playbackPanel_->setScanCount(dataset->scans.size());
   setWindowTitle(tr("%1 — PF-SLAM Workbench").arg(QString::fromStdString(dataset->name)));
   // A first-time user sees the start of the run: say how to start it.
   statusBar()->showMessage(tr("Opened %1: %2 scans, %3 s — press Space (Run) to start, S to "
@@ -365,6 +329,7 @@ void MainWindow::onDatasetOpened(const QString& path, const QString& summary) {
   const QStringList kept =
       parametersPanel_->setPresetKeepingEdits(opened.settings.slam, opened.preset);
   settings_ = opened.settings;
+  playbackPanel_->setScanCount(settings_.scansInRange(*dataset));
   showRunCost();
   datasetPanel_->showSettings(settings_);
   displayPanel_->showEngines(QString::fromStdString(settings_.primaryEngine),
@@ -486,6 +451,9 @@ void MainWindow::applySettings() {
   settings_.slam = parametersPanel_->options();
   datasetPanel_->applyTo(settings_);
   showThresholds();
+  // "Scan k of N": N counts the scans of the time range run, not of the whole dataset.
+  if (const DatasetPtr dataset = session_->dataset())
+    playbackPanel_->setScanCount(settings_.scansInRange(*dataset));
   session_->setSettings(settings_);
 }
 

@@ -27,8 +27,23 @@ std::string readText(const fs::path& p) {
 
 cv::Mat yamlMatrix(const cv::FileStorage& fsYaml, const char* key, int rows, int cols,
                    const fs::path& file) {
+  // The declared size is checked before OpenCV reads the matrix: cv::FileNode >> Mat
+  // allocates rows × cols first (a fuzzed KAIST YAML declared rows 0x37ffffffe, a 48 GB
+  // cv::Mat::create; fuzz_kaist_folder).
+  const cv::FileNode node = fsYaml[key];
+  const auto declared = [&](const char* dim) {
+    return node.isMap() && node[dim].isInt() ? static_cast<int>(node[dim]) : -1;
+  };
+  if (declared("rows") != rows || declared("cols") != cols ||
+      node["data"].size() != std::size_t(rows * cols)) {
+    throw DataError(quotedPath(file) + ": '" + key + "' expected a " + std::to_string(rows) + "×" +
+                    std::to_string(cols) + " opencv-matrix with " + std::to_string(rows * cols) +
+                    " values, got rows " + std::to_string(declared("rows")) + ", cols " +
+                    std::to_string(declared("cols")) + ", " + std::to_string(node["data"].size()) +
+                    " values");
+  }
   cv::Mat m;
-  fsYaml[key] >> m;
+  node >> m;
   if (m.rows != rows || m.cols != cols) {
     throw DataError(quotedPath(file) + ": '" + key + "' expected a " + std::to_string(rows) + "×" +
                     std::to_string(cols) + " opencv-matrix, got " + std::to_string(m.rows) + "×" +

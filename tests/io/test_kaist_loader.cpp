@@ -181,6 +181,16 @@ class TestKaistLoader : public QObject {
               "       2.6:47599764440002e+02, 0., 0., 1. ]\n");
     PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
                              "left_camera.yaml", "malformed OpenCV YAML");
+    // fuzz_kaist_folder's out-of-memory input, rebuilt: a matrix declaring 100000 ×
+    // 100000 with 9 values. Before: cv::FileNode >> Mat allocated the 80 GB first
+    // (ASan: out of memory); after: the declared size is refused before reading.
+    writeText(tmp / "run/param/left_camera.yaml",
+              "%YAML:1.0\n---\nimage_width: 1280\nimage_height: 560\n"
+              "camera_matrix: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n"
+              "   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n");
+    PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
+                             "left_camera.yaml", "'camera_matrix' expected a 3×3 opencv-matrix",
+                             "got rows 100000, cols 100000, 9 values");
     std::filesystem::remove(tmp / "run/param/Vehicle2Lidar.txt");
     PFSLAM_EXPECT_DATA_ERROR(KaistLoader().load((tmp / "run").string(), {}, {}, {}),
                              "Vehicle2Lidar.txt", "no such file");

@@ -3,6 +3,7 @@
 #include <bzlib.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -13,7 +14,16 @@
 namespace pfslam {
 namespace {
 
-constexpr std::size_t kChunk = 1 << 20;
+constexpr std::size_t kChunk = 1 << 20;      // the largest output step and input read, bytes
+constexpr std::size_t kFirstStep = 1 << 16;  // the first output step, bytes
+
+// How far the output grows before the next inflate call: geometric from 64 KiB to 1 MiB
+// and never past maxBytes, so a peek at 4 KiB or a small file does not allocate and zero
+// megabytes (with 1 MiB steps every read did: fuzz_compressed ran 41 inputs/s under ASan).
+std::size_t outputStep(std::size_t have, std::size_t maxBytes) {
+  const std::size_t step = std::min(kChunk, std::max(kFirstStep, have));
+  return std::min(step, maxBytes - std::min(maxBytes, have));
+}
 
 // Throws once a stream has unpacked beyond `cap` (UnpackLimit), at most one chunk late.
 void checkCap(std::size_t unpacked, std::size_t cap, std::size_t packed,
@@ -40,7 +50,7 @@ FilePtr openFile(const std::filesystem::path& path) {
 
 std::string readPlain(std::FILE* f, std::size_t maxBytes) {
   std::string out;
-  std::vector<char> buf(kChunk);
+  std::vector<char> buf(std::min(kChunk, std::max<std::size_t>(maxBytes, 1)));
   std::size_t n = 0;
   while (out.size() < maxBytes && (n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
     out.append(buf.data(), n);
@@ -54,7 +64,7 @@ std::string readGzip(std::FILE* f, const std::filesystem::path& path, std::size_
                      std::size_t cap, std::size_t packed) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw DataError("zlib init failed for " + path.string());
-  std::vector<unsigned char> in(kChunk);
+  std::vector<unsigned char> in(packed < kChunk ? packed + 1 : kChunk);  // the whole file, if small
   std::string out;
   int rc = Z_OK;
   std::size_t n = 0;
@@ -64,11 +74,12 @@ std::string readGzip(std::FILE* f, const std::filesystem::path& path, std::size_
     while (zs.avail_in > 0 && out.size() < maxBytes) {
       if (rc == Z_STREAM_END) inflateReset(&zs);  // next gzip member
       const std::size_t old = out.size();
-      out.resize(old + kChunk);
+      const std::size_t step = outputStep(old, maxBytes);
+      out.resize(old + step);
       zs.next_out = reinterpret_cast<Bytef*>(out.data() + old);
-      zs.avail_out = static_cast<uInt>(kChunk);
+      zs.avail_out = static_cast<uInt>(step);
       rc = inflate(&zs, Z_NO_FLUSH);
-      out.resize(old + kChunk - zs.avail_out);
+      out.resize(old + step - zs.avail_out);
       if (out.size() > cap) inflateEnd(&zs);
       checkCap(out.size(), cap, packed, path);
       if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
@@ -105,7 +116,7 @@ std::string readBzip2(std::FILE* f, const std::filesystem::path& path, std::size
   if (BZ2_bzDecompressInit(&bs, 0, 0) != BZ_OK) {
     throw DataError("bzip2 init failed for " + path.string());
   }
-  std::vector<char> in(kChunk);
+  std::vector<char> in(packed < kChunk ? packed + 1 : kChunk);  // the whole file, if small
   std::string out;
   int rc = BZ_OK;
   std::size_t n = 0;
@@ -115,11 +126,12 @@ std::string readBzip2(std::FILE* f, const std::filesystem::path& path, std::size
     while (bs.avail_in > 0 && out.size() < maxBytes) {
       if (rc == BZ_STREAM_END) restartBzip2(bs, path);  // concatenated streams (pbzip2)
       const std::size_t old = out.size();
-      out.resize(old + kChunk);
+      const std::size_t step = outputStep(old, maxBytes);
+      out.resize(old + step);
       bs.next_out = out.data() + old;
-      bs.avail_out = static_cast<unsigned>(kChunk);
+      bs.avail_out = static_cast<unsigned>(step);
       rc = BZ2_bzDecompress(&bs);
-      out.resize(old + kChunk - bs.avail_out);
+      out.resize(old + step - bs.avail_out);
       if (out.size() > cap) BZ2_bzDecompressEnd(&bs);
       checkCap(out.size(), cap, packed, path);
       if (rc != BZ_OK && rc != BZ_STREAM_END) {

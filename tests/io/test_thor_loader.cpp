@@ -131,6 +131,24 @@ int patchMat(std::string& bytes, const std::string& from, const std::string& to)
   });
 }
 
+// The little-endian bytes of `words` (tags and values as MAT v5 stores them).
+std::string wordBytes(std::initializer_list<std::uint32_t> words) {
+  std::string s;
+  for (const std::uint32_t w : words) s.append(reinterpret_cast<const char*>(&w), sizeof(w));
+  return s;
+}
+
+// Writes a valid 3-sample joint file to `file` with `from` replaced by `to` in its data
+// elements (see patchMat); returns how many were replaced.
+int writePatchedJoint(const std::filesystem::path& file, matio_compression compression,
+                      const std::string& from, const std::string& to) {
+  writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, compression);
+  std::string bytes = readBytes(file);
+  const int n = patchMat(bytes, from, to);
+  writeText(file, bytes);
+  return n;
+}
+
 // Cuts every element that holds `marker` `keep` bytes after the marker's end (inside a
 // compressed element: its inflated stream ends there); returns how many were cut.
 int cutMatAfter(std::string& bytes, const std::string& marker, std::size_t keep) {
@@ -324,16 +342,11 @@ class TestThorLoader : public QObject {
   void fuzzHugeName() {
     TempDir tmp;
     const auto file = tmp / "train_joint0.mat";
-    const auto tagged = [](std::uint32_t bytes) {
-      const std::uint32_t tag[2] = {1, bytes};  // miINT8, then the name's 11 bytes
-      return std::string(reinterpret_cast<const char*>(tag), sizeof(tag)) + "head_angles";
-    };
+    const std::string name = "head_angles";  // miINT8, 11 bytes
     for (const matio_compression c : {MAT_COMPRESSION_NONE, MAT_COMPRESSION_ZLIB}) {
-      writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, c);
-      QCOMPARE(load(file).joints.size(), std::size_t(3));
-      std::string bytes = readBytes(file);
-      QCOMPARE(patchMat(bytes, tagged(11), tagged(0xc4110802u)), 1);
-      writeText(file, bytes);
+      QCOMPARE(
+          writePatchedJoint(file, c, wordBytes({1, 11}) + name, wordBytes({1, 0xc4110802u}) + name),
+          1);
       PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte",
                                "declares a sub-element (name, dimensions or field names) of "
                                "3289450498 bytes");
@@ -347,13 +360,9 @@ class TestThorLoader : public QObject {
   void fuzzDimsByteCountNotAWordMultiple() {
     TempDir tmp;
     const auto file = tmp / "train_joint0.mat";
-    writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, MAT_COMPRESSION_NONE);
-    std::string bytes = readBytes(file);
-    const std::uint32_t lie[4] = {5, 3, 1, 0x9c000003u};
-    QCOMPARE(patchMat(bytes, dimsElement(2, 3),
-                      std::string(reinterpret_cast<const char*>(lie), sizeof(lie))),
+    QCOMPARE(writePatchedJoint(file, MAT_COMPRESSION_NONE, dimsElement(2, 3),
+                               wordBytes({5, 3, 1, 0x9c000003u})),
              1);
-    writeText(file, bytes);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte 128",
                              "declares a sub-element (name, dimensions or field names) of "
                              "2617245699 bytes");
@@ -365,16 +374,9 @@ class TestThorLoader : public QObject {
   void fuzzFunctionHandleClass() {
     TempDir tmp;
     const auto file = tmp / "train_joint0.mat";
-    writeJoint(file, {1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.0, 0.0}, MAT_COMPRESSION_NONE);
-    std::string bytes = readBytes(file);
-    const std::uint32_t doubleFlags[4] = {6, 8, MAT_C_DOUBLE, 0},
-                        handleFlags[4] = {6, 8, MAT_C_FUNCTION, 0};
-    const auto asBytes = [](const std::uint32_t* w) {
-      return std::string(reinterpret_cast<const char*>(w), 16);
-    };
-    QVERIFY(patchMat(bytes, asBytes(doubleFlags) + dimsElement(2, 3),
-                     asBytes(handleFlags) + dimsElement(1, 4294964995u)) >= 1);
-    writeText(file, bytes);
+    QVERIFY(writePatchedJoint(
+                file, MAT_COMPRESSION_NONE, wordBytes({6, 8, MAT_C_DOUBLE, 0}) + dimsElement(2, 3),
+                wordBytes({6, 8, MAT_C_FUNCTION, 0}) + dimsElement(1, 4294964995u)) >= 1);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte 128",
                              "declares a cell or struct array of 4294964995 entries");
   }

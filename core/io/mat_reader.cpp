@@ -158,8 +158,17 @@ MatMatrix matrixOf(const matvar_t* var, const std::string& where) {
   MatMatrix m;
   m.rows = var->dims[0];
   m.cols = var->dims[1];
-  m.values.resize(m.rows * m.cols);
-  if (!m.values.empty() && var->data == nullptr) throw DataError(where + ": no data (truncated?)");
+  // Checked before anything is allocated: libmatio leaves data null when its own
+  // allocation of the declared size failed (a fuzzed 1.5 KB file declared 79 TB; the
+  // resize below then threw std::bad_alloc), and holds nbytes bytes when it succeeded.
+  const std::size_t n = saturatingMul<std::size_t>(m.rows, m.cols);
+  if (n > 0 && var->data == nullptr) throw DataError(where + ": no data (truncated?)");
+  if (n > 0 && (var->data_size == 0 || var->nbytes / var->data_size < n)) {
+    throw DataError(where + ": declares " + std::to_string(m.rows) + " x " +
+                    std::to_string(m.cols) + " elements but holds " + std::to_string(var->nbytes) +
+                    " bytes");
+  }
+  m.values.resize(n);
   switch (var->class_type) {
     case MAT_C_DOUBLE:
       copyAs<double>(var->data, m.values);

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "datasets/open_dataset.h"
+#include "io/mat_reader.h"
 #include "io/thor_loader.h"
 #include "io_test_util.h"
 #include "support/temp_dir.h"
@@ -379,6 +380,18 @@ class TestThorLoader : public QObject {
                 wordBytes({6, 8, MAT_C_FUNCTION, 0}) + dimsElement(1, 4294964995u)) >= 1);
     PFSLAM_EXPECT_DATA_ERROR(load(file), "train_joint0.mat", "data element at byte 128",
                              "declares a cell or struct array of 4294964995 entries");
+  }
+  // fuzz_mat's long run (549334 execs): a variable whose declared 79 TB libmatio could
+  // not allocate, so it came back with no data. Before: matrixOf resized its vector to
+  // the declared size first (std::bad_alloc, ASan: allocation-size-too-big); after: a
+  // DataError before allocating. Here with a variable made so directly.
+  void matrixOfChecksTheDeclaredSizeFirst() {
+    std::size_t dims[2] = {600000, 131072};
+    matvar_t* v =
+        Mat_VarCreate("x", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, nullptr, MAT_F_DONT_COPY_DATA);
+    QVERIFY(v != nullptr);
+    PFSLAM_EXPECT_DATA_ERROR(matrixOf(v, "'x'"), "'x'", "no data");
+    Mat_VarFree(v);
   }
   // The CI fuzz smoke's third input (3.5 KB), rebuilt: the lidar struct's 'scan' fields
   // declare 1 × 1869635373 doubles in their few KB. Before: Mat_VarReadInfo, which reads

@@ -61,15 +61,9 @@ killed=""
 deadline=$((SECONDS + 240))
 while ((SECONDS < deadline)); do
   if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
-    # Its run folder appears a moment after the task starts: poll status for up to 2 s
-    # (one look after 0.5 s missed it once in a CI run on a loaded machine).
-    seen=""
-    for _ in $(seq 20); do
-      "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"
-      if grep -Eq "runs done, [1-2] running, " "$tmp/status1.txt"; then seen=yes; break; fi
-      sleep 0.1
-    done
-    [[ -n "$seen" ]] || fail "status while task 4 runs: $(head -n1 "$tmp/status1.txt")"
+    sleep 0.5
+    "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"
+    grep -Eq "runs done, [1-2] running, " "$tmp/status1.txt" || fail "status while task 4 runs: $(head -n1 "$tmp/status1.txt")"
     scancel "${job}_4"
     killed=yes
     break

@@ -57,13 +57,26 @@ grep -Eq "^[^:]*: ([0-6])/6 runs done, ([0-6]) running, ([0-6]) pending, 0 faile
 read -r d r p < <(sed -E -n '1s/.*: ([0-9]+)\/6 runs done, ([0-9]+) running, ([0-9]+) pending.*/\1 \2 \3/p' "$tmp/status0.txt")
 [[ $((d + r + p)) -eq 6 ]] || fail "status after submit does not add up to 6 runs: $(head -n1 "$tmp/status0.txt")"
 grep -q -- "--array=0-5%2" "$tmp/slurm/sweep.sbatch" || fail "sbatch script lacks the array line"
+# Task 4 has started once slurmstepd has created its output file (it does so before the
+# batch script runs): a look at the file, not only at squeue, which under load was seen to
+# list the task as PENDING until its run had finished. Then `sweep status` must count its
+# run as running (the run's locked log, or the RUNNING task) before task 4 is cancelled.
+taskStarted() {
+  [[ -e "$tmp/slurm/slurm/${job}_4.out" ]] ||
+    [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]
+}
 killed=""
 deadline=$((SECONDS + 240))
 while ((SECONDS < deadline)); do
-  if [[ "$(squeue -h -r -j "${job}_4" -o %T 2>/dev/null)" == RUNNING ]]; then
-    sleep 0.5
-    "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"
-    grep -Eq "runs done, [1-2] running, " "$tmp/status1.txt" || fail "status while task 4 runs: $(head -n1 "$tmp/status1.txt")"
+  if taskStarted; then
+    seen=""
+    for _ in $(seq 100); do  # up to 10 s
+      "$pfslam" sweep status "$tmp/slurm" >"$tmp/status1.txt"
+      if grep -Eq "runs done, [1-2] running, " "$tmp/status1.txt"; then seen=yes; break; fi
+      grep -q "6/6 runs done" "$tmp/status1.txt" && break
+      sleep 0.1
+    done
+    [[ -n "$seen" ]] || fail "status while task 4 runs: $(head -n1 "$tmp/status1.txt")"
     scancel "${job}_4"
     killed=yes
     break
@@ -73,7 +86,8 @@ done
 [[ -n "$killed" ]] || fail "task ${job}_4 never ran"
 waitJob "$job"
 reports=("$tmp"/slurm/runs/*/report.json)
-[[ ${#reports[@]} -eq 5 ]] || fail "expected 5 finished runs after killing task 4, found ${#reports[@]}"
+[[ ${#reports[@]} -eq 5 ]] ||
+  fail "expected 5 finished runs after killing task 4, found ${#reports[@]} (task 4's run ended before scancel reached it?)"
 "$pfslam" sweep status "$tmp/slurm" | tee "$tmp/status.txt"
 grep -q "5/6 runs done, 0 running, 0 pending, 0 failed, 1 interrupted" "$tmp/status.txt" ||
   fail "status after the kill does not report 5 done and 1 interrupted run"

@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -48,9 +49,14 @@ FilePtr openFile(const std::filesystem::path& path) {
   return f;
 }
 
-std::string readPlain(std::FILE* f, std::size_t maxBytes) {
-  std::string out;
-  std::vector<char> buf(std::min(kChunk, std::max<std::size_t>(maxBytes, 1)));
+// An uncompressed file: one read of its size (`packed`, bytes), then on in 64 KiB pieces
+// while there is more (it grew, or its size was unknown). A buffer sized to the file, not
+// a zeroed 1 MiB chunk: that zeroing was most of fuzz_carmen_file's time (163 inputs/s
+// under ASan).
+std::string readPlain(std::FILE* f, std::size_t maxBytes, std::size_t packed) {
+  std::string out(std::min(packed, maxBytes), '\0');
+  out.resize(std::fread(out.data(), 1, out.size(), f));
+  std::array<char, kFirstStep> buf;  // not zeroed
   std::size_t n = 0;
   while (out.size() < maxBytes && (n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
     out.append(buf.data(), n);
@@ -172,7 +178,7 @@ std::string readUpTo(const std::filesystem::path& path, std::size_t maxBytes) {
     case Compression::None:
       break;
   }
-  return readPlain(f.get(), maxBytes);
+  return readPlain(f.get(), maxBytes, ec ? 0 : packed);
 }
 
 }  // namespace

@@ -100,6 +100,21 @@ class TestUnpackLimit : public QObject {
     QCOMPARE(readDecompressed(tmp / "log.bz2"), text);
   }
 
+  // Uncompressed files are read whole at their size, and a peek stops at its byte count,
+  // across the 64 KiB read steps (empty, one byte, one past a step, a few megabytes).
+  void plainFilesAreReadWholeOrUpToThePeek() {
+    test::TempDir tmp;
+    for (const std::size_t size :
+         {std::size_t{0}, std::size_t{1}, std::size_t{65537}, std::size_t{3} << 20}) {
+      std::string text(size, 'x');
+      for (std::size_t i = 0; i < size; ++i) text[i] = char('a' + i % 26);
+      writeBytes(tmp / "log.clf", text);
+      QCOMPARE(readDecompressed(tmp / "log.clf"), text);
+      QCOMPARE(peekDecompressed(tmp / "log.clf", 4096), text.substr(0, 4096));
+      QCOMPARE(peekDecompressed(tmp / "log.clf", 70000), text.substr(0, 70000));
+    }
+  }
+
   void npzMemberBombIsRefusedBeforeAllocating() {
     test::TempDir tmp;
     const std::string member = test::npyBytes("<f8", {kBomb / 8}, std::string(kBomb, '\0'));

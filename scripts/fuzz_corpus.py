@@ -92,12 +92,16 @@ for f in sorted(glob.glob(os.path.join(data, "carmen", "*.clf.bz2"))):
         logs[name] = head(z.read(200000), 12000)
 lines = open(os.path.join(root, "fuzz/corpus/carmen_line/lines.txt"), "rb").read()
 logs["lines"] = lines
+# The bzip2 seeds use 100 kB blocks ("BZh1", level 1; 4 KB of text is one block at any
+# level): a decoder allocates 4 bytes per block byte when the stream opens, so level 9's
+# 3.6 MB made every execution a fresh 3.6 MB mapping under ASan. streams.bz2 keeps
+# level 9, so the large-block header is still a seed.
 for name, text in logs.items():
     put("carmen_file", name + ".clf", text)
     put("compressed", name + ".gz", gzip.compress(text[:4000]))
-    put("compressed", name + ".bz2", bz2.compress(text[:4000]))
+    put("compressed", name + ".bz2", bz2.compress(text[:4000], 1))
 put("compressed", "members.gz", gzip.compress(b"a\n") + gzip.compress(b"b\n"))
-put("compressed", "streams.bz2", bz2.compress(b"a\n") + bz2.compress(b"b\n"))
+put("compressed", "streams.bz2", bz2.compress(b"a\n", 9) + bz2.compress(b"b\n", 9))
 put("compressed", "plain.txt", lines[:500])
 
 # Relations: heads of the shared relations files.

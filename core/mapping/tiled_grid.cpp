@@ -213,6 +213,11 @@ void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen
   }
 }
 
+float TiledGrid::stampOfCell(int cx, int cy) const {
+  const int i = tileIndex(cx, cy);
+  return i < 0 ? std::numeric_limits<float>::infinity() : stamps_[static_cast<std::size_t>(i)];
+}
+
 RevisitCounts TiledGrid::revisitCounts(const std::vector<Eigen::Vector2f>& endpoints,
                                        const Pose2& bodyPose, int stride, double before,
                                        double range) const {
@@ -223,9 +228,7 @@ RevisitCounts TiledGrid::revisitCounts(const std::vector<Eigen::Vector2f>& endpo
     if (p.norm() > range) continue;
     const Eigen::Vector2i cell =
         cellOf(bodyPose.x + c * p.x() - s * p.y(), bodyPose.y + s * p.x() + c * p.y());
-    const int index = tileIndex(cell.x(), cell.y());
-    const float stamp = index < 0 ? std::numeric_limits<float>::infinity()
-                                  : stamps_[static_cast<std::size_t>(index)];
+    const float stamp = stampOfCell(cell.x(), cell.y());
     if (std::isinf(stamp))
       ++n.unvisited;
     else if (stamp < before)

@@ -77,6 +77,9 @@ class TiledGrid {
   // from it, unvisited where never stamped.
   RevisitCounts revisitCounts(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
                               int stride, double before, double range) const;
+  // The stamp of the tile holding cell (cx, cy): metres of odometry when a near hit
+  // endpoint last fell in it, +∞ where none ever did (or outside the table).
+  float stampOfCell(int cx, int cy) const;
 
   // Adds `delta` to a cell (clamped) and keeps the distance field up to date.
   void addLogOdds(int cx, int cy, float delta);

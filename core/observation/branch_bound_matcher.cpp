@@ -186,6 +186,25 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
   return branchAndBoundMatch(pyramid, lattice, guess);
 }
 
+OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
+                        const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                        const Pose2& local, const WideMatchOptions& options, double before) {
+  OldMapMatch m;
+  m.endpoints = endpointsOnOldMap(grid, body, local, options.beamStride, before);
+  const std::vector<Eigen::Vector2f>& old = m.endpoints;
+  if (old.size() < OldMapMatch::kMinEndpoints) return m;
+  WideMatchOptions all = options;
+  all.beamStride = 1;  // `old` is strided already
+  const WideMatchLattice lattice = wideMatchLattice(old, guess, grid.resolution(), all);
+  int cx0 = 0, cy0 = 0, width = 0, height = 0;
+  wideMatchRegion(lattice, cx0, cy0, width, height);
+  const MaxPyramid pyramid(oldMapScores(grid, sigma, before, cx0, cy0, width, height),
+                           wideMatchLevels(lattice));
+  m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
+  m.localMeanScore = meanScoreAt(pyramid.level(0), old, local, 1);
+  return m;
+}
+
 WideMatchResult wideMatch(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
                           const Pose2& guess, const WideMatchOptions& options) {
   const WideMatchLattice lattice = wideMatchLattice(body, guess, grid.resolution(), options);

@@ -40,6 +40,25 @@ struct ScoreRaster {
 ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int cy0, int width,
                              int height);
 
+// The old map of `grid` as scores: likelihoodScores() in the cells of tiles whose revisit
+// stamp (TiledGrid::stampOfCell, metres of odometry) is below `before`, 0 in every other
+// cell — map the robot was last near long ago, without what it wrote since (the loop
+// closure's reference, Hess et al. ICRA 2016 §V: match against submaps finished long
+// before, not against the one being built).
+ScoreRaster oldMapScores(const TiledGrid& grid, double sigma, double before, int cx0, int cy0,
+                         int width, int height);
+
+// Every `stride`-th endpoint of `body` (body frame) that, seen from `pose`, falls in a tile
+// stamped before `before` (old map), in body frame.
+std::vector<Eigen::Vector2f> endpointsOnOldMap(const TiledGrid& grid,
+                                               const std::vector<Eigen::Vector2f>& body,
+                                               const Pose2& pose, int stride, double before);
+
+// Mean of `r` under every `stride`-th endpoint of `body` (body frame, metres) seen from
+// `pose` (body → world), each in the cell floor(world / resolution); 0 outside `r`.
+double meanScoreAt(const ScoreRaster& r, const std::vector<Eigen::Vector2f>& body,
+                   const Pose2& pose, int stride);
+
 // The pf engine's map as scores: its smoothed binarised raster / 2 (1 on an occupied
 // cell, ½ next to one, 0 elsewhere; OccupancyGrid::smoothedRaster), read at each world
 // cell's centre, over the same kind of rectangle.

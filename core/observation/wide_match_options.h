@@ -32,4 +32,15 @@ void addWideMatchRows(OptionTable<T>& t) {
       "Yaw step of the wide search (0 = from the resolution, Hess 2016)");
 }
 
+// The loop-closing rows (branch_bound_matcher.h: oldMapMatch), for an options struct with
+// members wideOldMap and wideOldMapMargin.
+template <class T>
+void addOldMapRows(OptionTable<T>& t) {
+  t.add("wideOldMap", &T::wideOldMap, "", unbounded(),
+        "At a revisit, score the wide search against the old map only (stamped before "
+        "wideRevisitDistance)");
+  t.add("wideOldMapMargin", &T::wideOldMapMargin, "", closedRange(0, 1),
+        "Take the old-map pose when its mean old-map score beats the local match's by this");
+}
+
 }  // namespace pfslam

@@ -162,13 +162,13 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   const std::size_t update = updateOdometry_.size();
   std::vector<RbpfParticle>& particles = filter_.states();
   const auto start = Clock::now();
-  const bool atRevisit = revisitDue(increment);
+  const RevisitCue revisit{revisitDue(increment), pathLength_ - rbpf_.wideRevisitDistance};
   forEachParticle(particles.size(), [&](std::size_t i) {
     RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
     const LikelihoodField field(p.map, rbpf_.sigma);
     const ProposalResult r =
-        improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random, atRevisit);
+        improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random, revisit);
     p.pose = r.pose;
     filter_.weigh(i, rbpf_.weightGain * r.logEta);
   });

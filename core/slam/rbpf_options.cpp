@@ -111,6 +111,7 @@ const OptionTable<RbpfOptions>& rbpfOptionTable() {
     addOwnRows(t);
     addMatchRows(t);
     addWideMatchRows(t);
+    addOldMapRows(t);
     addProposalRows(t);
     t.check([](const RbpfOptions& o, const OptionFail& fail) {
       const double r = o.mapping.resolution;

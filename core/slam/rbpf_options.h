@@ -81,6 +81,18 @@ struct RbpfOptions {
   double wideRevisitDistance = 0.0;
   double wideRevisitFraction = 0.5;
   double wideRevisitRange = 4.0;
+  // Loop closing at a revisit (observation/branch_bound_matcher.h: oldMapMatch): the
+  // endpoints that fall on old map at the local match's pose — tiles last visited more
+  // than wideRevisitDistance metres of odometry ago — are matched by the wide search
+  // against the old map only, and the local pose is scored on the same old-map scores;
+  // the wide pose (refined with those endpoints) replaces the local match when its mean
+  // old-map score (exp(−d²/2σ²) per endpoint, in [0, 1]) is higher by at least
+  // wideOldMapMargin (0: any gain; 1: never). Without it the map written since the robot
+  // left the place, drifted with it, explains the scan best near the drifted pose and the
+  // loop is not closed. false = the revisit's wide match is scored on the whole map and
+  // accepted as above.
+  bool wideOldMap = false;
+  double wideOldMapMargin = 0.2;
 
   // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
   // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the

@@ -58,6 +58,24 @@ void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f
   priorCentre = r.pose;
 }
 
+// The loop closure of a revisit (rbpf_options.h: wideOldMap): the wide search and the
+// local match scored on the old map alone; when the wide pose's old-map score is higher
+// by wideOldMapMargin it replaces `match`, refined with the endpoints on old map only
+// (with all of them, those near the drifted recent map would pull it back).
+void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
+                   const Pose2& predicted, const Eigen::Vector3d& prior, const RbpfOptions& o,
+                   double before, RefinedMatch& match, Pose2& priorCentre) {
+  WideMatchOptions wide = o.wide;
+  wide.beamStride = o.match.beamStride;
+  const OldMapMatch m =
+      oldMapMatch(field.grid(), o.sigma, endpoints, predicted, match.pose, wide, before);
+  if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;
+  const RefinedMatch r = refineScan(field, m.endpoints, m.candidate.pose, o.match, prior);
+  if (!r.ok) return;
+  match = r;
+  priorCentre = r.pose;
+}
+
 }  // namespace
 
 Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
@@ -69,7 +87,7 @@ Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
 ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment, const RbpfOptions& o,
-                                RandomStream& random, bool revisit) {
+                                RandomStream& random, const RevisitCue& revisit) {
   const Pose2 predicted = previous * increment;
   const Eigen::Vector2d sigmas = odometrySigmas(increment, o);
   const int stride = o.match.beamStride;
@@ -77,7 +95,10 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const Eigen::Vector3d prior = o.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
   RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
   Pose2 priorCentre = predicted;  // of the motion prior in τ
-  if (o.wideMatch && (revisit || match.matchedFraction < o.wideMatchBelow)) {
+  if (o.wideMatch && revisit.due && o.wideOldMap) {
+    oldMapRecover(field, endpoints, predicted, prior, o, revisit.before, match, priorCentre);
+    result.recovered = !(priorCentre == predicted);
+  } else if (o.wideMatch && (revisit.due || match.matchedFraction < o.wideMatchBelow)) {
     wideRecover(field, endpoints, predicted, prior, o, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   }

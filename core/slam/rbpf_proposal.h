@@ -7,10 +7,12 @@
 //     poses x_j around x̂ (likelihood field × odometry Gaussian);
 //  3. fit μ = Σ x_j τ_j / η, Σ = Σ (x_j − μ)(x_j − μ)ᵀ τ_j / η with η = Σ τ_j, draw
 //     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η;
-//  1b. when the local match is poor (or `revisit`: the scan falls on map written long
+//  1b. when the local match is poor (or at a revisit: the scan falls on map written long
 //     ago, RbpfOptions::wideRevisitDistance) and RbpfOptions::wideMatch is on, a branch-and-bound
 //     search over a wide window (observation/branch_bound_matcher.h) may replace x̂ and
-//     re-centre the motion prior on it (the odometry increment taken as an outlier);
+//     re-centre the motion prior on it (the odometry increment taken as an outlier); at a
+//     revisit with RbpfOptions::wideOldMap the search is scored on the old map only
+//     (oldMapMatch: the loop closure);
 //  3b. with RbpfOptions::hessianCovariance, Σ is instead the Laplace approximation
 //     (H + Σ_odo⁻¹)⁻¹ of τ at x̂ (degeneracy awareness: wide along unconstrained axes);
 //  4. when the match fails (too few endpoints near occupied cells), draw x_t from the
@@ -34,6 +36,14 @@ struct ProposalResult {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of the fitted Gaussian (m, rad)
 };
 
+// The revisit trigger's verdict for one filter update (rbpf_engine.h: revisitDue):
+// whether the scan falls on old map, and the stamp (metres of odometry travelled) below
+// which map counts as old (TiledGrid::setWriteStamp).
+struct RevisitCue {
+  bool due = false;
+  double before = 0.0;  // m
+};
+
 // Standard deviations (σ_xy metres, σ_θ radians) of the odometry model for increment u.
 Eigen::Vector2d odometrySigmas(const Pose2& increment, const RbpfOptions& options);
 
@@ -41,6 +51,6 @@ ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment,
                                 const RbpfOptions& options, RandomStream& random,
-                                bool revisit = false);
+                                const RevisitCue& revisit = {});
 
 }  // namespace pfslam

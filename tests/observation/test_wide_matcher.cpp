@@ -133,6 +133,52 @@ class TestWideMatcher : public QObject {
     QVERIFY(std::hypot(refined.pose.x - truth.x, refined.pose.y - truth.y) < 0.015);
     QVERIFY(angleError(refined.pose.theta, truth.theta) < 0.005);
   }
+  void oldMapScoresMaskTheRecentMap() {
+    // oldMapScores(): likelihood scores where the tile's stamp is below `before`, 0 in
+    // tiles stamped since and in tiles never stamped.
+    const test::RevisitScene s = test::revisitScene({0.6, -0.2, 0.03});
+    const int cx0 = -220, cy0 = -40, w = 440, h = 80;
+    const ScoreRaster all = likelihoodScores(s.map, 0.05, cx0, cy0, w, h);
+    const ScoreRaster old = oldMapScores(s.map, 0.05, s.before, cx0, cy0, w, h);
+    int oldCells = 0, maskedCells = 0;
+    for (int cy = cy0; cy < cy0 + h; ++cy) {
+      for (int cx = cx0; cx < cx0 + w; ++cx) {
+        const bool isOld = s.map.stampOfCell(cx, cy) < s.before;
+        QCOMPARE(old.at(cx, cy), isOld ? all.at(cx, cy) : 0.0F);
+        if (all.at(cx, cy) > 0.5F) ++(isOld ? oldCells : maskedCells);
+      }
+    }
+    QVERIFY(oldCells > 200 && maskedCells > 200);  // both maps are there, one is masked
+    QCOMPARE(meanScoreAt(old, s.scan, s.truth, 1) > meanScoreAt(old, s.scan, s.drifted, 1), true);
+  }
+  void oldMapMatchClosesTheLoopWhereTheWholeMapCannot() {
+    // Back at the start after drifting 0.6 m along the corridor and 2°: near the drifted pose the
+    // map written since explains the scan better than the old map at the true pose, so the local
+    // match and the wide search over the whole map stay drifted; scored on the old map alone, the
+    // wide search finds the true pose.
+    TiledGridParams params;
+    params.maxDistance = 0.15;  // the rbpf presets' field
+    const test::RevisitScene s = test::revisitScene({0.6, -0.2, 0.03}, params);
+    const LikelihoodField field(s.map, 0.05);
+    const RefinedMatch local = refineScan(field, s.scan, s.drifted, ScanRefinerOptions{});
+    const WideMatchOptions o;  // ±1 m × ±30°
+    const WideMatchResult whole = wideMatch(s.map, 0.05, s.scan, s.drifted, o);
+    const OldMapMatch old = oldMapMatch(s.map, 0.05, s.scan, s.drifted, local.pose, o, s.before);
+    const auto error = [&](const Pose2& p) { return std::hypot(p.x - s.truth.x, p.y - s.truth.y); };
+    qInfo(
+        "drift %.3f m; local %.3f m (matched %.2f); whole map %.3f m (mean %.2f); old map "
+        "%.3f m %.4f rad (old-map mean %.2f, local's %.2f)",
+        error(s.drifted), error(local.pose), local.matchedFraction, error(whole.pose),
+        whole.meanScore, error(old.candidate.pose),
+        angleError(old.candidate.pose.theta, s.truth.theta), old.candidate.meanScore,
+        old.localMeanScore);
+    QVERIFY(error(s.drifted) > 0.4);
+    QVERIFY(error(local.pose) > 0.4);
+    QVERIFY(error(whole.pose) > 0.2);
+    QVERIFY(error(old.candidate.pose) < 0.075);
+    QVERIFY(angleError(old.candidate.pose.theta, s.truth.theta) < 0.01);
+    QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.2);
+  }
   void findsThePoseOnThePfMap() {
     // The pf engine's dense occupancy grid (smoothed raster scores): the pf engine's 9×9-cell,
     // ±1° correlation window cannot reach a pose 0.9 m and 26° off; the wide search does.

@@ -88,4 +88,59 @@ inline TiledGrid mapOf(const std::vector<Segment>& world, const std::vector<Pose
   return grid;
 }
 
+// A 20 m corridor (walls at y = ±1.2, ends at x = ±10) with pillars at irregular places,
+// so that no direction is unconstrained.
+inline std::vector<Segment> pillaredCorridor() {
+  std::vector<Segment> w = {{{-10, -1.2}, {10, -1.2}},
+                            {{10, -1.2}, {10, 1.2}},
+                            {{10, 1.2}, {-10, 1.2}},
+                            {{-10, 1.2}, {-10, -1.2}}};
+  for (const auto& [x, y] : {std::pair{-7.0, 0.4},
+                             {-4.6, -0.5},
+                             {-2.1, 0.55},
+                             {1.7, -0.45},
+                             {3.4, 0.5},
+                             {5.9, -0.3},
+                             {7.6, 0.45}}) {
+    const double h = 0.15;
+    w.push_back({{x - h, y - h}, {x + h, y - h}});
+    w.push_back({{x + h, y - h}, {x + h, y + h}});
+    w.push_back({{x + h, y + h}, {x - h, y + h}});
+    w.push_back({{x - h, y + h}, {x - h, y - h}});
+  }
+  return shifted(w);
+}
+
+// A revisit after drift in pillaredCorridor(): the east part was mapped long ago from the
+// true poses (stamp 0 m of odometry); the robot then went round a loop and mapped the west
+// part from poses that had drifted by `drift` (world frame: a drifted pose is drift ⊕ the
+// true one; stamp 100 m). It is now at `truth`, where the two meet, believing it is at
+// `drifted`; its scan (9.5 m range, to the east end wall) sees more of the recent, drifted map than
+// of the old one. Map stamped before `before` (m) is the old map. The old map is seen within 3.5 m,
+// the recent one within 3 m; both stamp the tiles of endpoints within 2.5 m.
+struct RevisitScene {
+  TiledGrid map;
+  Pose2 truth, drifted;
+  std::vector<Eigen::Vector2f> scan;
+  double before = 50.0;
+};
+
+inline RevisitScene revisitScene(const Pose2& drift, const TiledGridParams& params = {}) {
+  const auto world = pillaredCorridor();
+  RevisitScene s{TiledGrid(params), {1.5, 0.1, 0.05}, {}, {}};
+  const auto add = [&](const Pose2& truePose, const Pose2& at, double range, double stamp) {
+    s.map.setWriteStamp(stamp, 2.5);
+    s.map.integrate(Eigen::Vector2f::Zero(),
+                    castScan(world, truePose, 361, 2 * std::numbers::pi, range), {}, at, 30.0);
+  };
+  for (const Pose2& p : {Pose2{4.0, 0.0, 0.0}, Pose2{6.0, 0.1, 0.0}, Pose2{8.0, 0.0, 0.0}})
+    add(p, p, 3.5, 0.0);
+  for (const Pose2& p : {Pose2{-7.0, 0.0, 3.1}, Pose2{-5.0, 0.1, 3.0}, Pose2{-3.0, 0.0, 3.1},
+                         Pose2{-1.0, -0.1, 0.0}, Pose2{0.5, 0.0, 0.0}})
+    add(p, drift * p, 3.0, 100.0);
+  s.drifted = drift * s.truth;
+  s.scan = castScan(world, s.truth, 361, 2 * std::numbers::pi, 9.5);
+  return s;
+}
+
 }  // namespace pfslam::test

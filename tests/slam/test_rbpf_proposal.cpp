@@ -150,12 +150,42 @@ class TestRbpfProposal : public QObject {
     const auto scan = test::castScan(world, truth);
     const Pose2 increment{1.1, -0.4, 0.1 + 0.4};
     RandomStream a(1, 2, 3), b(1, 2, 3);
-    const ProposalResult plain = improvedProposal(field, scan, previous, increment, o, a, false);
-    const ProposalResult revisit = improvedProposal(field, scan, previous, increment, o, b, true);
+    const ProposalResult plain =
+        improvedProposal(field, scan, previous, increment, o, a, RevisitCue{});
+    const ProposalResult revisit =
+        improvedProposal(field, scan, previous, increment, o, b, RevisitCue{true, 0.0});
     QVERIFY(!plain.recovered);
     QVERIFY(std::hypot(plain.pose.x - truth.x, plain.pose.y - truth.y) > 0.2);
     QVERIFY(revisit.recovered);
     QVERIFY(std::hypot(revisit.pose.x - truth.x, revisit.pose.y - truth.y) < 0.02);
+  }
+  void oldMapClosesTheLoopAtARevisit() {
+    // A revisit after 0.6 m and 2° of drift (rbpf_synthetic_world.h: revisitScene): the
+    // revisit's wide match over the whole map keeps the drifted pose, the map written since
+    // explaining the scan best there; with wideOldMap it is scored on the old map only and
+    // the proposal draws at the true pose. A margin no match can reach keeps the local one.
+    RbpfOptions o;
+    o.wideMatch = true;
+    o.wideMatchBelow = 0.0;  // the revisit trigger alone
+    const test::RevisitScene s = test::revisitScene({0.6, -0.2, 0.03}, o.gridParams());
+    const LikelihoodField field(s.map, o.sigma);
+    const Pose2 previous = s.drifted * Pose2{-0.5, 0.0, 0.0}, increment{0.5, 0.0, 0.0};
+    const RevisitCue cue{true, s.before};
+    const auto error = [&](const Pose2& p) { return std::hypot(p.x - s.truth.x, p.y - s.truth.y); };
+    RandomStream a(1, 2, 3), b(1, 2, 3), c(1, 2, 3);
+    const ProposalResult whole = improvedProposal(field, s.scan, previous, increment, o, a, cue);
+    o.wideOldMap = true;
+    const ProposalResult old = improvedProposal(field, s.scan, previous, increment, o, b, cue);
+    o.wideOldMapMargin = 1.0;
+    const ProposalResult strict = improvedProposal(field, s.scan, previous, increment, o, c, cue);
+    qInfo("whole map %.3f m; old map %.4f m %.4f rad; margin 1: %.3f m", error(whole.pose),
+          error(old.pose), angleError(old.pose.theta, s.truth.theta), error(strict.pose));
+    QVERIFY(error(whole.pose) > 0.2);
+    QVERIFY(old.recovered && old.matched);
+    QVERIFY(error(old.pose) < 0.02);
+    QVERIFY(angleError(old.pose.theta, s.truth.theta) < 0.01);
+    QVERIFY(!strict.recovered);
+    QVERIFY(error(strict.pose) > 0.4);
   }
   void hessianCovarianceSpreadsAlongTheCorridor() {
     // The default lattice (±1 cm) cannot see that the corridor's axis is unconstrained;

@@ -1,6 +1,7 @@
 #include "mapping/revisit_stamps.h"
 
 #include <cmath>
+#include <limits>
 
 namespace pfslam {
 
@@ -18,6 +19,11 @@ void RevisitStamps::stamp(const std::vector<Eigen::Vector2f>& endpoints, const P
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (const auto& p : endpoints)
     if (p.norm() <= range) stamps_[blockOf(p, c, s, pose)] = static_cast<float>(stamp);
+}
+
+float RevisitStamps::stampAt(double x, double y) const {
+  const auto it = stamps_.find(blockOf(Eigen::Vector2f::Zero(), 1.0, 0.0, Pose2{x, y, 0.0}));
+  return it == stamps_.end() ? std::numeric_limits<float>::infinity() : it->second;
 }
 
 RevisitCounts RevisitStamps::count(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,

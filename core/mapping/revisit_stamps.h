@@ -45,6 +45,8 @@ class RevisitStamps {
   // blocks: stale below `before`, recent from it, unvisited where never stamped.
   RevisitCounts count(const std::vector<Eigen::Vector2f>& endpoints, const Pose2& bodyPose,
                       int stride, double before, double range) const;
+  // The stamp of the block holding world point (x, y) (metres), +∞ where never stamped.
+  float stampAt(double x, double y) const;
 
  private:
   std::uint64_t blockOf(const Eigen::Vector2f& endpoint, double c, double s,

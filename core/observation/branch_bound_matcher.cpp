@@ -186,23 +186,52 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
   return branchAndBoundMatch(pyramid, lattice, guess);
 }
 
+namespace {
+
+// oldMapMatch() given its endpoints on old map and `scores`(cx0, cy0, width, height), the
+// map's old-map score raster over a region.
+template <class Scores>
+OldMapMatch matchOnOldMap(std::vector<Eigen::Vector2f> old, double resolution, const Pose2& guess,
+                          const Pose2& local, WideMatchOptions options, Scores&& scores) {
+  OldMapMatch m;
+  m.endpoints = std::move(old);
+  if (m.endpoints.size() < OldMapMatch::kMinEndpoints) return m;
+  options.beamStride = 1;  // the endpoints are strided already
+  const WideMatchLattice lattice = wideMatchLattice(m.endpoints, guess, resolution, options);
+  int cx0 = 0, cy0 = 0, width = 0, height = 0;
+  wideMatchRegion(lattice, cx0, cy0, width, height);
+  const MaxPyramid pyramid(scores(cx0, cy0, width, height), wideMatchLevels(lattice));
+  m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
+  m.localMeanScore = meanScoreAt(pyramid.level(0), m.endpoints, local, 1);
+  return m;
+}
+
+}  // namespace
+
 OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
                         const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
                         const Pose2& local, const WideMatchOptions& options, double before) {
-  OldMapMatch m;
-  m.endpoints = endpointsOnOldMap(grid, body, local, options.beamStride, before);
-  const std::vector<Eigen::Vector2f>& old = m.endpoints;
-  if (old.size() < OldMapMatch::kMinEndpoints) return m;
-  WideMatchOptions all = options;
-  all.beamStride = 1;  // `old` is strided already
-  const WideMatchLattice lattice = wideMatchLattice(old, guess, grid.resolution(), all);
-  int cx0 = 0, cy0 = 0, width = 0, height = 0;
-  wideMatchRegion(lattice, cx0, cy0, width, height);
-  const MaxPyramid pyramid(oldMapScores(grid, sigma, before, cx0, cy0, width, height),
-                           wideMatchLevels(lattice));
-  m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
-  m.localMeanScore = meanScoreAt(pyramid.level(0), old, local, 1);
-  return m;
+  const CellStamp stampOf = [&](int cx, int cy) { return grid.stampOfCell(cx, cy); };
+  return matchOnOldMap(
+      endpointsOnOldMap(stampOf, grid.resolution(), body, local, options.beamStride, before),
+      grid.resolution(), guess, local, options, [&](int cx0, int cy0, int w, int h) {
+        return oldMapScores(grid, sigma, before, cx0, cy0, w, h);
+      });
+}
+
+OldMapMatch oldMapMatch(const OccupancyGrid& grid, const RevisitStamps& stamps,
+                        const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                        const Pose2& local, const WideMatchOptions& options, double before) {
+  const double res = grid.resolution();
+  const CellStamp stampOf = [&](int cx, int cy) {
+    return stamps.stampAt((cx + 0.5) * res, (cy + 0.5) * res);
+  };
+  return matchOnOldMap(endpointsOnOldMap(stampOf, res, body, local, options.beamStride, before),
+                       res, guess, local, options, [&](int cx0, int cy0, int w, int h) {
+                         ScoreRaster r = occupancyScores(grid, cx0, cy0, w, h);
+                         keepOldMap(r, stampOf, before);
+                         return r;
+                       });
 }
 
 WideMatchResult wideMatch(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "geometry/pose2.h"
+#include "mapping/revisit_stamps.h"
 #include "observation/score_pyramid.h"
 
 namespace pfslam {
@@ -90,6 +91,10 @@ struct OldMapMatch {
   std::vector<Eigen::Vector2f> endpoints;           // body frame: those on old map at `local`
 };
 OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
+                        const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                        const Pose2& local, const WideMatchOptions& options, double before);
+// The same over the pf engine's map (occupancyScores()), aged by the pf engine's stamps.
+OldMapMatch oldMapMatch(const OccupancyGrid& grid, const RevisitStamps& stamps,
                         const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
                         const Pose2& local, const WideMatchOptions& options, double before);
 

@@ -25,6 +25,7 @@ const OptionTable<CorrelationOptions>& correlationOptionTable() {
     t.add("subCellRefine", &C::subCellRefine, "", unbounded(),
           "Move to the parabola-fitted peak of the best shift instead of the lattice point");
     addWideMatchRows(t);
+    addOldMapRows(t);
     return t;
   }();
   return table;

@@ -53,6 +53,15 @@ struct CorrelationOptions {
   double wideRevisitDistance = 0.0;
   double wideRevisitFraction = 0.5;
   double wideRevisitRange = 4.0;
+  // Loop closing at a revisit (branch_bound_matcher.h: oldMapMatch): the best particle's
+  // endpoints on old map (blocks stamped more than wideRevisitDistance ago) are matched by
+  // the wide search against the old map only, and its local pose on the same scores; the
+  // cloud moves rigidly onto the wide pose when that mean score (occupancyScores(), in
+  // [0, 1]) is higher by at least wideOldMapMargin. false = scored on the whole map.
+  bool wideOldMap = false;
+  double wideOldMapMargin = 0.2;
+  double wideOldMapWindow = 3.0;  // m, half-width of its translation window (wide.linearWindow
+                                  // is the poor-match search's)
   WideMatchOptions wide;
 };
 

@@ -44,31 +44,32 @@ ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int c
   return r;
 }
 
+void keepOldMap(ScoreRaster& r, const CellStamp& stampOf, double before) {
+  for (int v = 0; v < r.height; ++v) {
+    float* row = r.values.data() + static_cast<std::size_t>(v) * r.width;
+    for (int u = 0; u < r.width; ++u)
+      if (!(stampOf(r.cx0 + u, r.cy0 + v) < before)) row[u] = 0.0F;
+  }
+}
+
 ScoreRaster oldMapScores(const TiledGrid& grid, double sigma, double before, int cx0, int cy0,
                          int width, int height) {
   ScoreRaster r = likelihoodScores(grid, sigma, cx0, cy0, width, height);
-  constexpr int kLast = TiledGrid::kTileSide - 1;
-  for (int v = 0; v < r.height; ++v) {
-    float* row = r.values.data() + static_cast<std::size_t>(v) * r.width;
-    for (int u = 0; u < r.width;) {
-      const int cx = cx0 + u, run = std::min(r.width - u, kLast - (cx & kLast) + 1);
-      if (!(grid.stampOfCell(cx, cy0 + v) < before)) std::fill_n(row + u, run, 0.0F);
-      u += run;
-    }
-  }
+  keepOldMap(
+      r, [&](int cx, int cy) { return grid.stampOfCell(cx, cy); }, before);
   return r;
 }
 
-std::vector<Eigen::Vector2f> endpointsOnOldMap(const TiledGrid& grid,
+std::vector<Eigen::Vector2f> endpointsOnOldMap(const CellStamp& stampOf, double resolution,
                                                const std::vector<Eigen::Vector2f>& body,
                                                const Pose2& pose, int stride, double before) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta), inverse = 1.0 / resolution;
   std::vector<Eigen::Vector2f> old;
   for (std::size_t i = 0; i < body.size(); i += static_cast<std::size_t>(std::max(1, stride))) {
     const Eigen::Vector2f& p = body[i];
-    const Eigen::Vector2i cell =
-        grid.cellOf(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
-    if (grid.stampOfCell(cell.x(), cell.y()) < before) old.push_back(p);
+    const int cx = static_cast<int>(std::floor((pose.x + c * p.x() - s * p.y()) * inverse));
+    const int cy = static_cast<int>(std::floor((pose.y + s * p.x() + c * p.y()) * inverse));
+    if (stampOf(cx, cy) < before) old.push_back(p);
   }
   return old;
 }

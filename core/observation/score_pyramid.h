@@ -9,6 +9,7 @@
 // 2^h × 2^h block of cells [cx, cx + 2^h) × [cy, cy + 2^h), so that the sum of level h
 // under a scan's endpoints bounds the score of every translation of that block.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,17 +41,23 @@ struct ScoreRaster {
 ScoreRaster likelihoodScores(const TiledGrid& grid, double sigma, int cx0, int cy0, int width,
                              int height);
 
-// The old map of `grid` as scores: likelihoodScores() in the cells of tiles whose revisit
-// stamp (TiledGrid::stampOfCell, metres of odometry) is below `before`, 0 in every other
-// cell — map the robot was last near long ago, without what it wrote since (the loop
-// closure's reference, Hess et al. ICRA 2016 §V: match against submaps finished long
-// before, not against the one being built).
+// Revisit stamp of world cell (cx, cy): metres of odometry travelled when the robot was
+// last near it (mapping/tiled_grid.h, mapping/revisit_stamps.h), +∞ where it never was.
+using CellStamp = std::function<float(int cx, int cy)>;
+
+// Zeroes every cell of `r` whose stamp is not below `before` (m): what is left is the old
+// map, the part the robot was last near long ago (the loop closure's reference, Hess et
+// al. ICRA 2016 §V: match against submaps finished long before, not the one being built).
+void keepOldMap(ScoreRaster& r, const CellStamp& stampOf, double before);
+
+// The old map of `grid` as scores: likelihoodScores() in the cells of tiles stamped
+// before `before` (TiledGrid::stampOfCell), 0 elsewhere.
 ScoreRaster oldMapScores(const TiledGrid& grid, double sigma, double before, int cx0, int cy0,
                          int width, int height);
 
-// Every `stride`-th endpoint of `body` (body frame) that, seen from `pose`, falls in a tile
-// stamped before `before` (old map), in body frame.
-std::vector<Eigen::Vector2f> endpointsOnOldMap(const TiledGrid& grid,
+// Every `stride`-th endpoint of `body` (body frame, metres) that, seen from `pose` (body →
+// world), falls in a cell (floor(world / resolution)) stamped before `before`.
+std::vector<Eigen::Vector2f> endpointsOnOldMap(const CellStamp& stampOf, double resolution,
                                                const std::vector<Eigen::Vector2f>& body,
                                                const Pose2& pose, int stride, double before);
 

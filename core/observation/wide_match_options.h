@@ -33,7 +33,7 @@ void addWideMatchRows(OptionTable<T>& t) {
 }
 
 // The loop-closing rows (branch_bound_matcher.h: oldMapMatch), for an options struct with
-// members wideOldMap and wideOldMapMargin.
+// members wideOldMap, wideOldMapMargin and wideOldMapWindow.
 template <class T>
 void addOldMapRows(OptionTable<T>& t) {
   t.add("wideOldMap", &T::wideOldMap, "", unbounded(),
@@ -41,6 +41,8 @@ void addOldMapRows(OptionTable<T>& t) {
         "wideRevisitDistance)");
   t.add("wideOldMapMargin", &T::wideOldMapMargin, "", closedRange(0, 1),
         "Take the old-map pose when its mean old-map score beats the local match's by this");
+  t.add("wideOldMapWindow", &T::wideOldMapWindow, "m", openClosed(0, 5),
+        "Half-width of the loop-closing search's translation window (drift since the place)");
 }
 
 }  // namespace pfslam

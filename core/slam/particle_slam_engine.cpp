@@ -133,10 +133,27 @@ void ParticleSlamEngine::wideRecover() {
   const bool atRevisit = before >= o.wideMatchBelow && revisitDue();
   if (before >= o.wideMatchBelow && !atRevisit) return;
   if (atRevisit) ++revisits_;
+  if (atRevisit && o.wideOldMap) {
+    closeLoop();
+    return;
+  }
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
   if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, w.pose) <= before) return;
   // x_i ← x_wide ⊕ (x_best⁻¹ ⊕ x_i): the cloud keeps its shape around the recovered pose.
   for (Pose2& p : poses) p = w.pose * Pose2::between(best, p);
+  ++wideRecoveries_;
+}
+
+void ParticleSlamEngine::closeLoop() {
+  const CorrelationOptions& o = options_.correlation;
+  auto& poses = filter_.states();
+  const Pose2 best = filter_.best();
+  WideMatchOptions wide = o.wide;
+  wide.linearWindow = o.wideOldMapWindow;
+  const OldMapMatch m = oldMapMatch(map_.grid(), stamps_, map_.preparedScan().hits, best, best,
+                                    wide, pathLength_ - o.wideRevisitDistance);
+  if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;
+  for (Pose2& p : poses) p = m.candidate.pose * Pose2::between(best, p);
   ++wideRecoveries_;
 }
 

@@ -55,6 +55,10 @@ class ParticleSlamEngine : public SlamEngine {
   // Whether the best particle's scan, leaving what it just visited, runs into map
   // visited long ago (at most once per CorrelationOptions::wideRevisitDistance).
   bool revisitDue();
+  // CorrelationOptions::wideOldMap at a revisit: the loop-closing match of the best
+  // particle on the old map (oldMapMatch); moves the cloud when it clearly beats the
+  // local match there.
+  void closeLoop();
   void resampleIfNeeded(std::size_t step, StepStats& stats);
   // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
   // texture-mapped at the best particle's pose at its time: interpolated between the

@@ -93,6 +93,8 @@ struct RbpfOptions {
   // accepted as above.
   bool wideOldMap = false;
   double wideOldMapMargin = 0.2;
+  double wideOldMapWindow = 3.0;  // m, half-width of its translation window (wide.linearWindow
+                                  // is the poor-match search's)
 
   // Improved proposal: poses sampled on a (2k+1)³ lattice around the match, steps in
   // metres and radians [llsamplerange/llsamplestep, lasamplerange/lasamplestep]; the

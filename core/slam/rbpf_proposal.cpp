@@ -67,6 +67,7 @@ void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector
                    double before, RefinedMatch& match, Pose2& priorCentre) {
   WideMatchOptions wide = o.wide;
   wide.beamStride = o.match.beamStride;
+  wide.linearWindow = o.wideOldMapWindow;
   const OldMapMatch m =
       oldMapMatch(field.grid(), o.sigma, endpoints, predicted, match.pose, wide, before);
   if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;

@@ -179,6 +179,41 @@ class TestWideMatcher : public QObject {
     QVERIFY(angleError(old.candidate.pose.theta, s.truth.theta) < 0.01);
     QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.2);
   }
+  void oldMapMatchOnThePfMap() {
+    // The revisit scene of the rbpf test on the pf engine's map and stamps (blocks of
+    // RevisitStamps, the same 1.6 m as a tile): old map east, drifted recent map west.
+    const auto world = test::pillaredCorridor();
+    const Pose2 drift{0.6, -0.2, 0.03}, truth{1.5, 0.1, 0.05};
+    OccupancyGrid grid;
+    RevisitStamps stamps;
+    const auto add = [&](const Pose2& p, const Pose2& at, double range, double stamp) {
+      PreparedScan scan;
+      scan.hits = test::castScan(world, p, 361, 2 * M_PI, range);
+      grid.integrate(scan, at);
+      stamps.stamp(scan.hits, at, stamp, 2.5);
+    };
+    for (const Pose2& p : {Pose2{4.0, 0.0, 0.0}, Pose2{6.0, 0.1, 0.0}, Pose2{8.0, 0.0, 0.0}})
+      add(p, p, 3.5, 0.0);
+    for (const Pose2& p : {Pose2{-7.0, 0.0, 3.1}, Pose2{-5.0, 0.1, 3.0}, Pose2{-3.0, 0.0, 3.1},
+                           Pose2{-1.0, -0.1, 0.0}, Pose2{0.5, 0.0, 0.0}})
+      add(p, drift * p, 3.0, 100.0);
+    const Pose2 drifted = drift * truth;
+    const auto scan = test::castScan(world, truth, 361, 2 * M_PI, 9.5);
+    const WideMatchResult whole = wideMatch(grid, scan, drifted, WideMatchOptions{});
+    const OldMapMatch old =
+        oldMapMatch(grid, stamps, scan, drifted, drifted, WideMatchOptions{}, 50.0);
+    const auto error = [&](const Pose2& p) { return std::hypot(p.x - truth.x, p.y - truth.y); };
+    qInfo(
+        "pf map: whole map %.3f m (mean %.2f); old map %.3f m %.4f rad (%zu endpoints, mean "
+        "%.2f, local's %.2f)",
+        error(whole.pose), whole.meanScore, error(old.candidate.pose),
+        angleError(old.candidate.pose.theta, truth.theta), old.endpoints.size(),
+        old.candidate.meanScore, old.localMeanScore);
+    QVERIFY(error(whole.pose) > 0.2);
+    QVERIFY(error(old.candidate.pose) < 0.075);
+    QVERIFY(angleError(old.candidate.pose.theta, truth.theta) < 0.01);
+    QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.2);
+  }
   void findsThePoseOnThePfMap() {
     // The pf engine's dense occupancy grid (smoothed raster scores): the pf engine's 9×9-cell,
     // ±1° correlation window cannot reach a pose 0.9 m and 26° off; the wide search does.

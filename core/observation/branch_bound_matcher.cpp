@@ -188,6 +188,21 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
 
 namespace {
 
+// The best mean score of `old` on `r` over the lattice around the local match `local`
+// (±OldMapMatch::kLocalCells cells, ±kLocalYawSteps of the wide lattice's yaw step): a
+// lattice maximum like the wide candidate, so that the comparison is between maxima (a
+// single pose's score against the maximum over the wide window would favour the wide
+// window by the cell quantisation alone).
+double localBest(const ScoreRaster& r, const std::vector<Eigen::Vector2f>& old, const Pose2& local,
+                 double resolution, const WideMatchLattice& wide) {
+  WideMatchOptions near;
+  near.linearWindow = OldMapMatch::kLocalCells * resolution;
+  near.angularStep = wide.yaws.size() > 1 ? std::abs(wide.yaws[1] - wide.yaws[0]) : 0.0;
+  near.angularWindow = OldMapMatch::kLocalYawSteps * near.angularStep;
+  if (near.angularStep <= 0.0) near.angularWindow = near.angularStep = 1.0;  // one yaw
+  return bruteForceMatch(r, wideMatchLattice(old, local, resolution, near), local).meanScore;
+}
+
 // oldMapMatch() given its endpoints on old map and `scores`(cx0, cy0, width, height), the
 // map's old-map score raster over a region.
 template <class Scores>
@@ -202,7 +217,7 @@ OldMapMatch matchOnOldMap(std::vector<Eigen::Vector2f> old, double resolution, c
   wideMatchRegion(lattice, cx0, cy0, width, height);
   const MaxPyramid pyramid(scores(cx0, cy0, width, height), wideMatchLevels(lattice));
   m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
-  m.localMeanScore = meanScoreAt(pyramid.level(0), m.endpoints, local, 1);
+  m.localMeanScore = localBest(pyramid.level(0), m.endpoints, local, resolution, lattice);
   return m;
 }
 

@@ -79,16 +79,19 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
 // scan against submaps finished long before, not against the one being built): the
 // endpoints that, seen from the local match's pose `local`, fall on old map (tiles stamped
 // before `before`, metres of odometry: TiledGrid::stampOfCell) are matched by the wide
-// search against the old map alone (oldMapScores()), and the local pose is scored on the
-// same raster with the same endpoints. Neither the drifted map written since the robot
-// left the place (it explains the scan best near the drifted pose) nor the endpoints that
-// look at it take part: scored with them, a corridor's recent walls would be slid along
-// its axis onto old walls. Means are over those endpoints (every beamStride-th of `body`).
+// search against the old map alone (oldMapScores()), and the local pose's neighbourhood
+// (±kLocalCells cells, ±kLocalYawSteps yaw steps: a lattice maximum like the candidate)
+// on the same raster with the same endpoints. Neither the drifted map written since the
+// robot left the place (it explains the scan best near the drifted pose) nor the
+// endpoints that look at it take part: scored with them, a corridor's recent walls would
+// be slid along its axis onto old walls. Means are over those endpoints (every
+// beamStride-th of `body`).
 struct OldMapMatch {
   static constexpr std::size_t kMinEndpoints = 20;  // fewer on old map: no match (means 0)
-  WideMatchResult candidate;                        // the lattice maximum of the old-map scores
-  double localMeanScore = 0.0;                      // the local match's pose on the same scores
-  std::vector<Eigen::Vector2f> endpoints;           // body frame: those on old map at `local`
+  static constexpr int kLocalCells = 2, kLocalYawSteps = 3;
+  WideMatchResult candidate;               // the lattice maximum of the old-map scores
+  double localMeanScore = 0.0;             // the best of the local neighbourhood on them
+  std::vector<Eigen::Vector2f> endpoints;  // body frame: those on old map at `local`
 };
 OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
                         const std::vector<Eigen::Vector2f>& body, const Pose2& guess,

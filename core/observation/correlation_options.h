@@ -59,7 +59,7 @@ struct CorrelationOptions {
   // cloud moves rigidly onto the wide pose when that mean score (occupancyScores(), in
   // [0, 1]) is higher by at least wideOldMapMargin. false = scored on the whole map.
   bool wideOldMap = false;
-  double wideOldMapMargin = 0.2;
+  double wideOldMapMargin = 0.1;
   double wideOldMapWindow = 3.0;  // m, half-width of its translation window (wide.linearWindow
                                   // is the poor-match search's)
   WideMatchOptions wide;

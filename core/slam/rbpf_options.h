@@ -92,7 +92,7 @@ struct RbpfOptions {
   // loop is not closed. false = the revisit's wide match is scored on the whole map and
   // accepted as above.
   bool wideOldMap = false;
-  double wideOldMapMargin = 0.2;
+  double wideOldMapMargin = 0.1;
   double wideOldMapWindow = 3.0;  // m, half-width of its translation window (wide.linearWindow
                                   // is the poor-match search's)
 

@@ -186,6 +186,69 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
   return branchAndBoundMatch(pyramid, lattice, guess);
 }
 
+namespace {
+
+// The best mean score of `old` on `r` over the lattice around the local match `local`
+// (±OldMapMatch::kLocalCells cells, ±kLocalYawSteps of the wide lattice's yaw step): a
+// lattice maximum like the wide candidate, so that the comparison is between maxima (a
+// single pose's score against the maximum over the wide window would favour the wide
+// window by the cell quantisation alone).
+double localBest(const ScoreRaster& r, const std::vector<Eigen::Vector2f>& old, const Pose2& local,
+                 double resolution, const WideMatchLattice& wide) {
+  WideMatchOptions near;
+  near.linearWindow = OldMapMatch::kLocalCells * resolution;
+  near.angularStep = wide.yaws.size() > 1 ? std::abs(wide.yaws[1] - wide.yaws[0]) : 0.0;
+  near.angularWindow = OldMapMatch::kLocalYawSteps * near.angularStep;
+  if (near.angularStep <= 0.0) near.angularWindow = near.angularStep = 1.0;  // one yaw
+  return bruteForceMatch(r, wideMatchLattice(old, local, resolution, near), local).meanScore;
+}
+
+// oldMapMatch() given its endpoints on old map and `scores`(cx0, cy0, width, height), the
+// map's old-map score raster over a region.
+template <class Scores>
+OldMapMatch matchOnOldMap(std::vector<Eigen::Vector2f> old, double resolution, const Pose2& guess,
+                          const Pose2& local, WideMatchOptions options, Scores&& scores) {
+  OldMapMatch m;
+  m.endpoints = std::move(old);
+  if (m.endpoints.size() < OldMapMatch::kMinEndpoints) return m;
+  options.beamStride = 1;  // the endpoints are strided already
+  const WideMatchLattice lattice = wideMatchLattice(m.endpoints, guess, resolution, options);
+  int cx0 = 0, cy0 = 0, width = 0, height = 0;
+  wideMatchRegion(lattice, cx0, cy0, width, height);
+  const MaxPyramid pyramid(scores(cx0, cy0, width, height), wideMatchLevels(lattice));
+  m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
+  m.localMeanScore = localBest(pyramid.level(0), m.endpoints, local, resolution, lattice);
+  return m;
+}
+
+}  // namespace
+
+OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
+                        const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                        const Pose2& local, const WideMatchOptions& options, double before) {
+  const CellStamp stampOf = [&](int cx, int cy) { return grid.stampOfCell(cx, cy); };
+  return matchOnOldMap(
+      endpointsOnOldMap(stampOf, grid.resolution(), body, local, options.beamStride, before),
+      grid.resolution(), guess, local, options, [&](int cx0, int cy0, int w, int h) {
+        return oldMapScores(grid, sigma, before, cx0, cy0, w, h);
+      });
+}
+
+OldMapMatch oldMapMatch(const OccupancyGrid& grid, const RevisitStamps& stamps,
+                        const std::vector<Eigen::Vector2f>& body, const Pose2& guess,
+                        const Pose2& local, const WideMatchOptions& options, double before) {
+  const double res = grid.resolution();
+  const CellStamp stampOf = [&](int cx, int cy) {
+    return stamps.stampAt((cx + 0.5) * res, (cy + 0.5) * res);
+  };
+  return matchOnOldMap(endpointsOnOldMap(stampOf, res, body, local, options.beamStride, before),
+                       res, guess, local, options, [&](int cx0, int cy0, int w, int h) {
+                         ScoreRaster r = occupancyScores(grid, cx0, cy0, w, h);
+                         keepOldMap(r, stampOf, before);
+                         return r;
+                       });
+}
+
 WideMatchResult wideMatch(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
                           const Pose2& guess, const WideMatchOptions& options) {
   const WideMatchLattice lattice = wideMatchLattice(body, guess, grid.resolution(), options);

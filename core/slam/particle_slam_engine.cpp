@@ -127,7 +127,6 @@ void ParticleSlamEngine::wideRecover() {
   const CorrelationOptions& o = options_.correlation;
   const auto& hits = map_.preparedScan().hits;
   const OccupancyGrid& grid = map_.grid();
-  auto& poses = filter_.states();
   const Pose2 best = filter_.best();
   const double before = nearOccupiedFraction(grid, hits, best);
   const bool atRevisit = before >= o.wideMatchBelow && revisitDue();
@@ -139,22 +138,24 @@ void ParticleSlamEngine::wideRecover() {
   }
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
   if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, w.pose) <= before) return;
-  // x_i ← x_wide ⊕ (x_best⁻¹ ⊕ x_i): the cloud keeps its shape around the recovered pose.
-  for (Pose2& p : poses) p = w.pose * Pose2::between(best, p);
+  moveCloud(best, w.pose);
+}
+
+void ParticleSlamEngine::moveCloud(const Pose2& best, const Pose2& recovered) {
+  // x_i ← x_rec ⊕ (x_best⁻¹ ⊕ x_i): the cloud keeps its shape around the recovered pose.
+  for (Pose2& p : filter_.states()) p = recovered * Pose2::between(best, p);
   ++wideRecoveries_;
 }
 
 void ParticleSlamEngine::closeLoop() {
   const CorrelationOptions& o = options_.correlation;
-  auto& poses = filter_.states();
   const Pose2 best = filter_.best();
   WideMatchOptions wide = o.wide;
   wide.linearWindow = o.wideOldMapWindow;
   const OldMapMatch m = oldMapMatch(map_.grid(), stamps_, map_.preparedScan().hits, best, best,
                                     wide, pathLength_ - o.wideRevisitDistance);
   if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;
-  for (Pose2& p : poses) p = m.candidate.pose * Pose2::between(best, p);
-  ++wideRecoveries_;
+  moveCloud(best, m.candidate.pose);
 }
 
 bool ParticleSlamEngine::revisitDue() {

@@ -59,6 +59,9 @@ class ParticleSlamEngine : public SlamEngine {
   // particle on the old map (oldMapMatch); moves the cloud when it clearly beats the
   // local match there.
   void closeLoop();
+  // Moves every particle rigidly so that `best` lands on `recovered` (a wide or
+  // loop-closing match) and counts a recovery.
+  void moveCloud(const Pose2& best, const Pose2& recovered);
   void resampleIfNeeded(std::size_t step, StepStats& stats);
   // RGB-D and stereo frames: no SLAM update (StepStats::updated stays false). A frame is
   // texture-mapped at the best particle's pose at its time: interpolated between the

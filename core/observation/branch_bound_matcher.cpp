@@ -21,9 +21,21 @@ float sumAt(const ScoreRaster& r, const std::vector<Eigen::Vector2i>& cells, int
   return sum;
 }
 
+// Translations within `radius` cells (Chebyshev) of (dx, dy), every yaw: the poses a
+// runner-up search leaves out (radius < 0: none).
+struct Exclusion {
+  int dx = 0, dy = 0, radius = -1;
+  // Whether every translation of the 2^h block at (x, y) is excluded.
+  bool covers(int x, int y, int side) const {
+    return radius >= 0 && x >= dx - radius && x + side - 1 <= dx + radius && y >= dy - radius &&
+           y + side - 1 <= dy + radius;
+  }
+};
+
 class Search {
  public:
-  Search(const MaxPyramid& p, const WideMatchLattice& l) : pyramid_(p), lattice_(l) {}
+  Search(const MaxPyramid& p, const WideMatchLattice& l, Exclusion e = {})
+      : pyramid_(p), lattice_(l), exclusion_(e) {}
 
   void run(std::vector<Node> roots) {
     std::sort(roots.begin(), roots.end(),
@@ -38,6 +50,7 @@ class Search {
  private:
   void expand(const Node& n) {
     if (found_ && n.bound <= best_.bound) return;
+    if (exclusion_.covers(n.dx, n.dy, 1 << n.height)) return;
     if (n.height == 0) {
       best_ = n;
       found_ = true;
@@ -62,6 +75,7 @@ class Search {
 
   const MaxPyramid& pyramid_;
   const WideMatchLattice& lattice_;
+  Exclusion exclusion_;
   Node best_;
   bool found_ = false;
   long scored_ = 0;
@@ -127,11 +141,13 @@ void wideMatchRegion(const WideMatchLattice& l, int& cx0, int& cy0, int& width, 
   height = l.maxCell.y() - l.minCell.y() + 2 * l.window + 1;
 }
 
-WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLattice& l,
-                                    const Pose2& guess) {
+namespace {
+
+WideMatchResult searchLattice(const MaxPyramid& pyramid, const WideMatchLattice& l,
+                              const Pose2& guess, Exclusion exclusion) {
   const int top = std::min(pyramid.levels(), wideMatchLevels(l)) - 1;
   const int side = 1 << top, w = l.window;
-  Search search(pyramid, l);
+  Search search(pyramid, l, exclusion);
   std::vector<Node> roots;
   for (int j = 0; j < static_cast<int>(l.yaws.size()); ++j) {
     const auto& cells = l.cells[static_cast<std::size_t>(j)];
@@ -148,6 +164,23 @@ WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLa
   WideMatchResult r = resultOf(l, guess, b.yaw, b.dx, b.dy, b.bound);
   r.nodesScored = search.scored();
   return r;
+}
+
+}  // namespace
+
+WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLattice& l,
+                                    const Pose2& guess) {
+  return searchLattice(pyramid, l, guess, Exclusion{});
+}
+
+WideMatchResult runnerUpMatch(const MaxPyramid& pyramid, const WideMatchLattice& l,
+                              const Pose2& guess, const Pose2& best, double distance) {
+  const double inverse = 1.0 / l.resolution;
+  Exclusion e;
+  e.dx = static_cast<int>(std::lround((best.x - guess.x) * inverse));
+  e.dy = static_cast<int>(std::lround((best.y - guess.y) * inverse));
+  e.radius = static_cast<int>(std::floor(distance * inverse + 1e-9));
+  return searchLattice(pyramid, l, guess, e);
 }
 
 WideMatchResult bruteForceMatch(const ScoreRaster& raster, const WideMatchLattice& l,
@@ -217,6 +250,9 @@ OldMapMatch matchOnOldMap(std::vector<Eigen::Vector2f> old, double resolution, c
   wideMatchRegion(lattice, cx0, cy0, width, height);
   const MaxPyramid pyramid(scores(cx0, cy0, width, height), wideMatchLevels(lattice));
   m.candidate = branchAndBoundMatch(pyramid, lattice, guess);
+  m.runnerUpMeanScore =
+      runnerUpMatch(pyramid, lattice, guess, m.candidate.pose, OldMapMatch::kDistinctDistance)
+          .meanScore;
   m.localMeanScore = localBest(pyramid.level(0), m.endpoints, local, resolution, lattice);
   return m;
 }

@@ -16,6 +16,7 @@
 // between equal scores: the first found).
 //
 // Frames: endpoints in the body frame (metres), poses body → world.
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,6 +66,15 @@ void wideMatchRegion(const WideMatchLattice& lattice, int& cx0, int& cy0, int& w
 WideMatchResult branchAndBoundMatch(const MaxPyramid& pyramid, const WideMatchLattice& lattice,
                                     const Pose2& guess);
 
+// The runner-up of the same search: the exact lattice maximum among the poses whose
+// translation is more than `distance` metres (per axis, rounded down to whole cells) from
+// `best`'s, at any yaw. A place that matches as well elsewhere in the window (a corridor's
+// length, a row of equal rooms) is ambiguous (Olson ICRA 2009 §VI; Olson, "Recognizing
+// places using spectrally clustered local matches", RAS 2009: accept a match only when it
+// is unique).
+WideMatchResult runnerUpMatch(const MaxPyramid& pyramid, const WideMatchLattice& lattice,
+                              const Pose2& guess, const Pose2& best, double distance);
+
 // Every lattice pose scored at full resolution (for tests and benchmarks).
 WideMatchResult bruteForceMatch(const ScoreRaster& raster, const WideMatchLattice& lattice,
                                 const Pose2& guess);
@@ -89,9 +99,17 @@ WideMatchResult wideMatch(const TiledGrid& grid, double sigma,
 struct OldMapMatch {
   static constexpr std::size_t kMinEndpoints = 20;  // fewer on old map: no match (means 0)
   static constexpr int kLocalCells = 2, kLocalYawSteps = 3;
-  WideMatchResult candidate;               // the lattice maximum of the old-map scores
-  double localMeanScore = 0.0;             // the best of the local neighbourhood on them
-  std::vector<Eigen::Vector2f> endpoints;  // body frame: those on old map at `local`
+  static constexpr double kDistinctDistance = 0.5;  // m: a runner-up is this far or farther
+  WideMatchResult candidate;                        // the lattice maximum of the old-map scores
+  double runnerUpMeanScore = 0.0;                   // runnerUpMatch() of it, kDistinctDistance away
+  double localMeanScore = 0.0;                      // the best of the local neighbourhood on them
+  std::vector<Eigen::Vector2f> endpoints;           // body frame: those on old map at `local`
+  // The loop closes when the candidate beats by `margin` both the local match and every
+  // pose kDistinctDistance or farther from it: better than where the robot thinks it is,
+  // and unique in the window (a false closure slides along a corridor or onto a twin).
+  bool closes(double margin) const {
+    return candidate.meanScore - std::max(localMeanScore, runnerUpMeanScore) >= margin;
+  }
 };
 OldMapMatch oldMapMatch(const TiledGrid& grid, double sigma,
                         const std::vector<Eigen::Vector2f>& body, const Pose2& guess,

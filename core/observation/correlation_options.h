@@ -57,7 +57,8 @@ struct CorrelationOptions {
   // endpoints on old map (blocks stamped more than wideRevisitDistance ago) are matched by
   // the wide search against the old map only, and its local pose on the same scores; the
   // cloud moves rigidly onto the wide pose when that mean score (occupancyScores(), in
-  // [0, 1]) is higher by at least wideOldMapMargin. false = scored on the whole map.
+  // [0, 1]) is higher by at least wideOldMapMargin than both the local pose's and that of
+  // the best pose 0.5 m or more away (OldMapMatch::closes). false = scored on the whole map.
   bool wideOldMap = false;
   double wideOldMapMargin = 0.1;
   double wideOldMapWindow = 3.0;  // m, half-width of its translation window (wide.linearWindow

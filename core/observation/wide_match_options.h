@@ -40,7 +40,8 @@ void addOldMapRows(OptionTable<T>& t) {
         "At a revisit, score the wide search against the old map only (stamped before "
         "wideRevisitDistance)");
   t.add("wideOldMapMargin", &T::wideOldMapMargin, "", closedRange(0, 1),
-        "Take the old-map pose when its mean old-map score beats the local match's by this");
+        "Take the old-map pose when its mean old-map score beats by this the local match's and "
+        "any pose 0.5 m or more away");
   t.add("wideOldMapWindow", &T::wideOldMapWindow, "m", openClosed(0, 5),
         "Half-width of the loop-closing search's translation window (drift since the place)");
 }

@@ -154,7 +154,7 @@ void ParticleSlamEngine::closeLoop() {
   wide.linearWindow = o.wideOldMapWindow;
   const OldMapMatch m = oldMapMatch(map_.grid(), stamps_, map_.preparedScan().hits, best, best,
                                     wide, pathLength_ - o.wideRevisitDistance);
-  if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;
+  if (!m.closes(o.wideOldMapMargin)) return;
   moveCloud(best, m.candidate.pose);
 }
 

@@ -57,7 +57,7 @@ class ParticleSlamEngine : public SlamEngine {
   bool revisitDue();
   // CorrelationOptions::wideOldMap at a revisit: the loop-closing match of the best
   // particle on the old map (oldMapMatch); moves the cloud when it clearly beats the
-  // local match there.
+  // local match and every distinct pose there (OldMapMatch::closes).
   void closeLoop();
   // Moves every particle rigidly so that `best` lands on `recovered` (a wide or
   // loop-closing match) and counts a recovery.

@@ -87,8 +87,10 @@ struct RbpfOptions {
   // against the old map only, and the local pose is scored on the same old-map scores;
   // the wide pose (refined with those endpoints) replaces the local match when its mean
   // old-map score (exp(−d²/2σ²) per endpoint, in [0, 1]) is higher by at least
-  // wideOldMapMargin (0: any gain; 1: never). Without it the map written since the robot
-  // left the place, drifted with it, explains the scan best near the drifted pose and the
+  // wideOldMapMargin (0: any gain; 1: never) than both the local match's and that of the
+  // best pose 0.5 m or more from it (OldMapMatch::closes: the place must be unique in the
+  // window, not one point of a corridor or one of two twin rooms). Without it the map written since
+  // the robot left the place, drifted with it, explains the scan best near the drifted pose and the
   // loop is not closed. false = the revisit's wide match is scored on the whole map and
   // accepted as above.
   bool wideOldMap = false;

@@ -60,7 +60,8 @@ void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f
 
 // The loop closure of a revisit (rbpf_options.h: wideOldMap): the wide search and the
 // local match scored on the old map alone; when the wide pose's old-map score is higher
-// by wideOldMapMargin it replaces `match`, refined with the endpoints on old map only
+// by wideOldMapMargin than the local match's and than any distinct pose's (OldMapMatch::
+// closes) it replaces `match`, refined with the endpoints on old map only
 // (with all of them, those near the drifted recent map would pull it back).
 void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
                    const Pose2& predicted, const Eigen::Vector3d& prior, const RbpfOptions& o,
@@ -70,7 +71,7 @@ void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector
   wide.linearWindow = o.wideOldMapWindow;
   const OldMapMatch m =
       oldMapMatch(field.grid(), o.sigma, endpoints, predicted, match.pose, wide, before);
-  if (m.candidate.meanScore - m.localMeanScore < o.wideOldMapMargin) return;
+  if (!m.closes(o.wideOldMapMargin)) return;
   const RefinedMatch r = refineScan(field, m.endpoints, m.candidate.pose, o.match, prior);
   if (!r.ok) return;
   match = r;

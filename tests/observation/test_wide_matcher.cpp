@@ -35,6 +35,24 @@ ScoreRaster randomRaster(int cx0, int cy0, int w, int h, std::mt19937& rng) {
   return r;
 }
 
+// The best lattice score among poses more than `radius` cells (per axis) from the
+// translation (ex, ey), scored at full resolution.
+float bruteForceRunnerUp(const ScoreRaster& r, const WideMatchLattice& l, int ex, int ey,
+                         int radius) {
+  float best = 0.0F;
+  for (const auto& cells : l.cells) {
+    for (int dy = -l.window; dy <= l.window; ++dy) {
+      for (int dx = -l.window; dx <= l.window; ++dx) {
+        if (std::abs(dx - ex) <= radius && std::abs(dy - ey) <= radius) continue;
+        float sum = 0.0F;
+        for (const Eigen::Vector2i& c : cells) sum += r.at(c.x() + dx, c.y() + dy);
+        best = std::max(best, sum);
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 class TestWideMatcher : public QObject {
@@ -79,6 +97,37 @@ class TestWideMatcher : public QObject {
       QCOMPARE(bb.pose.x, bf.pose.x);
       QCOMPARE(bb.pose.y, bf.pose.y);
       QCOMPARE(bb.pose.theta, bf.pose.theta);
+    }
+  }
+  void runnerUpEqualsBruteForceOutsideTheExcludedSquare() {
+    // runnerUpMatch(): the exact maximum over the lattice poses outside the square of
+    // ±⌊distance / r⌋ cells around the best one, at every yaw.
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<float> u(-1.5F, 1.5F);
+      std::vector<Eigen::Vector2f> body(25);
+      for (auto& p : body) p = {u(rng), u(rng)};
+      const Pose2 guess{0.3, -0.2, 0.4};
+      WideMatchOptions o;
+      o.linearWindow = 0.5;  // ±10 cells
+      o.angularWindow = 0.06;
+      o.angularStep = 0.02;
+      const WideMatchLattice lattice = wideMatchLattice(body, guess, 0.05, o);
+      int cx0, cy0, w, h;
+      wideMatchRegion(lattice, cx0, cy0, w, h);
+      const ScoreRaster raster = randomRaster(cx0, cy0, w, h, rng);
+      const MaxPyramid pyramid(raster, wideMatchLevels(lattice));
+      const WideMatchResult best = branchAndBoundMatch(pyramid, lattice, guess);
+      const double distance = 0.1 + 0.02 * seed;  // 3 to 9 cells
+      const WideMatchResult second = runnerUpMatch(pyramid, lattice, guess, best.pose, distance);
+      const int ex = static_cast<int>(std::lround((best.pose.x - guess.x) / 0.05));
+      const int ey = static_cast<int>(std::lround((best.pose.y - guess.y) / 0.05));
+      const int radius = static_cast<int>(std::floor(distance / 0.05 + 1e-9));
+      QCOMPARE(static_cast<float>(second.score),
+               bruteForceRunnerUp(raster, lattice, ex, ey, radius));
+      QVERIFY(second.score < best.score);
+      QVERIFY(std::abs(second.pose.x - best.pose.x) > radius * 0.05 - 1e-9 ||
+              std::abs(second.pose.y - best.pose.y) > radius * 0.05 - 1e-9);
     }
   }
   void equalsBruteForceOnAMappedRoom() {
@@ -178,6 +227,31 @@ class TestWideMatcher : public QObject {
     QVERIFY(error(old.candidate.pose) < 0.075);
     QVERIFY(angleError(old.candidate.pose.theta, s.truth.theta) < 0.01);
     QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.2);
+    // The pillars make the place unique: nothing 0.5 m or farther away comes close.
+    QVERIFY(old.candidate.meanScore - old.runnerUpMeanScore > 0.2);
+    QVERIFY(old.closes(0.1));
+  }
+  void oldMapMatchDoesNotCloseInAFeaturelessCorridor() {
+    // The same revisit in a corridor without pillars: on the old map the candidate corrects
+    // the drift across the corridor (it beats the local match by far), but it can slide
+    // along the corridor's axis, where a pose 0.5 m or more away explains the endpoints as
+    // well. The margin over the local match alone would close the loop at an arbitrary
+    // place along the axis (MIT CSAIL seed 4: a 2.4 m closure with the runner-up 0.02
+    // below the candidate); the test of uniqueness refuses it.
+    TiledGridParams params;
+    params.maxDistance = 0.15;
+    const test::RevisitScene s =
+        test::revisitScene({0.6, -0.2, 0.03}, params, test::corridor(60.0, 1.0));
+    const LikelihoodField field(s.map, 0.05);
+    const RefinedMatch local = refineScan(field, s.scan, s.drifted, ScanRefinerOptions{});
+    const OldMapMatch old =
+        oldMapMatch(s.map, 0.05, s.scan, s.drifted, local.pose, WideMatchOptions{}, s.before);
+    qInfo("corridor: %zu old endpoints, candidate %.3f, runner-up %.3f, local %.3f",
+          old.endpoints.size(), old.candidate.meanScore, old.runnerUpMeanScore, old.localMeanScore);
+    QVERIFY(old.endpoints.size() >= OldMapMatch::kMinEndpoints);
+    QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.1);
+    QVERIFY(old.candidate.meanScore - old.runnerUpMeanScore < 0.05);
+    QVERIFY(!old.closes(0.1));
   }
   void oldMapMatchOnThePfMap() {
     // The revisit scene of the rbpf test on the pf engine's map and stamps (blocks of
@@ -213,6 +287,7 @@ class TestWideMatcher : public QObject {
     QVERIFY(error(old.candidate.pose) < 0.075);
     QVERIFY(angleError(old.candidate.pose.theta, truth.theta) < 0.01);
     QVERIFY(old.candidate.meanScore - old.localMeanScore > 0.2);
+    QVERIFY(old.closes(0.1));
   }
   void findsThePoseOnThePfMap() {
     // The pf engine's dense occupancy grid (smoothed raster scores): the pf engine's 9×9-cell,

@@ -117,7 +117,8 @@ inline std::vector<Segment> pillaredCorridor() {
 // true one; stamp 100 m). It is now at `truth`, where the two meet, believing it is at
 // `drifted`; its scan (9.5 m range, to the east end wall) sees more of the recent, drifted map than
 // of the old one. Map stamped before `before` (m) is the old map. The old map is seen within 3.5 m,
-// the recent one within 3 m; both stamp the tiles of endpoints within 2.5 m.
+// the recent one within 3 m; both stamp the tiles of endpoints within 2.5 m. `world` may
+// replace the pillared corridor (the poses stay those above).
 struct RevisitScene {
   TiledGrid map;
   Pose2 truth, drifted;
@@ -125,8 +126,8 @@ struct RevisitScene {
   double before = 50.0;
 };
 
-inline RevisitScene revisitScene(const Pose2& drift, const TiledGridParams& params = {}) {
-  const auto world = pillaredCorridor();
+inline RevisitScene revisitScene(const Pose2& drift, const TiledGridParams& params = {},
+                                 const std::vector<Segment>& world = pillaredCorridor()) {
   RevisitScene s{TiledGrid(params), {1.5, 0.1, 0.05}, {}, {}};
   const auto add = [&](const Pose2& truePose, const Pose2& at, double range, double stamp) {
     s.map.setWriteStamp(stamp, 2.5);

@@ -18,6 +18,8 @@ const OptionTable<MotionOptions>& motionOptionTable() {
           "Increments below this and stationaryRotation are applied without noise");
     t.add("stationaryRotation", &M::stationaryRotation, "rad", n,
           "Rotation threshold of a stationary increment");
+    t.add("directionTranslation", &M::directionTranslation, "m", n,
+          "Increments shorter than this have no direction of travel (rot1 = 0, all turn in rot2)");
     return t;
   }();
   return table;

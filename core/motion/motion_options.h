@@ -24,6 +24,11 @@ struct MotionOptions {
   // particles do not diffuse while the robot stands (report 002).
   double stationaryTranslation = 1e-4;  // m
   double stationaryRotation = 1e-4;     // rad
+  // Increments shorter than this have no direction of travel: rot1 = 0 and the whole
+  // turn is rot2 (as ROS amcl's odometry model, 1 cm). Read as atan2(δy, δx), the
+  // millimetres a robot slips sideways while it turns on the spot would be a quarter
+  // turn, and α1 would draw heading noise for it.
+  double directionTranslation = 0.01;  // m
 };
 
 // The schema rows (keys relative to the "motion" object).

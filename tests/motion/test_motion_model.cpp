@@ -73,6 +73,37 @@ class TestMotionModel : public QObject {
     QVERIFY(std::abs(sumX2 / n / expectedVarX - 1.0) < 0.05);
     QVERIFY(std::abs(std::sqrt(sumT2 / n) - 0.01) < 0.0005);
   }
+  void backwardAndSidewaysStepsDrawTheNoiseOfTheirSmallTurn() {
+    // Heading noise from rotation alone (α1 = 0.1: σ = 0.32 × the turn). A step of 5 cm
+    // backwards, or 2 mm sideways while turning in place by 0.1 rad (the jitter of a
+    // robot turning on the spot), turns the robot by 0 and 0.1 rad; read as atan2(δy, δx)
+    // they would be half and quarter turns, with σ_θ ≈ 1.4 and 0.7 rad.
+    MotionOptions o;
+    o.alpha1 = 0.1;
+    const auto headingSpread = [&](const Pose2& inc) {
+      double sum2 = 0.0;
+      const int n = 4000;
+      for (int i = 0; i < n; ++i) {
+        RandomStream r(5, 0, i);
+        const double e =
+            std::remainder(sampleIncrement(inc, o, r).theta - inc.theta, 2.0 * std::numbers::pi);
+        sum2 += e * e;
+      }
+      return std::sqrt(sum2 / n);
+    };
+    const double backward = headingSpread({-0.05, 0.0, 0.0});
+    const double sideways = headingSpread({0.0, 0.002, 0.1});
+    const double forwardTurn = headingSpread({0.0, 0.0, 0.1});  // rot1 = 0: all in rot2
+    qInfo("heading σ: backward %.4f, sideways while turning %.4f, turning %.4f rad", backward,
+          sideways, forwardTurn);
+    QVERIFY(backward < 1e-9);  // a straight step: no turn, no rotation noise
+    // 2 mm is below directionTranslation (1 cm): rot1 = 0, the 0.1 rad turn is rot2.
+    QVERIFY(std::abs(sideways - forwardTurn) < 1e-9);
+    QVERIFY(std::abs(forwardTurn - std::sqrt(0.1) * 0.1) < 0.003);
+    // A step of 2 cm at 45° does have a direction: rot1 = rot2 = π/4 and back.
+    const double diagonal = headingSpread({0.02, 0.02, 0.0});
+    QVERIFY(std::abs(diagonal - std::sqrt(0.1) * std::sqrt(2.0) * std::numbers::pi / 4) < 0.01);
+  }
   void stationaryIncrementsStayNoiseFree() {
     MotionOptions o;
     o.sigmaX = o.sigmaY = o.sigmaTheta = 0.1;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 #include "common/error.h"
 #include "mapping/bresenham.h"
@@ -9,20 +10,25 @@
 namespace pfslam {
 namespace {
 
+constexpr int kTileMask = OccupancyGrid::kTileSide - 1;
+
 float logit(double p) {
   return static_cast<float>(std::log(p / (1.0 - p)));
 }
 
-// A std::bad_alloc of the grid's buffers, reported with what was being allocated.
+// A std::bad_alloc of the grid's storage, reported with what was being allocated.
 [[noreturn]] void throwGridTooLarge(int width, int height, double resolution) {
-  const double cells = static_cast<double>(width) * height;
   throw ResourceError("cannot allocate an occupancy grid of " + std::to_string(width) + " x " +
-                      std::to_string(height) + " cells (" + std::to_string(cells * 7.0 / 1e6) +
-                      " MB at " + std::to_string(resolution) +
-                      " m per cell): coarsen mapping.resolution or lower --max-memory's estimate");
+                      std::to_string(height) + " cells at " + std::to_string(resolution) +
+                      " m per cell: coarsen mapping.resolution or lower --max-memory's estimate");
 }
 
+// The raster of a place where no tile exists: every cell unknown, no occupied cell.
+const std::array<std::uint8_t, OccupancyGrid::kRasterCells> kZeroRaster{};
+
 }  // namespace
+
+const std::uint8_t* const OccupancyGrid::zeroRaster_ = kZeroRaster.data();
 
 OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2d& centre)
     : options_(options),
@@ -31,21 +37,83 @@ OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2
       freeLogOdds_(logit(options.freeThreshold)) {
   const int side = std::max(1, static_cast<int>(std::ceil(options.initialSize / resolution_)));
   // Origins are whole multiples of the resolution so that grown grids stay aligned.
+  colBase_ = static_cast<int>(std::floor(centre.x() / resolution_)) - side / 2;
+  rowBase_ = static_cast<int>(std::floor(centre.y() / resolution_)) - side / 2;
   originX_ = (std::floor(centre.x() / resolution_) - side / 2) * resolution_;
   originY_ = (std::floor(centre.y() / resolution_) - side / 2) * resolution_;
   width_ = height_ = side;
-  try {
-    logOdds_.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
-    raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
-    rebuildSmoothed();
-  } catch (const std::bad_alloc&) {
-    throwGridTooLarge(width_, height_, resolution_);
-  }
+  resizeTable();
 }
 
 Eigen::Vector2i OccupancyGrid::cellOf(double x, double y) const {
   return {static_cast<int>(std::floor((x - originX_) / resolution_)),
           static_cast<int>(std::floor((y - originY_) / resolution_))};
+}
+
+OccupancyGrid::Tile& OccupancyGrid::tileForWrite(int X, int Y) {
+  const int tx = (X >> kTileShift) - tableX0_, ty = (Y >> kTileShift) - tableY0_;
+  const std::size_t at = static_cast<std::size_t>(ty) * tablesX_ + tx;
+  if (!tiles_[at]) {
+    try {
+      owned_.reserve(owned_.size() + 1);
+      owned_.push_back(std::make_unique<Tile>());
+    } catch (const std::bad_alloc&) {
+      throwGridTooLarge(width_, height_, resolution_);
+    }
+    Tile* t = owned_.back().get();
+    tiles_[at] = t;
+    binaryTable_[at] = t->raster.data();
+    smoothedTable_[at] = t->smoothed.data();
+  }
+  return *tiles_[at];
+}
+
+void OccupancyGrid::resizeTable() {
+  const int reach = kHalo + 1;  // cells beyond the grid that its rasters can reach
+  const int x0 = (colBase_ - reach) >> kTileShift, y0 = (rowBase_ - reach) >> kTileShift;
+  const int x1 = (colBase_ + width_ + reach) >> kTileShift;
+  const int y1 = (rowBase_ + height_ + reach) >> kTileShift;
+  const int nx = x1 - x0 + 1, ny = y1 - y0 + 1;
+  if (x0 == tableX0_ && y0 == tableY0_ && nx == tablesX_ && ny == tablesY_) return;
+  std::vector<Tile*> table;
+  std::vector<const std::uint8_t*> binary, smoothed;
+  try {
+    const std::size_t n = static_cast<std::size_t>(nx) * ny;
+    table.assign(n, nullptr);
+    binary.assign(n, zeroRaster_);
+    smoothed.assign(n, zeroRaster_);
+  } catch (const std::bad_alloc&) {
+    throwGridTooLarge(width_, height_, resolution_);
+  }
+  // The table only grows, so every tile finds a place; the tiles themselves stay put.
+  for (int ty = 0; ty < tablesY_; ++ty) {
+    for (int tx = 0; tx < tablesX_; ++tx) {
+      Tile* t = tiles_[static_cast<std::size_t>(ty) * tablesX_ + tx];
+      if (!t) continue;
+      const std::size_t at =
+          static_cast<std::size_t>(ty + tableY0_ - y0) * nx + (tx + tableX0_ - x0);
+      table[at] = t;
+      binary[at] = t->raster.data();
+      smoothed[at] = t->smoothed.data();
+    }
+  }
+  tiles_.swap(table);
+  binaryTable_.swap(binary);
+  smoothedTable_.swap(smoothed);
+  tableX0_ = x0;
+  tableY0_ = y0;
+  tablesX_ = nx;
+  tablesY_ = ny;
+}
+
+float OccupancyGrid::logOdds(int col, int row) const {
+  const int X = col + colBase_, Y = row + rowBase_;
+  const Tile* t = findTile(X, Y);
+  return t ? t->logOdds[localIndex(X & kTileMask, Y & kTileMask)] : 0.0F;
+}
+
+const OccupancyGrid::Tile* OccupancyGrid::tileOfCell(int col, int row) const {
+  return findTile(col + colBase_, row + rowBase_);
 }
 
 double OccupancyGrid::probability(int col, int row) const {
@@ -60,34 +128,53 @@ CellState OccupancyGrid::state(int col, int row) const {
 }
 
 void OccupancyGrid::addLogOdds(int col, int row, float delta) {
-  float& l = logOdds_[index(col, row)];
-  l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin),
-                 static_cast<float>(options_.logOddsMax));
-  const std::size_t at = rasterCell(col, row);
-  const std::uint8_t occupied = l > occupiedLogOdds_ ? 1 : 0;
-  if (occupied == raster_[at]) return;
-  raster_[at] = occupied;
-  updateNeighbourhood(at, occupied ? 1 : -1);
+  addLattice(col + colBase_, row + rowBase_, delta);
 }
 
-void OccupancyGrid::updateNeighbourhood(std::size_t at, int delta) {
-  const std::ptrdiff_t stride = rasterStride();
-  for (std::ptrdiff_t dr = -stride; dr <= stride; dr += stride) {
-    for (std::ptrdiff_t dc = -1; dc <= 1; ++dc) {
-      const std::size_t n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(at) + dr + dc);
-      occupiedAround_[n] = static_cast<std::uint8_t>(occupiedAround_[n] + delta);
-      smoothed_[n] = raster_[n] ? 2 : (occupiedAround_[n] > 0 ? 1 : 0);
+void OccupancyGrid::addLattice(int X, int Y, float delta) {
+  updateCell(tileForWrite(X, Y), X, Y, delta);
+}
+
+void OccupancyGrid::updateCell(Tile& t, int X, int Y, float delta) {
+  const int lx = X & kTileMask, ly = Y & kTileMask;
+  float& l = t.logOdds[localIndex(lx, ly)];
+  l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin),
+                 static_cast<float>(options_.logOddsMax));
+  const std::uint8_t occupied = l > occupiedLogOdds_ ? 1 : 0;
+  if (occupied == t.raster[rasterIndex(lx, ly)]) return;
+  setRaster(X, Y, occupied, false);
+  updateNeighbourhood(X, Y, occupied ? 1 : -1);
+}
+
+void OccupancyGrid::setRaster(int X, int Y, std::uint8_t value, bool smoothed) {
+  const int lx = X & kTileMask, ly = Y & kTileMask;
+  // The neighbour (in x, in y) whose halo holds this cell, if any: kHalo < kTileSide / 2.
+  const int ox = lx < kHalo ? -1 : (lx >= kTileSide - kHalo ? 1 : 0);
+  const int oy = ly < kHalo ? -1 : (ly >= kTileSide - kHalo ? 1 : 0);
+  for (int sy = 0; sy <= (oy != 0 ? 1 : 0); ++sy) {
+    for (int sx = 0; sx <= (ox != 0 ? 1 : 0); ++sx) {
+      const int dx = sx * ox, dy = sy * oy;  // tile step; (0, 0) is the cell's own tile
+      const int nx = X + dx * kTileSide, ny = Y + dy * kTileSide;  // a cell of that tile
+      // A tile exists wherever its rasters hold a non-zero value (created here if not);
+      // a zero needs writing only where a tile is.
+      Tile* t = (dx == 0 && dy == 0) || value ? &tileForWrite(nx, ny) : findTile(nx, ny);
+      if (!t) continue;
+      const int at = (ly - dy * kTileSide + kHalo) * kRasterStride + (lx - dx * kTileSide + kHalo);
+      (smoothed ? t->smoothed : t->raster)[static_cast<std::size_t>(at)] = value;
     }
   }
 }
 
-void OccupancyGrid::rebuildSmoothed() {
-  occupiedAround_.assign(raster_.size(), 0);
-  smoothed_.assign(raster_.size(), 0);
-  for (int r = 0; r < height_; ++r) {
-    for (int c = 0; c < width_; ++c) {
-      const std::size_t at = rasterCell(c, r);
-      if (raster_[at]) updateNeighbourhood(at, 1);
+void OccupancyGrid::updateNeighbourhood(int X, int Y, int delta) {
+  for (int y = Y - 1; y <= Y + 1; ++y) {
+    for (int x = X - 1; x <= X + 1; ++x) {
+      Tile& t = tileForWrite(x, y);
+      const int lx = x & kTileMask, ly = y & kTileMask;
+      std::uint8_t& around = t.occupiedAround[localIndex(lx, ly)];
+      around = static_cast<std::uint8_t>(around + delta);
+      const int at = rasterIndex(lx, ly);
+      const std::uint8_t s = t.raster[at] ? 2 : (around > 0 ? 1 : 0);
+      if (s != t.smoothed[at]) setRaster(x, y, s, true);
     }
   }
 }
@@ -101,44 +188,35 @@ void OccupancyGrid::ensureContains(double minX, double minY, double maxX, double
   const int row0 = lo.y() < 0 ? lo.y() - margin : 0;
   const int col1 = hi.x() >= width_ ? hi.x() + 1 + margin : width_;
   const int row1 = hi.y() >= height_ ? hi.y() + 1 + margin : height_;
-  resize(col0, row0, col1 - col0, row1 - row0);
-}
-
-void OccupancyGrid::resize(int col0, int row0, int newWidth, int newHeight) {
-  try {
-    resizeCells(col0, row0, newWidth, newHeight);
-  } catch (const std::bad_alloc&) {
-    throwGridTooLarge(newWidth, newHeight, resolution_);
-  }
-}
-
-void OccupancyGrid::resizeCells(int col0, int row0, int newWidth, int newHeight) {
-  std::vector<float> cells(static_cast<std::size_t>(newWidth) * newHeight, 0.0F);
-  for (int r = 0; r < height_; ++r) {
-    std::copy_n(&logOdds_[index(0, r)], width_,
-                &cells[static_cast<std::size_t>(r - row0) * newWidth + (-col0)]);
-  }
-  logOdds_.swap(cells);
+  // Only the geometry moves: the lattice and the tiles on it stay where they are.
   originX_ += col0 * resolution_;
   originY_ += row0 * resolution_;
-  width_ = newWidth;
-  height_ = newHeight;
-  raster_.assign(static_cast<std::size_t>(rasterStride()) * rasterRows(), 0);
-  for (int r = 0; r < height_; ++r) {
-    for (int c = 0; c < width_; ++c)
-      raster_[rasterCell(c, r)] = logOdds_[index(c, r)] > occupiedLogOdds_ ? 1 : 0;
-  }
-  rebuildSmoothed();
+  colBase_ += col0;
+  rowBase_ += row0;
+  width_ = col1 - col0;
+  height_ = row1 - row0;
+  resizeTable();
   ++revision_;
 }
 
 void OccupancyGrid::integrateRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit) {
   const float miss = -static_cast<float>(options_.logOddsMiss);
+  // The tile of the previous cell, looked up again only when the ray leaves it (tiles
+  // never move, and allocating one does not move the others).
+  Tile* tile = nullptr;
+  int tileX = 0, tileY = 0;
   bresenhamLine(from.x(), from.y(), to.x(), to.y(), [&](int c, int r) {
     if (c == to.x() && r == to.y()) return;
-    addLogOdds(c, r, miss);
+    const int X = c + colBase_, Y = r + rowBase_;
+    if (!tile || (X >> kTileShift) != tileX || (Y >> kTileShift) != tileY) {
+      tile = &tileForWrite(X, Y);
+      tileX = X >> kTileShift;
+      tileY = Y >> kTileShift;
+    }
+    updateCell(*tile, X, Y, miss);
   });
-  if (hit) addLogOdds(to.x(), to.y(), static_cast<float>(options_.logOddsHit));
+  if (hit)
+    addLattice(to.x() + colBase_, to.y() + rowBase_, static_cast<float>(options_.logOddsHit));
 }
 
 void OccupancyGrid::integrate(const PreparedScan& scan, const Pose2& bodyPose) {
@@ -175,7 +253,22 @@ GridImage OccupancyGrid::toImage() const {
   g.resolution = resolution_;
   g.width = width_;
   g.height = height_;
-  g.logOdds = logOdds_;
+  g.logOdds.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
+  // Tile by tile: each allocated tile's rows inside the grid, copied whole.
+  for (int row = 0; row < height_;) {
+    const int Y = row + rowBase_, rows = std::min(kTileSide - (Y & kTileMask), height_ - row);
+    for (int col = 0; col < width_;) {
+      const int X = col + colBase_, cols = std::min(kTileSide - (X & kTileMask), width_ - col);
+      if (const Tile* t = findTile(X, Y)) {
+        for (int r = 0; r < rows; ++r) {
+          std::copy_n(&t->logOdds[localIndex(X & kTileMask, (Y & kTileMask) + r)], cols,
+                      &g.logOdds[static_cast<std::size_t>(row + r) * width_ + col]);
+        }
+      }
+      col += cols;
+    }
+    row += rows;
+  }
   g.occupiedThreshold = options_.occupiedThreshold;
   g.freeThreshold = options_.freeThreshold;
   return g;

@@ -13,32 +13,48 @@ namespace pfslam {
 namespace {
 
 constexpr double kFloorBias = 1 << 24;  // floor(v) = int(v + bias) − bias for |v| < bias
+// A window (k cells each way, rows read 16 bytes wide by the vector kernels) stays inside
+// the halo of the tile holding its centre cell.
+static_assert(CorrelationOptions::kMaxWindowHalfCells <= OccupancyGrid::kHalo);
+static_assert(16 - 1 <= OccupancyGrid::kHalo);
 
-// Raster offsets of the window corners (cell − k in x and y) of every endpoint whose
-// window lies inside the padded raster; returns how many were written. Endpoints
-// farther out would only read unknown (zero) cells.
+// Addresses of the window corners (cell − k in x and y) of every endpoint, each in the
+// raster of the tile that holds the endpoint (OccupancyGrid::rasterAt: the tile's halo
+// covers the window, rows kRasterStride apart); returns how many were written. Endpoints
+// whose cell cannot be represented are left out (they lie far off the map, where every
+// cell is unknown, zero).
 std::size_t windowStarts(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
-                         const Pose2& pose, int k, int readWidth, std::int32_t* out) {
+                         const Pose2& pose, int k, bool smoothed, const std::uint8_t** out) {
   const double inv = 1.0 / grid.resolution();
   const double px = (pose.x - grid.originX()) * inv + kFloorBias;
   const double py = (pose.y - grid.originY()) * inv + kFloorBias;
   const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
-  const int pad = OccupancyGrid::kRasterPad;
-  const int stride = grid.rasterStride();
-  const int maxCol = stride - readWidth;  // last valid window start column
-  const int maxRow = grid.rasterRows() - (2 * k + 1);
+  using Grid = OccupancyGrid;
+  const Grid::RasterTable table = grid.rasterTable(smoothed);
+  // Lattice cell relative to the table's first tile, floor(f) − bias + base − side·x0, in
+  // one subtraction per axis; the window's corner (cell − k) and the halo in one offset.
   const std::int64_t bias = static_cast<std::int64_t>(kFloorBias);
-  std::size_t n = 0;
+  const std::int64_t offX = bias - table.colBase + (std::int64_t{table.x0} << Grid::kTileShift);
+  const std::int64_t offY = bias - table.rowBase + (std::int64_t{table.y0} << Grid::kTileShift);
+  const std::ptrdiff_t corner =
+      static_cast<std::ptrdiff_t>(Grid::kHalo - k) * (Grid::kRasterStride + 1);
+  constexpr std::int64_t mask = Grid::kTileSide - 1;
+  const std::uint8_t** const first = out;
   for (const Eigen::Vector2f& b : body) {
     const double fx = px + c * b.x() - s * b.y();
     const double fy = py + s * b.x() + c * b.y();
-    if (!(fx > 0.0 && fy > 0.0 && fx < 2.0 * kFloorBias && fy < 2.0 * kFloorBias)) continue;
-    const int col = static_cast<int>(static_cast<std::int64_t>(fx) - bias) - k + pad;
-    const int row = static_cast<int>(static_cast<std::int64_t>(fy) - bias) - k + pad;
-    if (col < 0 || row < 0 || col > maxCol || row > maxRow) continue;
-    out[n++] = row * stride + col;
+    // 0 < f < 2·bias on both axes (false for NaN), with one branch.
+    if (!((std::abs(fx - kFloorBias) < kFloorBias) & (std::abs(fy - kFloorBias) < kFloorBias)))
+      continue;
+    const std::int64_t x = static_cast<std::int64_t>(fx) - offX;
+    const std::int64_t y = static_cast<std::int64_t>(fy) - offY;
+    const std::uint64_t tx = static_cast<std::uint64_t>(x) >> Grid::kTileShift;
+    const std::uint64_t ty = static_cast<std::uint64_t>(y) >> Grid::kTileShift;
+    const std::uint8_t* raster =
+        tx < table.nx && ty < table.ny ? table.rasters[ty * table.nx + tx] : table.zero;
+    *out++ = raster + ((y & mask) * Grid::kRasterStride + (x & mask) + corner);
   }
-  return n;
+  return static_cast<std::size_t>(out - first);
 }
 
 #if defined(__SSE2__)
@@ -46,8 +62,9 @@ std::size_t windowStarts(const OccupancyGrid& grid, const std::vector<Eigen::Vec
 // `block` endpoints (255 for binary cells of 0 or 1, 127 for smoothed cells of at most 2,
 // so a byte lane cannot overflow).
 template <int Side>
-void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_t* starts,
-                       std::size_t n, std::size_t block, std::int32_t* scores) {
+void accumulateWindows(const std::uint8_t* const* starts, std::size_t n, std::size_t block,
+                       std::int32_t* scores) {
+  constexpr int stride = OccupancyGrid::kRasterStride;
   static_assert(Side <= 16, "one 16-byte load per window row");
   const __m128i zero = _mm_setzero_si128();
   __m128i lo[Side], hi[Side];
@@ -57,7 +74,7 @@ void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_
     __m128i acc[Side];
     for (int r = 0; r < Side; ++r) acc[r] = zero;
     for (std::size_t i = begin; i < end; ++i) {
-      const std::uint8_t* p = raster + starts[i];
+      const std::uint8_t* p = starts[i];
       for (int r = 0; r < Side; ++r) {
         acc[r] =
             _mm_add_epi8(acc[r], _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + r * stride)));
@@ -78,19 +95,19 @@ void accumulateWindows(const std::uint8_t* raster, int stride, const std::int32_
 #endif
 
 // Portable path for any window size.
-void accumulateWindowsScalar(const std::uint8_t* raster, int stride, int side,
-                             const std::int32_t* starts, std::size_t n, std::int32_t* scores) {
+void accumulateWindowsScalar(int side, const std::uint8_t* const* starts, std::size_t n,
+                             std::int32_t* scores) {
+  constexpr int stride = OccupancyGrid::kRasterStride;
   std::fill(scores, scores + side * side, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* p = raster + starts[i];
+    const std::uint8_t* p = starts[i];
     for (int r = 0; r < side; ++r) {
       for (int c = 0; c < side; ++c) scores[r * side + c] += p[r * stride + c];
     }
   }
 }
 
-using Kernel = void (*)(const std::uint8_t*, int, const std::int32_t*, std::size_t, std::size_t,
-                        std::int32_t*);
+using Kernel = void (*)(const std::uint8_t* const*, std::size_t, std::size_t, std::int32_t*);
 
 Kernel vectorKernel(int side) {
 #if defined(__SSE2__)
@@ -135,16 +152,12 @@ void CorrelationMatcher::binaryScores(const OccupancyGrid& grid,
   const Kernel kernel = vectorKernel(side);
   work.windowStart.resize(body.size());
   work.scores.resize(static_cast<std::size_t>(side) * side);
-  const std::size_t n =
-      windowStarts(grid, body, pose, k, kernel ? 16 : side, work.windowStart.data());
   const bool smoothed = options_.score == CorrelationScore::SmoothedBinary;
-  const std::uint8_t* raster = smoothed ? grid.smoothedRaster() : grid.raster();
+  const std::size_t n = windowStarts(grid, body, pose, k, smoothed, work.windowStart.data());
   if (kernel) {
-    kernel(raster, grid.rasterStride(), work.windowStart.data(), n, smoothed ? 127 : 255,
-           work.scores.data());
+    kernel(work.windowStart.data(), n, smoothed ? 127 : 255, work.scores.data());
   } else {
-    accumulateWindowsScalar(raster, grid.rasterStride(), side, work.windowStart.data(), n,
-                            work.scores.data());
+    accumulateWindowsScalar(side, work.windowStart.data(), n, work.scores.data());
   }
 }
 

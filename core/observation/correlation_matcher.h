@@ -4,7 +4,8 @@
 // of a (2k+1)×(2k+1) neighbourhood and every yaw offset; the best shift is the match.
 //
 // Speed: for each yaw offset the endpoints are transformed once; for the binarised map
-// the window of an endpoint is 2k+1 contiguous 16-byte row segments of the raster, which
+// the window of an endpoint is 2k+1 contiguous 16-byte row segments of the raster of the
+// map tile holding the endpoint (its halo covers the window), which
 // are added into 2k+1 byte vectors, so all (2k+1)² shifts cost 2k+1 vector adds per
 // endpoint (flushed to 16-bit sums every 255 endpoints).
 #include <cstdint>
@@ -27,8 +28,8 @@ struct MatchResult {
 
 // Scratch memory of one thread (reused, so steps do not allocate).
 struct CorrelationWorkspace {
-  std::vector<std::int32_t> windowStart;  // raster offset of each endpoint's window
-  std::vector<std::int32_t> scores;       // (2k+1)² sums of one yaw offset
+  std::vector<const std::uint8_t*> windowStart;  // each endpoint's window in its tile's raster
+  std::vector<std::int32_t> scores;              // (2k+1)² sums of one yaw offset
   std::vector<float> logOddsScores;
   std::vector<double> penalised;  // yawOffsets × (2k+1)² penalised scores (sub-cell fit)
 };

@@ -8,7 +8,7 @@ const OptionTable<CorrelationOptions>& correlationOptionTable() {
   static const OptionTable<CorrelationOptions> table = [] {
     using C = CorrelationOptions;
     OptionTable<C> t;
-    t.add("windowHalfCells", &C::windowHalfCells, "cells", closedRange(0, 24),
+    t.add("windowHalfCells", &C::windowHalfCells, "cells", closedRange(0, C::kMaxWindowHalfCells),
           "k: every shift of a (2k+1)×(2k+1) cell neighbourhood is tried (4: 9×9)");
     t.add("yawOffsets", &C::yawOffsets, "", closedRange(1, C::kMaxYawOffsets),
           "Number of headings tried, centred on the particle's own");

@@ -11,14 +11,15 @@ enum class CorrelationScore {
   Binary,   // Σ over endpoints of the binarised map (1 = occupied)
   LogOdds,  // Σ over endpoints of the cells' log-odds
   // Σ over endpoints of the smoothed binary map (2 occupied, 1 next to an occupied cell,
-  // OccupancyGrid::smoothedRaster): about twice the binary score's scale, so temperature
+  // OccupancyGrid::smoothedAt): about twice the binary score's scale, so temperature
   // and penalties scale with it.
   SmoothedBinary,
 };
 
 struct CorrelationOptions {
-  int windowHalfCells = 4;                    // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
-  static constexpr int kMaxYawOffsets = 361;  // hard bound (one per degree and a half)
+  int windowHalfCells = 4;                        // k: a (2k+1)×(2k+1) cell neighbourhood (9×9)
+  static constexpr int kMaxYawOffsets = 361;      // hard bound (one per degree and a half)
+  static constexpr int kMaxWindowHalfCells = 24;  // cells: the map tiles' raster halo
   int yawOffsets = 5;  // number of yaw hypotheses, centred on the particle's heading
   double yawStep = 0.0087266462599716477;  // radians between yaw hypotheses (0.5°)
   CorrelationScore score = CorrelationScore::Binary;

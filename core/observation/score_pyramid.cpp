@@ -94,7 +94,7 @@ namespace {
 std::uint8_t smoothedAt(const OccupancyGrid& grid, double x, double y) {
   const Eigen::Vector2i c = grid.cellOf(x, y);
   if (!grid.contains(c.x(), c.y())) return 0;
-  return grid.smoothedRaster()[grid.rasterCell(c.x(), c.y())];
+  return grid.smoothedAt(c.x(), c.y());
 }
 
 }  // namespace

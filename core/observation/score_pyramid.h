@@ -67,7 +67,7 @@ double meanScoreAt(const ScoreRaster& r, const std::vector<Eigen::Vector2f>& bod
                    const Pose2& pose, int stride);
 
 // The pf engine's map as scores: its smoothed binarised raster / 2 (1 on an occupied
-// cell, ½ next to one, 0 elsewhere; OccupancyGrid::smoothedRaster), read at each world
+// cell, ½ next to one, 0 elsewhere; OccupancyGrid::smoothedAt), read at each world
 // cell's centre, over the same kind of rectangle.
 ScoreRaster occupancyScores(const OccupancyGrid& grid, int cx0, int cy0, int width, int height);
 

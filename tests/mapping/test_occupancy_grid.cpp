@@ -67,8 +67,8 @@ class TestOccupancyGrid : public QObject {
     QCOMPARE(g.logOdds(15, 10), 3.0F);
     QCOMPARE(g.logOdds(12, 10), -2.0F);
     // The binarised raster follows.
-    QCOMPARE(int(g.raster()[g.rasterCell(15, 10)]), 1);
-    QCOMPARE(int(g.raster()[g.rasterCell(12, 10)]), 0);
+    QCOMPARE(int(g.binaryAt(15, 10)), 1);
+    QCOMPARE(int(g.binaryAt(12, 10)), 0);
   }
   void growthKeepsExistingCells() {
     OccupancyGrid g(smallGrid());
@@ -79,7 +79,7 @@ class TestOccupancyGrid : public QObject {
     QVERIFY(g.originX() <= -5.0 && g.originY() <= -1.0);
     const Eigen::Vector2i cell = g.cellOf(x, y);
     QCOMPARE(g.logOdds(cell.x(), cell.y()), 1.5F);
-    QCOMPARE(int(g.raster()[g.rasterCell(cell.x(), cell.y())]), 1);
+    QCOMPARE(int(g.binaryAt(cell.x(), cell.y())), 1);
     QVERIFY(g.contains(g.cellOf(-5.0, 7.0).x(), g.cellOf(-5.0, 7.0).y()));
     // Origins stay whole multiples of the resolution.
     QVERIFY(std::abs(std::remainder(g.originX(), g.resolution())) < 1e-9);
@@ -95,7 +95,7 @@ class TestOccupancyGrid : public QObject {
   }
   void smoothedRasterIsATentAroundOccupiedCells() {
     OccupancyGrid g(smallGrid());
-    const auto smoothed = [&](int c, int r) { return int(g.smoothedRaster()[g.rasterCell(c, r)]); };
+    const auto smoothed = [&](int c, int r) { return int(g.smoothedAt(c, r)); };
     g.addLogOdds(5, 5, 2.0F);  // occupied
     QCOMPARE(smoothed(5, 5), 2);
     for (int dr = -1; dr <= 1; ++dr) {
@@ -116,13 +116,13 @@ class TestOccupancyGrid : public QObject {
     QCOMPARE(smoothed(6, 5), 1);
     g.addLogOdds(7, 5, -4.0F);
     QCOMPARE(smoothed(6, 5), 0);
-    // Cells on the grid's edge spill into the zero border without wrapping.
+    // Cells on the grid's edge spill beyond it without wrapping.
     g.addLogOdds(0, 0, 2.0F);
     QCOMPARE(smoothed(0, 0), 2);
     QCOMPARE(smoothed(1, 1), 1);
-    QCOMPARE(int(g.smoothedRaster()[g.rasterCell(0, 0) - g.rasterStride() - 1]), 1);
+    QCOMPARE(smoothed(-1, -1), 1);
     QCOMPARE(smoothed(19, 0), 0);
-    // Growth rebuilds it from the binary map.
+    // Growth keeps it.
     g.addLogOdds(10, 10, 2.0F);
     const double x = g.originX() + 10.5 * g.resolution(), y = g.originY() + 10.5 * g.resolution();
     g.ensureContains(-4.0, -4.0, 0.0, 0.0);

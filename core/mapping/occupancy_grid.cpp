@@ -253,21 +253,17 @@ GridImage OccupancyGrid::toImage() const {
   g.resolution = resolution_;
   g.width = width_;
   g.height = height_;
-  g.logOdds.assign(static_cast<std::size_t>(width_) * height_, 0.0F);
-  // Tile by tile: each allocated tile's rows inside the grid, copied whole.
-  for (int row = 0; row < height_;) {
-    const int Y = row + rowBase_, rows = std::min(kTileSide - (Y & kTileMask), height_ - row);
-    for (int col = 0; col < width_;) {
-      const int X = col + colBase_, cols = std::min(kTileSide - (X & kTileMask), width_ - col);
-      if (const Tile* t = findTile(X, Y)) {
-        for (int r = 0; r < rows; ++r) {
-          std::copy_n(&t->logOdds[localIndex(X & kTileMask, (Y & kTileMask) + r)], cols,
-                      &g.logOdds[static_cast<std::size_t>(row + r) * width_ + col]);
-        }
-      }
-      col += cols;
-    }
-    row += rows;
+  // Tiled like the grid: a copy of each allocated tile's log-odds, no dense bounding box.
+  g.tileSide = kTileSide;
+  g.tileCol0 = tableX0_ * kTileSide - colBase_;
+  g.tileRow0 = tableY0_ * kTileSide - rowBase_;
+  g.tilesX = tablesX_;
+  g.tilesY = tablesY_;
+  g.tiles.resize(tiles_.size());
+  for (std::size_t i = 0; i < tiles_.size(); ++i) {
+    if (tiles_[i])
+      g.tiles[i] = std::make_shared<const GridImage::TileValues>(tiles_[i]->logOdds.begin(),
+                                                                 tiles_[i]->logOdds.end());
   }
   g.occupiedThreshold = options_.occupiedThreshold;
   g.freeThreshold = options_.freeThreshold;

@@ -128,7 +128,7 @@ class OccupancyGrid {
   // The tile holding cell (col, row), or nullptr where none was allocated.
   const Tile* tileOfCell(int col, int row) const;
 
-  // A copy for views and export.
+  // A copy for views and export, tiled like the grid (the allocated tiles' log-odds).
   GridImage toImage() const;
 
  private:

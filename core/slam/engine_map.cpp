@@ -47,11 +47,13 @@ bool EngineMap::integrate(double t, const Pose2& bodyPose) {
 }
 
 void EngineMap::fillSnapshot(Snapshot& s, const Pose2& bodyPose) const {
-  if (!image_ || imageRevision_ != grid_.revision()) {
-    image_ = std::make_shared<const GridImage>(grid_.toImage());
+  std::shared_ptr<const GridImage> image = image_.lock();
+  if (!image || imageRevision_ != grid_.revision()) {
+    image = std::make_shared<const GridImage>(grid_.toImage());
+    image_ = image;
     imageRevision_ = grid_.revision();
   }
-  s.grid = image_;
+  s.grid = std::move(image);
   s.trajectory = trajectory_;
   s.scansProcessed = scans_;
   const double c = std::cos(bodyPose.theta), sn = std::sin(bodyPose.theta);

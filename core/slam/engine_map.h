@@ -1,7 +1,8 @@
 #pragma once
 // EngineMap: the occupancy grid an engine builds, plus what both engines share around
 // it: the scan being integrated, the trajectory (one pose per scan) and the cached
-// GridImage of its snapshots (copied only when the grid changed since the last one).
+// GridImage of its snapshots (copied only when the grid changed since the last one and
+// reused while a snapshot holds it).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -46,7 +47,8 @@ class EngineMap {
   std::size_t scans_ = 0;                // scans prepared and passed to integrate()
   std::optional<Pose2> lastIntegrated_;  // pose of the last scan put into the grid
   MotionGate gate_;
-  mutable std::shared_ptr<const GridImage> image_;
+  // The last snapshot's grid, while a snapshot still holds it (the engine keeps no copy).
+  mutable std::weak_ptr<const GridImage> image_;
   mutable std::uint64_t imageRevision_ = ~std::uint64_t{0};
 };
 

@@ -64,7 +64,7 @@ class TestSlamEngines : public QObject {
     QCOMPARE(snap->trajectory.size(), std::size_t(1));
     QCOMPARE(snap->trajectory[0].pose, before);  // no correlation on the first scan
     std::size_t occupied = 0;
-    for (float v : snap->grid->logOdds) occupied += v > 0.6F ? 1 : 0;
+    for (float v : snap->grid->dense()) occupied += v > 0.6F ? 1 : 0;
     QVERIFY(occupied > 100);
     QCOMPARE(snap->particles.size(), std::size_t(40));
     QCOMPARE(snap->weights.size(), std::size_t(40));

@@ -115,7 +115,9 @@ std::size_t SnapshotHistory::snapshotBytes(const Snapshot& s) {
 }
 
 std::size_t SnapshotHistory::gridBytes(const GridImage& g) {
-  return sizeof(GridImage) + g.logOdds.capacity() * sizeof(float);
+  return sizeof(GridImage) + g.logOdds.capacity() * sizeof(float) +
+         g.tiles.capacity() * sizeof(g.tiles[0]) +
+         (g.tiled() ? g.storedCells() * sizeof(float) : 0);
 }
 
 }  // namespace pfslam

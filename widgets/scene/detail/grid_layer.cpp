@@ -32,9 +32,18 @@ void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
   if (grid == grid_) return;
   grid_ = grid;
   unobserved_ = false;
-  if (!grid_ || grid_->width <= 0 || grid_->height <= 0 ||
-      grid_->logOdds.size() != static_cast<std::size_t>(grid_->width) * grid_->height) {
+  dense_.clear();
+  const std::size_t cells = grid_ ? static_cast<std::size_t>(std::max(0, grid_->width)) *
+                                        static_cast<std::size_t>(std::max(0, grid_->height))
+                                  : 0;
+  if (grid_ && grid_->tiled() &&
+      grid_->tiles.size() == static_cast<std::size_t>(grid_->tilesX) * grid_->tilesY)
+    dense_ = grid_->dense();
+  static const std::vector<float> kNone;
+  const std::vector<float>& logOdds = !grid_ ? kNone : (grid_->tiled() ? dense_ : grid_->logOdds);
+  if (!grid_ || cells == 0 || logOdds.size() != cells) {
     grid_.reset();
+    dense_.clear();
     actor_->VisibilityOff();
     return;
   }
@@ -47,13 +56,11 @@ void GridLayer::set(const std::shared_ptr<const GridImage>& grid) {
   vtkNew<vtkFloatArray> values;
   values->SetName("logOdds");
   // save = 1: VTK never frees or writes this memory; grid_ keeps it alive.
-  values->SetArray(const_cast<float*>(grid_->logOdds.data()),
-                   static_cast<vtkIdType>(grid_->logOdds.size()), 1);
+  values->SetArray(const_cast<float*>(logOdds.data()), static_cast<vtkIdType>(logOdds.size()), 1);
   image_->GetPointData()->SetScalars(values);
   image_->Modified();
   applyStyle();
-  unobserved_ =
-      std::all_of(grid_->logOdds.begin(), grid_->logOdds.end(), [](float v) { return v == 0.0f; });
+  unobserved_ = std::all_of(logOdds.begin(), logOdds.end(), [](float v) { return v == 0.0f; });
   actor_->SetVisibility(visible_ && !unobserved_);
 }
 

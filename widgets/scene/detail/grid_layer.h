@@ -1,9 +1,11 @@
 #pragma once
-// The occupancy grid as an image actor. The GridImage's log-odds array is handed to
-// VTK without a copy (the layer keeps the shared_ptr alive); the grey levels come
+// The occupancy grid as an image actor. A dense GridImage's log-odds array is handed to
+// VTK without a copy (the layer keeps the shared_ptr alive), a tiled one's dense form is
+// made once per grid shown (GridImage::dense); the grey levels come
 // from a lookup table on the image property, so switching between the probability
 // and thresholded views recomputes nothing.
 #include <memory>
+#include <vector>
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -37,6 +39,7 @@ class GridLayer {
   void applyStyle();
 
   std::shared_ptr<const GridImage> grid_;
+  std::vector<float> dense_;  // the tiled grid_'s cells, row-major (empty for a dense one)
   vtkNew<vtkImageData> image_;
   vtkNew<vtkImageActor> actor_;
   vtkSmartPointer<vtkLookupTable> probabilityLut_;

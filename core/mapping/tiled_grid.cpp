@@ -278,16 +278,17 @@ GridImage TiledGrid::toImage(double occupiedThreshold, double freeThreshold) con
   g.height = (by - ay + 1) * kTileSide;
   g.originX = (ax + tx0_) * kTileSide * params_.resolution;
   g.originY = (ay + ty0_) * kTileSide * params_.resolution;
-  g.logOdds.assign(static_cast<std::size_t>(g.width) * g.height, 0.0F);
+  // Tiled like the grid (GridImage's tiled form): a copy of each allocated tile's log-odds.
+  g.tileSide = kTileSide;
+  g.tilesX = bx - ax + 1;
+  g.tilesY = by - ay + 1;
+  g.tiles.resize(static_cast<std::size_t>(g.tilesX) * g.tilesY);
   for (int ty = ay; ty <= by; ++ty) {
     for (int tx = ax; tx <= bx; ++tx) {
       const Tile* t = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx].get();
       if (!t) continue;
-      for (int r = 0; r < kTileSide; ++r) {
-        const auto row = static_cast<std::size_t>((ty - ay) * kTileSide + r);
-        std::copy_n(&t->logOdds[static_cast<std::size_t>(r) * kTileSide], kTileSide,
-                    &g.logOdds[row * g.width + (tx - ax) * kTileSide]);
-      }
+      g.tiles[static_cast<std::size_t>(ty - ay) * g.tilesX + (tx - ax)] =
+          std::make_shared<const GridImage::TileValues>(t->logOdds.begin(), t->logOdds.end());
     }
   }
   return g;

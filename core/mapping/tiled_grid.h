@@ -103,7 +103,7 @@ class TiledGrid {
       if (t) fn(t.get());
   }
 
-  // The allocated area as a GridImage (unknown cells 0).
+  // The allocated area as a GridImage in its tiled form (unknown cells 0).
   GridImage toImage(double occupiedThreshold, double freeThreshold) const;
 
  private:

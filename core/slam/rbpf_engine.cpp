@@ -237,12 +237,14 @@ SnapshotPtr RbpfEngine::snapshot() const {
   }
   s->scansProcessed = scans_.size();
   const std::pair<std::size_t, std::size_t> key{updateOdometry_.size(), bestIndex()};
-  if (!image_ || imageKey_ != key) {
-    image_ = std::make_shared<const GridImage>(
+  std::shared_ptr<const GridImage> image = image_.lock();
+  if (!image || imageKey_ != key) {
+    image = std::make_shared<const GridImage>(
         best.map.toImage(rbpf_.mapping.occupiedThreshold, rbpf_.mapping.freeThreshold));
+    image_ = image;
     imageKey_ = key;
   }
-  s->grid = image_;
+  s->grid = std::move(image);
   s->texture = texture_.image();
   const double c = std::cos(s->bestPose.theta), sn = std::sin(s->bestPose.theta);
   for (const auto& p : scan_.hits) {

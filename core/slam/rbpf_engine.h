@@ -96,7 +96,7 @@ class RbpfEngine : public SlamEngine {
   std::size_t steps_ = 0;
   StepStats last_;
   TextureFeed texture_;
-  mutable std::shared_ptr<const GridImage> image_;
+  mutable std::weak_ptr<const GridImage> image_;                // while a snapshot holds it
   mutable std::pair<std::size_t, std::size_t> imageKey_{0, 0};  // (updates, best) of image_
 };
 

@@ -129,6 +129,33 @@ class TestOccupancyTiles : public QObject {
     const Eigen::Vector2i written = g.cellOf(-10.0 + 10.5 * 0.05, -10.0 + 10.5 * 0.05);
     QCOMPARE(im.at(written.x(), written.y()), 3.0F);
   }
+  void imageIsTiledLikeTheGrid() {
+    // Two written spots 40 m apart in a grown grid: the image holds their tiles only, and
+    // its at() and dense() agree with the grid on every cell.
+    MappingOptions o;
+    o.initialSize = 4.0;
+    Grid g(o);
+    g.ensureContains(-20.0, -20.0, 20.0, 20.0);
+    const Eigen::Vector2i a = g.cellOf(-19.0, -19.0), b = g.cellOf(19.0, 18.0);
+    g.addLogOdds(a.x(), a.y(), 2.5F);
+    g.addLogOdds(b.x(), b.y(), -1.25F);
+    const GridImage im = g.toImage();
+    QVERIFY(im.tiled());
+    QCOMPARE(im.storedCells(), g.tileCount() * static_cast<std::size_t>(Grid::kTileCells));
+    QVERIFY(im.storedCells() < static_cast<std::size_t>(im.width) * im.height / 4);
+    const std::vector<float> dense = im.dense();
+    QCOMPARE(dense.size(), static_cast<std::size_t>(g.width()) * g.height());
+    for (int row = 0; row < g.height(); ++row) {
+      for (int col = 0; col < g.width(); ++col) {
+        const float expected = g.logOdds(col, row);
+        if (im.at(col, row) != expected ||
+            dense[static_cast<std::size_t>(row) * g.width() + col] != expected)
+          QFAIL(qPrintable(QString("cell %1, %2").arg(col).arg(row)));
+      }
+    }
+    QCOMPARE(im.at(a.x(), a.y()), 2.5F);
+    QCOMPARE(im.at(b.x(), b.y()), -1.25F);
+  }
   void growthMovesNoTileAndCopiesNoCell() {
     MappingOptions o;
     o.initialSize = 10.0;

@@ -3,7 +3,10 @@
 // alcove, guessed 0.6 m and 23° off, searched over ±1 m × ±30° at full resolution
 // (5 cm, Hess's yaw step). Kernels: the likelihood-score raster of the search region, the
 // max-pyramid over it, the branch-and-bound search alone, the whole wideMatch() call, and
-// brute force over the same lattice (every pose scored, for the speed-up).
+// brute force over the same lattice (every pose scored, for the speed-up). BM_OldMapMatch:
+// the loop-closing search of a revisit (oldMapMatch(): old-map score raster, pyramid,
+// branch and bound, runner-up and local best) in the synthetic corridor revisit, 0.6 m and
+// 2° of drift, rbpf presets' field (0.15 m).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -95,6 +98,18 @@ void BM_WideBruteForce(benchmark::State& state) {
   state.counters["poses"] = side * side * static_cast<double>(c.lattice.yaws.size());
 }
 BENCHMARK(BM_WideBruteForce)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_OldMapMatch(benchmark::State& state) {
+  TiledGridParams params;
+  params.maxDistance = 0.15;
+  static const test::RevisitScene s = test::revisitScene({0.6, -0.2, 0.03}, params);
+  const WideMatchOptions o;  // ±1 m × ±30°
+  for (auto _ : state) {
+    const OldMapMatch m = oldMapMatch(s.map, 0.05, s.scan, s.drifted, s.drifted, o, s.before);
+    benchmark::DoNotOptimize(m.candidate.score);
+  }
+}
+BENCHMARK(BM_OldMapMatch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -10,11 +10,6 @@
 namespace pfslam {
 namespace {
 
-int localIndex(int cx, int cy) {
-  return ((cy & (TiledGrid::kTileSide - 1)) << TiledGrid::kTileShift) |
-         (cx & (TiledGrid::kTileSide - 1));
-}
-
 int floorDivTile(int c) {
   return c >> TiledGrid::kTileShift;  // arithmetic shift: floor division for negatives
 }
@@ -46,25 +41,9 @@ Eigen::Vector2i TiledGrid::cellOf(double x, double y) const {
           static_cast<int>(std::floor(y / params_.resolution))};
 }
 
-int TiledGrid::tileIndex(int cx, int cy) const {
-  const int tx = floorDivTile(cx) - tx0_, ty = floorDivTile(cy) - ty0_;
-  if (tx < 0 || ty < 0 || tx >= tilesX_ || ty >= tilesY_) return -1;
-  return ty * tilesX_ + tx;
-}
-
-const TiledGrid::Tile* TiledGrid::tileOfCell(int cx, int cy) const {
-  const int i = tileIndex(cx, cy);
-  return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
-}
-
 float TiledGrid::logOdds(int cx, int cy) const {
   const Tile* t = tileOfCell(cx, cy);
   return t ? t->logOdds[localIndex(cx, cy)] : 0.0F;
-}
-
-float TiledGrid::distanceCells(int cx, int cy) const {
-  const Tile* t = tileOfCell(cx, cy);
-  return (t ? t->distance[localIndex(cx, cy)] : maxDistanceCode_) / kDistanceScale;
 }
 
 TiledGrid::Tile& TiledGrid::writableTile(int index) {

@@ -58,10 +58,20 @@ class TiledGrid {
   float logOdds(int cx, int cy) const;
   bool occupied(int cx, int cy) const { return logOdds(cx, cy) > params_.occupiedLogOdds; }
   // Distance to the nearest occupied cell centre, in cells, ≤ maxDistanceCells().
-  float distanceCells(int cx, int cy) const;
+  float distanceCells(int cx, int cy) const {
+    const Tile* t = tileOfCell(cx, cy);
+    return (t ? t->distance[localIndex(cx, cy)] : maxDistanceCode_) / kDistanceScale;
+  }
   float maxDistanceCells() const { return maxDistanceCode_ / kDistanceScale; }
   // The tile holding cell (cx, cy), or nullptr where nothing was written (all unknown).
-  const Tile* tileOfCell(int cx, int cy) const;
+  const Tile* tileOfCell(int cx, int cy) const {
+    const int i = tileIndex(cx, cy);
+    return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
+  }
+  // Index of cell (cx, cy) in its tile's arrays.
+  static int localIndex(int cx, int cy) {
+    return ((cy & (kTileSide - 1)) << kTileShift) | (cx & (kTileSide - 1));
+  }
   // Stamp given from now on to every tile that a hit endpoint of integrate() within
   // `range` metres of the body origin falls in, whether or not its cells change (rbpf:
   // metres of odometry travelled; near endpoints only, so a tile is stamped when the robot
@@ -111,7 +121,12 @@ class TiledGrid {
     int dx, dy;
     std::uint8_t code;  // quantised distance
   };
-  int tileIndex(int cx, int cy) const;  // −1 outside the table
+  // −1 outside the table (arithmetic shift: floor division for negative cells).
+  int tileIndex(int cx, int cy) const {
+    const int tx = (cx >> kTileShift) - tx0_, ty = (cy >> kTileShift) - ty0_;
+    if (tx < 0 || ty < 0 || tx >= tilesX_ || ty >= tilesY_) return -1;
+    return ty * tilesX_ + tx;
+  }
   Tile& writableTile(int index);
   void setDistance(int cx, int cy, std::uint8_t code);
   // addLogOdds() for a cell the table covers with the distance updates' reach.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "geometry/angle.h"
 
@@ -35,7 +36,9 @@ struct Exclusion {
 class Search {
  public:
   Search(const MaxPyramid& p, const WideMatchLattice& l, Exclusion e = {})
-      : pyramid_(p), lattice_(l), exclusion_(e) {}
+      : pyramid_(p), lattice_(l), exclusion_(e) {
+    indexCells();
+  }
 
   void run(std::vector<Node> roots) {
     std::sort(roots.begin(), roots.end(),
@@ -45,9 +48,39 @@ class Search {
   bool found() const { return found_; }
   const Node& best() const { return best_; }
   long scored() const { return scored_; }
-  long& scoredRef() { return scored_; }
+
+  // Σ of level h under yaw's cells shifted by (dx, dy), |dx|, |dy| ≤ window; counted.
+  float score(int yaw, int dx, int dy, int h) {
+    ++scored_;
+    const ScoreRaster& r = pyramid_.level(h);
+    if (offsets_.empty()) return sumAt(r, lattice_.cells[static_cast<std::size_t>(yaw)], dx, dy);
+    // Every shifted cell lies in the raster: the same sum, in the same order, without
+    // the bounds checks of ScoreRaster::at.
+    const float* base = r.values.data() + static_cast<std::ptrdiff_t>(dy) * r.width + dx;
+    float sum = 0.0F;
+    for (const std::ptrdiff_t i : offsets_[static_cast<std::size_t>(yaw)]) sum += base[i];
+    return sum;
+  }
 
  private:
+  // offsets_[yaw][k]: index in the rasters of cell k of that yaw, when the window's shifts
+  // of every cell fall inside the rasters (all levels share level 0's extent); else empty.
+  void indexCells() {
+    const ScoreRaster& r = pyramid_.level(0);
+    const int w = lattice_.window;
+    if (lattice_.cells.empty() || lattice_.minCell.x() - w < r.cx0 ||
+        lattice_.minCell.y() - w < r.cy0 || lattice_.maxCell.x() + w >= r.cx0 + r.width ||
+        lattice_.maxCell.y() + w >= r.cy0 + r.height)
+      return;
+    offsets_.resize(lattice_.cells.size());
+    for (std::size_t j = 0; j < lattice_.cells.size(); ++j) {
+      offsets_[j].reserve(lattice_.cells[j].size());
+      for (const Eigen::Vector2i& c : lattice_.cells[j])
+        offsets_[j].push_back(static_cast<std::ptrdiff_t>(c.y() - r.cy0) * r.width +
+                              (c.x() - r.cx0));
+    }
+  }
+
   void expand(const Node& n) {
     if (found_ && n.bound <= best_.bound) return;
     if (exclusion_.covers(n.dx, n.dy, 1 << n.height)) return;
@@ -63,19 +96,24 @@ class Search {
       for (int ox = 0; ox < 2; ++ox) {
         const int dx = n.dx + ox * s, dy = n.dy + oy * s;
         if (dx > w || dy > w) continue;  // the block starts outside the window
-        const auto& cells = lattice_.cells[static_cast<std::size_t>(n.yaw)];
-        children[count++] = {n.yaw, dx, dy, h, sumAt(pyramid_.level(h), cells, dx, dy)};
-        ++scored_;
+        children[count++] = {n.yaw, dx, dy, h, score(n.yaw, dx, dy, h)};
       }
     }
-    std::sort(children, children + count,
-              [](const Node& a, const Node& b) { return a.bound > b.bound; });
+    // Highest bound first, ties in generation order (the order std::sort's insertion
+    // sort gives a range this short).
+    for (int i = 1; i < count; ++i) {
+      const Node key = children[i];
+      int j = i;
+      for (; j > 0 && key.bound > children[j - 1].bound; --j) children[j] = children[j - 1];
+      children[j] = key;
+    }
     for (int i = 0; i < count; ++i) expand(children[i]);
   }
 
   const MaxPyramid& pyramid_;
   const WideMatchLattice& lattice_;
   Exclusion exclusion_;
+  std::vector<std::vector<std::ptrdiff_t>> offsets_;
   Node best_;
   bool found_ = false;
   long scored_ = 0;
@@ -150,12 +188,9 @@ WideMatchResult searchLattice(const MaxPyramid& pyramid, const WideMatchLattice&
   Search search(pyramid, l, exclusion);
   std::vector<Node> roots;
   for (int j = 0; j < static_cast<int>(l.yaws.size()); ++j) {
-    const auto& cells = l.cells[static_cast<std::size_t>(j)];
     for (int dy = -w; dy <= w; dy += side) {
-      for (int dx = -w; dx <= w; dx += side) {
-        roots.push_back({j, dx, dy, top, sumAt(pyramid.level(top), cells, dx, dy)});
-        ++search.scoredRef();
-      }
+      for (int dx = -w; dx <= w; dx += side)
+        roots.push_back({j, dx, dy, top, search.score(j, dx, dy, top)});
     }
   }
   search.run(std::move(roots));

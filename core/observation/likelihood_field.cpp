@@ -11,35 +11,6 @@ LikelihoodField::LikelihoodField(const TiledGrid& grid, double sigma)
       resolution_(grid.resolution()),
       maxDistance_(grid.maxDistanceCells() * grid.resolution()) {}
 
-void LikelihoodField::corners(int c0, int r0, float out[4]) const {
-  constexpr int kLast = TiledGrid::kTileSide - 1;
-  const auto* tile = grid_.tileOfCell(c0, r0);
-  if ((c0 & kLast) != kLast && (r0 & kLast) != kLast) {
-    // All four in one tile (the common case): one table look-up.
-    const float far = grid_.maxDistanceCells();
-    if (!tile) {
-      out[0] = out[1] = out[2] = out[3] = far;
-      return;
-    }
-    const int i = ((r0 & kLast) << TiledGrid::kTileShift) | (c0 & kLast);
-    constexpr float s = 1.0F / TiledGrid::kDistanceScale;
-    out[0] = tile->distance[i] * s;
-    out[1] = tile->distance[i + 1] * s;
-    out[2] = tile->distance[i + TiledGrid::kTileSide] * s;
-    out[3] = tile->distance[i + TiledGrid::kTileSide + 1] * s;
-    return;
-  }
-  out[0] = grid_.distanceCells(c0, r0);
-  out[1] = grid_.distanceCells(c0 + 1, r0);
-  out[2] = grid_.distanceCells(c0, r0 + 1);
-  out[3] = grid_.distanceCells(c0 + 1, r0 + 1);
-}
-
-double LikelihoodField::distance(double x, double y) const {
-  Eigen::Vector2d unused;
-  return distance(x, y, unused);
-}
-
 double LikelihoodField::distance(double x, double y, Eigen::Vector2d& gradient) const {
   // Cell centres sit at (c + ½)·res: u, v in cell units relative to the centres.
   const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;

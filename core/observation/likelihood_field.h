@@ -7,6 +7,7 @@
 // sub-cell scan refinement (scan_refiner.h).
 //
 // Frames: endpoints in the body frame (metres), poses body → world.
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,8 +26,18 @@ class LikelihoodField {
   double sigma() const { return sigma_; }
   double maxDistance() const { return maxDistance_; }  // metres
 
-  // Distance (metres) at world point (x, y), bilinear between cell centres.
-  double distance(double x, double y) const;
+  // Distance (metres) at world point (x, y), bilinear between cell centres (the value
+  // of the gradient overload below, by the same arithmetic; inline for logLikelihood()).
+  double distance(double x, double y) const {
+    const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
+    const double fc = std::floor(u), fr = std::floor(v);
+    const double a = u - fc, b = v - fr;
+    float d[4];
+    corners(static_cast<int>(fc), static_cast<int>(fr), d);
+    const double bottom = d[0] + a * (d[1] - d[0]);
+    const double top = d[2] + a * (d[3] - d[2]);
+    return (bottom + b * (top - bottom)) * resolution_;
+  }
   // The same, with its gradient ∂d/∂(x, y) (metres per metre).
   double distance(double x, double y, Eigen::Vector2d& gradient) const;
 
@@ -37,7 +48,28 @@ class LikelihoodField {
 
  private:
   // Distances (cells) of the four cell centres around (u, v) (cell units, centre-based).
-  void corners(int c0, int r0, float out[4]) const;
+  void corners(int c0, int r0, float out[4]) const {
+    constexpr int kLast = TiledGrid::kTileSide - 1;
+    if ((c0 & kLast) != kLast && (r0 & kLast) != kLast) {
+      // All four in one tile (the common case): one table look-up.
+      const auto* tile = grid_.tileOfCell(c0, r0);
+      if (!tile) {
+        out[0] = out[1] = out[2] = out[3] = grid_.maxDistanceCells();
+        return;
+      }
+      const int i = TiledGrid::localIndex(c0, r0);
+      constexpr float s = 1.0F / TiledGrid::kDistanceScale;
+      out[0] = tile->distance[i] * s;
+      out[1] = tile->distance[i + 1] * s;
+      out[2] = tile->distance[i + TiledGrid::kTileSide] * s;
+      out[3] = tile->distance[i + TiledGrid::kTileSide + 1] * s;
+      return;
+    }
+    out[0] = grid_.distanceCells(c0, r0);
+    out[1] = grid_.distanceCells(c0 + 1, r0);
+    out[2] = grid_.distanceCells(c0, r0 + 1);
+    out[3] = grid_.distanceCells(c0 + 1, r0 + 1);
+  }
 
   const TiledGrid& grid_;
   double sigma_;

@@ -136,18 +136,20 @@ MaxPyramid::MaxPyramid(ScoreRaster base, int levels) {
     const int s = 1 << (h - 1);  // M_h(c) = max of M_{h−1} at c, c + s·(1,0), (0,1), (1,1)
     ScoreRaster next = below;
     const int w = below.width, ht = below.height;
+    // The same maxima in the same order as one loop with bounds tests, split where the
+    // tests change so that the inner loops have no branches (and vectorise).
+    const int inside = std::max(0, w - s);  // columns u with u + s < w
     for (int v = 0; v < ht; ++v) {
       float* out = next.values.data() + static_cast<std::size_t>(v) * w;
       const float* r0 = below.values.data() + static_cast<std::size_t>(v) * w;
-      const float* r1 = v + s < ht ? r0 + static_cast<std::size_t>(s) * w : nullptr;
-      for (int u = 0; u < w; ++u) {
-        float m = r0[u];
-        if (u + s < w) m = std::max(m, r0[u + s]);
-        if (r1) {
-          m = std::max(m, r1[u]);
-          if (u + s < w) m = std::max(m, r1[u + s]);
-        }
-        out[u] = m;
+      if (v + s < ht) {
+        const float* r1 = r0 + static_cast<std::size_t>(s) * w;
+        for (int u = 0; u < inside; ++u)
+          out[u] = std::max(std::max(std::max(r0[u], r0[u + s]), r1[u]), r1[u + s]);
+        for (int u = inside; u < w; ++u) out[u] = std::max(r0[u], r1[u]);
+      } else {
+        for (int u = 0; u < inside; ++u) out[u] = std::max(r0[u], r0[u + s]);
+        for (int u = inside; u < w; ++u) out[u] = r0[u];
       }
     }
     levels_.push_back(std::move(next));

@@ -55,8 +55,19 @@ void keepOldMap(ScoreRaster& r, const CellStamp& stampOf, double before) {
 ScoreRaster oldMapScores(const TiledGrid& grid, double sigma, double before, int cx0, int cy0,
                          int width, int height) {
   ScoreRaster r = likelihoodScores(grid, sigma, cx0, cy0, width, height);
-  keepOldMap(
-      r, [&](int cx, int cy) { return grid.stampOfCell(cx, cy); }, before);
+  // keepOldMap() with the tile's stamp read once per run of cells in one tile row
+  // (stamps are per tile), not through a CellStamp call per cell.
+  constexpr int kLast = TiledGrid::kTileSide - 1;
+  for (int v = 0; v < r.height; ++v) {
+    const int cy = r.cy0 + v;
+    float* row = r.values.data() + static_cast<std::size_t>(v) * r.width;
+    for (int u = 0; u < r.width;) {
+      const int cx = r.cx0 + u;
+      const int run = std::min(r.width - u, kLast - (cx & kLast) + 1);
+      if (!(grid.stampOfCell(cx, cy) < before)) std::fill_n(row + u, run, 0.0F);
+      u += run;
+    }
+  }
   return r;
 }
 

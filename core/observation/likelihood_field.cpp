@@ -12,12 +12,9 @@ LikelihoodField::LikelihoodField(const TiledGrid& grid, double sigma)
       maxDistance_(grid.maxDistanceCells() * grid.resolution()) {}
 
 double LikelihoodField::distance(double x, double y, Eigen::Vector2d& gradient) const {
-  // Cell centres sit at (c + ½)·res: u, v in cell units relative to the centres.
-  const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
-  const double fc = std::floor(u), fr = std::floor(v);
-  const double a = u - fc, b = v - fr;
-  float d[4];
-  corners(static_cast<int>(fc), static_cast<int>(fr), d);
+  const Cell cell = cellAt(x, y);
+  const double a = cell.a, b = cell.b;
+  const float* d = cell.d;
   const double bottom = d[0] + a * (d[1] - d[0]);
   const double top = d[2] + a * (d[3] - d[2]);
   // d is in cells and (u, v) in cells: the gradient is metres per metre as it is.

@@ -29,14 +29,10 @@ class LikelihoodField {
   // Distance (metres) at world point (x, y), bilinear between cell centres (the value
   // of the gradient overload below, by the same arithmetic; inline for logLikelihood()).
   double distance(double x, double y) const {
-    const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
-    const double fc = std::floor(u), fr = std::floor(v);
-    const double a = u - fc, b = v - fr;
-    float d[4];
-    corners(static_cast<int>(fc), static_cast<int>(fr), d);
-    const double bottom = d[0] + a * (d[1] - d[0]);
-    const double top = d[2] + a * (d[3] - d[2]);
-    return (bottom + b * (top - bottom)) * resolution_;
+    const Cell c = cellAt(x, y);
+    const double bottom = c.d[0] + c.a * (c.d[1] - c.d[0]);
+    const double top = c.d[2] + c.a * (c.d[3] - c.d[2]);
+    return (bottom + c.b * (top - bottom)) * resolution_;
   }
   // The same, with its gradient ∂d/∂(x, y) (metres per metre).
   double distance(double x, double y, Eigen::Vector2d& gradient) const;
@@ -47,6 +43,22 @@ class LikelihoodField {
                        int* matched = nullptr) const;
 
  private:
+  // The interpolation cell of (x, y): fractions a, b (cells) from the lower-left cell
+  // centre and the distances (cells) at its four corners. Cell centres sit at
+  // (c + ½)·res.
+  struct Cell {
+    double a = 0.0, b = 0.0;
+    float d[4];
+  };
+  Cell cellAt(double x, double y) const {
+    const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
+    const double fc = std::floor(u), fr = std::floor(v);
+    Cell c;
+    c.a = u - fc;
+    c.b = v - fr;
+    corners(static_cast<int>(fc), static_cast<int>(fr), c.d);
+    return c;
+  }
   // Distances (cells) of the four cell centres around (u, v) (cell units, centre-based).
   void corners(int c0, int r0, float out[4]) const {
     constexpr int kLast = TiledGrid::kTileSide - 1;

@@ -4,7 +4,8 @@ add_library(pfslam_observation STATIC
   likelihood_field.cpp
   scan_refiner.cpp
   score_pyramid.cpp
-  branch_bound_matcher.cpp)
+  branch_bound_matcher.cpp
+  shift_degeneracy.cpp)
 pfslam_target_headers(pfslam_observation)
 target_link_libraries(pfslam_observation
   PUBLIC pfslam_mapping nlohmann_json::nlohmann_json

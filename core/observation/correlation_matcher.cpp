@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/angle.h"
+#include "observation/shift_degeneracy.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -211,11 +212,11 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
   const int k = options_.windowHalfCells, side = windowSide();
   const std::size_t cells = static_cast<std::size_t>(side) * side;
   const bool binary = options_.score != CorrelationScore::LogOdds;  // a byte raster
-  const bool refine = options_.subCellRefine;
-  // Penalised scores of every shift and yaw offset, kept for the sub-cell fit.
-  if (refine) work.penalised.resize(cells * static_cast<std::size_t>(options_.yawOffsets));
+  // Penalised scores of every shift and yaw offset, kept for the sub-cell fit and the
+  // degeneracy test.
+  const bool keep = options_.subCellRefine || options_.degeneracyRatio > 0.0;
+  if (keep) work.penalised.resize(cells * static_cast<std::size_t>(options_.yawOffsets));
   MatchResult best;
-  best.pose = pose;
   double bestScore = -1e300;
   double bestDistance = 1e300;  // tie-break: squared shift in cells + squared yaw steps
   for (int j = 0; j < options_.yawOffsets; ++j) {
@@ -233,7 +234,7 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
         const double score =
             (binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col]) -
             options_.shiftPenalty * shift - options_.yawPenalty * yawSteps * yawSteps;
-        if (refine) work.penalised[j * cells + r * side + col] = score;
+        if (keep) work.penalised[j * cells + r * side + col] = score;
         if (score > bestScore || (score == bestScore && distance < bestDistance)) {
           bestScore = score;
           bestDistance = distance;
@@ -245,26 +246,43 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
     }
   }
   best.score = bestScore;
+  best.pose = refinedPose(grid.resolution(), pose, best, work);
+  return best;
+}
+
+Pose2 CorrelationMatcher::refinedPose(double resolution, const Pose2& pose, const MatchResult& best,
+                                      CorrelationWorkspace& work) const {
+  const int k = options_.windowHalfCells, side = windowSide();
+  const std::size_t cells = static_cast<std::size_t>(side) * side;
+  const int j = best.yawIndex, dx = best.dx, dy = best.dy;
   double fx = 0.0, fy = 0.0, fyaw = 0.0;  // sub-cell / sub-step parts of the best offset
-  if (refine) {
+  if (options_.subCellRefine) {
     // Sub-cell refinement: a parabola through the best penalised score and its two
     // neighbours along each axis (x, y, yaw separately) puts the peak between lattice
     // points, as in the sub-pixel peak interpolation of image correlation and the
     // correlative scan matcher's refinement (Olson, "Real-time correlative scan
     // matching", ICRA 2009). A neighbour outside the window leaves that axis unrefined.
-    const auto at = [&](int j, int dy, int dx) {
-      return work.penalised[j * cells + (dy + k) * side + (dx + k)];
+    const auto at = [&](int jj, int yy, int xx) {
+      return work.penalised[jj * cells + (yy + k) * side + (xx + k)];
     };
-    const int j = best.yawIndex, dx = best.dx, dy = best.dy;
-    if (dx > -k && dx < k) fx = parabolaVertex(at(j, dy, dx - 1), bestScore, at(j, dy, dx + 1));
-    if (dy > -k && dy < k) fy = parabolaVertex(at(j, dy - 1, dx), bestScore, at(j, dy + 1, dx));
+    if (dx > -k && dx < k) fx = parabolaVertex(at(j, dy, dx - 1), best.score, at(j, dy, dx + 1));
+    if (dy > -k && dy < k) fy = parabolaVertex(at(j, dy - 1, dx), best.score, at(j, dy + 1, dx));
     if (j > 0 && j + 1 < options_.yawOffsets)
-      fyaw = parabolaVertex(at(j - 1, dy, dx), bestScore, at(j + 1, dy, dx));
+      fyaw = parabolaVertex(at(j - 1, dy, dx), best.score, at(j + 1, dy, dx));
   }
-  best.pose = Pose2{pose.x + (best.dx + fx) * grid.resolution(),
-                    pose.y + (best.dy + fy) * grid.resolution(),
-                    wrapAngle(pose.theta + yawOffset(best.yawIndex) + fyaw * options_.yawStep)};
-  return best;
+  Eigen::Vector2d shift(dx + fx, dy + fy);  // cells, world axes
+  if (options_.degeneracyRatio > 0.0 && k >= 1) {
+    // The data's own curvature: the best yaw's scores with the shift prior added back.
+    std::vector<double>& raw = work.unpenalised;
+    raw.resize(cells);
+    for (int r = 0; r < side; ++r)
+      for (int col = 0; col < side; ++col)
+        raw[r * side + col] = work.penalised[j * cells + r * side + col] +
+                              options_.shiftPenalty * ((r - k) * (r - k) + (col - k) * (col - k));
+    shift = constrainedShift(scoreHessian(raw.data(), k), shift, options_.degeneracyRatio);
+  }
+  return Pose2{pose.x + shift.x() * resolution, pose.y + shift.y() * resolution,
+               wrapAngle(pose.theta + yawOffset(j) + fyaw * options_.yawStep)};
 }
 
 }  // namespace pfslam

@@ -23,7 +23,7 @@ struct MatchResult {
   double score = 0.0;  // correlation at the best shift (less the shift penalty)
   int dx = 0, dy = 0;  // best shift, cells (world axes)
   int yawIndex = 0;    // best yaw hypothesis, 0 … yawOffsets−1
-  Pose2 pose;          // the hypothesis moved to the best shift (+ sub-cell part, if on)
+  Pose2 pose;  // the hypothesis moved to the best shift (+ sub-cell part; − a degenerate part)
 };
 
 // Scratch memory of one thread (reused, so steps do not allocate).
@@ -31,7 +31,8 @@ struct CorrelationWorkspace {
   std::vector<const std::uint8_t*> windowStart;  // each endpoint's window in its tile's raster
   std::vector<std::int32_t> scores;              // (2k+1)² sums of one yaw offset
   std::vector<float> logOddsScores;
-  std::vector<double> penalised;  // yawOffsets × (2k+1)² penalised scores (sub-cell fit)
+  std::vector<double> penalised;    // yawOffsets × (2k+1)² penalised scores (sub-cell fit)
+  std::vector<double> unpenalised;  // (2k+1)² scores of the best yaw (degeneracy test)
 };
 
 class CorrelationMatcher {
@@ -60,6 +61,10 @@ class CorrelationMatcher {
                     const Pose2& pose, CorrelationWorkspace& work) const;
   void logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
                      const Pose2& pose, CorrelationWorkspace& work) const;
+  // The hypothesis moved to the best lattice offset, its sub-cell part (subCellRefine)
+  // and without the shift along a degenerate direction (degeneracyRatio).
+  Pose2 refinedPose(double resolution, const Pose2& pose, const MatchResult& best,
+                    CorrelationWorkspace& work) const;
 
   CorrelationOptions options_;
 };

@@ -24,6 +24,9 @@ const OptionTable<CorrelationOptions>& correlationOptionTable() {
           "Motion prior: score − yawPenalty·dyaw² (dyaw in yaw steps)");
     t.add("subCellRefine", &C::subCellRefine, "", unbounded(),
           "Move to the parabola-fitted peak of the best shift instead of the lattice point");
+    t.add("degeneracyRatio", &C::degeneracyRatio, "", closedRange(0.0, 1.0),
+          "Drop the shift along a direction whose score curvature is below this fraction of "
+          "the other's (a corridor's axis; 0 = off)");
     addWideMatchRows(t);
     addOldMapRows(t);
     return t;

@@ -37,6 +37,12 @@ struct CorrelationOptions {
   // fitted peak (up to ±½ cell, ±½ yaw step) instead of the lattice point. false = the
   // particle moves by whole cells and yaw steps to the best lattice point.
   bool subCellRefine = false;
+  // Degeneracy awareness (observation/shift_degeneracy.h; Zhang, Kaess and Singh, ICRA
+  // 2016): the Hessian of a quadratic fitted to the unpenalised scores of the best yaw's
+  // window gives the curvature along its two eigen-directions; when the flatter one's is
+  // below degeneracyRatio times the other's (a corridor's axis), the particle's shift
+  // along it is dropped and it keeps its predicted position there. 0 = off.
+  double degeneracyRatio = 0.0;
   // Wide-window recovery of the cloud (branch_bound_matcher.h): when, after the local
   // match, fewer than wideMatchBelow of the best particle's endpoints lie on or next to
   // an occupied cell, a branch-and-bound search over ±wide.linearWindow metres ×

@@ -1,0 +1,27 @@
+#pragma once
+// Degeneracy awareness for the laser-grid correlation's shift (issue #12): along a
+// featureless corridor the correlation is flat along the axis, and what slope it has
+// there is an artefact — a scan shifted back overlaps more of the map that earlier scans
+// built (its far endpoints leave the unmapped frontier) — so following the best shift
+// along the axis drags the particle back a little at every scan (the pf lost 5 % of the
+// path on sim long-corridor-2). The remedy is the solution remapping of Zhang, Kaess and
+// Singh, "On degeneracy of optimization-based state estimation problems", ICRA 2016:
+// the curvature (Hessian) of the score is estimated, and the update is kept only along
+// its well-conditioned eigen-directions; along a degenerate one the particle keeps its
+// predicted (odometry) position.
+#include <Eigen/Core>
+
+namespace pfslam {
+
+// Hessian of the least-squares quadratic s(x, y) ≈ c + gᵀd + ½ dᵀHd fitted to the
+// (2k+1)² scores of a window, scores[(dy + k)·(2k+1) + (dx + k)] (d in cells; H in score
+// units per cell²). k ≥ 1.
+Eigen::Matrix2d scoreHessian(const double* scores, int k);
+
+// The part of `shift` (cells) along the directions the scores constrain: with κ₁ ≥ κ₂ the
+// curvatures (−eigenvalues of H), when κ₁ > 0 and κ₂ < ratio · κ₁ the component along κ₂'s
+// eigenvector is removed; otherwise `shift` is returned unchanged. ratio ≤ 0: unchanged.
+Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
+                                 double ratio);
+
+}  // namespace pfslam

@@ -206,6 +206,28 @@ double parabolaVertex(double a, double b, double c) {
 
 }  // namespace
 
+// The best lattice offset seen so far. Ties go to the offset nearest the unshifted pose
+// (squared shift in cells + squared yaw steps), so a flat correlation leaves it in place.
+struct BestOffset {
+  MatchResult result;
+  double score = -1e300;
+  double distance = 1e300;
+  void consider(double s, int dx, int dy, int j, double yawSteps) {
+    const double d = dx * dx + dy * dy + yawSteps * yawSteps;
+    if (s > score || (s == score && d < distance)) {
+      score = s;
+      distance = d;
+      result.dx = dx;
+      result.dy = dy;
+      result.yawIndex = j;
+    }
+  }
+};
+
+double CorrelationMatcher::yawSteps(int j) const {
+  return j - 0.5 * (options_.yawOffsets - 1);
+}
+
 MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
                                       const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
                                       CorrelationWorkspace& work) const {
@@ -216,11 +238,9 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
   // degeneracy test.
   const bool keep = options_.subCellRefine || options_.degeneracyRatio > 0.0;
   if (keep) work.penalised.resize(cells * static_cast<std::size_t>(options_.yawOffsets));
-  MatchResult best;
-  double bestScore = -1e300;
-  double bestDistance = 1e300;  // tie-break: squared shift in cells + squared yaw steps
+  BestOffset best;
   for (int j = 0; j < options_.yawOffsets; ++j) {
-    const double yawSteps = j - 0.5 * (options_.yawOffsets - 1);
+    const double steps = yawSteps(j);
     const Pose2 hypothesis{pose.x, pose.y, pose.theta + yawOffset(j)};
     if (binary) {
       binaryScores(grid, body, hypothesis, work);
@@ -229,28 +249,59 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
     }
     for (int r = 0; r < side; ++r) {
       for (int col = 0; col < side; ++col) {
-        const double distance = (r - k) * (r - k) + (col - k) * (col - k) + yawSteps * yawSteps;
         const double shift = (r - k) * (r - k) + (col - k) * (col - k);
         const double score =
             (binary ? work.scores[r * side + col] : work.logOddsScores[r * side + col]) -
-            options_.shiftPenalty * shift - options_.yawPenalty * yawSteps * yawSteps;
+            options_.shiftPenalty * shift - options_.yawPenalty * steps * steps;
         if (keep) work.penalised[j * cells + r * side + col] = score;
-        if (score > bestScore || (score == bestScore && distance < bestDistance)) {
-          bestScore = score;
-          bestDistance = distance;
-          best.dx = col - k;
-          best.dy = r - k;
-          best.yawIndex = j;
-        }
+        best.consider(score, col - k, r - k, j, steps);
       }
     }
   }
-  best.score = bestScore;
-  best.pose = refinedPose(grid.resolution(), pose, best, work);
+  std::optional<Eigen::Vector2d> flat;
+  if (options_.degeneracyRatio > 0.0 && k >= 1) {
+    flat = degenerateDirection(scoreHessian(unpenalisedScores(best.result.yawIndex, work), k),
+                               options_.degeneracyRatio);
+    if (flat) best = bestAcross(*flat, work);
+  }
+  best.result.score = best.score;
+  best.result.pose = refinedPose(grid.resolution(), pose, best.result, flat, work);
+  return best.result;
+}
+
+const double* CorrelationMatcher::unpenalisedScores(int j, CorrelationWorkspace& work) const {
+  // The data's own scores: the stored penalised ones with the shift prior added back
+  // (the yaw prior is one constant over the window).
+  const int k = options_.windowHalfCells, side = windowSide();
+  const std::size_t cells = static_cast<std::size_t>(side) * side;
+  work.unpenalised.resize(cells);
+  for (int r = 0; r < side; ++r)
+    for (int col = 0; col < side; ++col)
+      work.unpenalised[r * side + col] =
+          work.penalised[j * cells + r * side + col] +
+          options_.shiftPenalty * ((r - k) * (r - k) + (col - k) * (col - k));
+  return work.unpenalised.data();
+}
+
+BestOffset CorrelationMatcher::bestAcross(const Eigen::Vector2d& flat,
+                                          const CorrelationWorkspace& work) const {
+  // Solution remapping (Zhang, Kaess, Singh, ICRA 2016): the search is restricted to the
+  // constrained subspace, the lattice offsets within half a cell of the line through the
+  // unshifted pose across the degenerate direction, at every yaw.
+  const int k = options_.windowHalfCells, side = windowSide();
+  const std::size_t cells = static_cast<std::size_t>(side) * side;
+  BestOffset best;
+  for (int j = 0; j < options_.yawOffsets; ++j)
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dx = -k; dx <= k; ++dx)
+        if (std::abs(flat.x() * dx + flat.y() * dy) <= 0.5)
+          best.consider(work.penalised[j * cells + (dy + k) * side + dx + k], dx, dy, j,
+                        yawSteps(j));
   return best;
 }
 
 Pose2 CorrelationMatcher::refinedPose(double resolution, const Pose2& pose, const MatchResult& best,
+                                      const std::optional<Eigen::Vector2d>& flat,
                                       CorrelationWorkspace& work) const {
   const int k = options_.windowHalfCells, side = windowSide();
   const std::size_t cells = static_cast<std::size_t>(side) * side;
@@ -270,17 +321,8 @@ Pose2 CorrelationMatcher::refinedPose(double resolution, const Pose2& pose, cons
     if (j > 0 && j + 1 < options_.yawOffsets)
       fyaw = parabolaVertex(at(j - 1, dy, dx), best.score, at(j + 1, dy, dx));
   }
-  Eigen::Vector2d shift(dx + fx, dy + fy);  // cells, world axes
-  if (options_.degeneracyRatio > 0.0 && k >= 1) {
-    // The data's own curvature: the best yaw's scores with the shift prior added back.
-    std::vector<double>& raw = work.unpenalised;
-    raw.resize(cells);
-    for (int r = 0; r < side; ++r)
-      for (int col = 0; col < side; ++col)
-        raw[r * side + col] = work.penalised[j * cells + r * side + col] +
-                              options_.shiftPenalty * ((r - k) * (r - k) + (col - k) * (col - k));
-    shift = constrainedShift(scoreHessian(raw.data(), k), shift, options_.degeneracyRatio);
-  }
+  Eigen::Vector2d shift(dx + fx, dy + fy);      // cells, world axes
+  if (flat) shift -= flat->dot(shift) * *flat;  // nothing along the degenerate direction
   return Pose2{pose.x + shift.x() * resolution, pose.y + shift.y() * resolution,
                wrapAngle(pose.theta + yawOffset(j) + fyaw * options_.yawStep)};
 }

@@ -9,6 +9,7 @@
 // are added into 2k+1 byte vectors, so all (2k+1)² shifts cost 2k+1 vector adds per
 // endpoint (flushed to 16-bit sums every 255 endpoints).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,8 @@ struct CorrelationWorkspace {
   std::vector<double> penalised;    // yawOffsets × (2k+1)² penalised scores (sub-cell fit)
   std::vector<double> unpenalised;  // (2k+1)² scores of the best yaw (degeneracy test)
 };
+
+struct BestOffset;  // the best lattice offset of a search (correlation_matcher.cpp)
 
 class CorrelationMatcher {
  public:
@@ -61,10 +64,15 @@ class CorrelationMatcher {
                     const Pose2& pose, CorrelationWorkspace& work) const;
   void logOddsScores(const OccupancyGrid& grid, const std::vector<Eigen::Vector2f>& body,
                      const Pose2& pose, CorrelationWorkspace& work) const;
-  // The hypothesis moved to the best lattice offset, its sub-cell part (subCellRefine)
-  // and without the shift along a degenerate direction (degeneracyRatio).
+  double yawSteps(int j) const;  // yaw offset of hypothesis j in yaw steps, centred on 0
+  // The best yaw's window of scores without the shift prior (work.unpenalised).
+  const double* unpenalisedScores(int j, CorrelationWorkspace& work) const;
+  // The best stored offset within half a cell of the line across `flat` (unit vector).
+  BestOffset bestAcross(const Eigen::Vector2d& flat, const CorrelationWorkspace& work) const;
+  // The hypothesis moved to the best lattice offset, its sub-cell part (subCellRefine),
+  // less any shift along the degenerate direction `flat` (degeneracyRatio).
   Pose2 refinedPose(double resolution, const Pose2& pose, const MatchResult& best,
-                    CorrelationWorkspace& work) const;
+                    const std::optional<Eigen::Vector2d>& flat, CorrelationWorkspace& work) const;
 
   CorrelationOptions options_;
 };

@@ -25,16 +25,20 @@ Eigen::Matrix2d scoreHessian(const double* scores, int k) {
   return h;
 }
 
-Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
-                                 double ratio) {
-  if (!(ratio > 0.0)) return shift;
+std::optional<Eigen::Vector2d> degenerateDirection(const Eigen::Matrix2d& hessian, double ratio) {
+  if (!(ratio > 0.0)) return std::nullopt;
   // Curvatures κ = −λ of the symmetric H; eigenvalues come in increasing order, so
   // column 0 is the most curved direction (κ₁) and column 1 the flattest (κ₂).
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(hessian);
   const double strong = -eigen.eigenvalues()(0), weak = -eigen.eigenvalues()(1);
-  if (!(strong > 0.0) || weak >= ratio * strong) return shift;
-  const Eigen::Vector2d flat = eigen.eigenvectors().col(1);
-  return shift - flat.dot(shift) * flat;
+  if (!(strong > 0.0) || weak >= ratio * strong) return std::nullopt;
+  return Eigen::Vector2d(eigen.eigenvectors().col(1));
+}
+
+Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
+                                 double ratio) {
+  const std::optional<Eigen::Vector2d> flat = degenerateDirection(hessian, ratio);
+  return flat ? Eigen::Vector2d(shift - flat->dot(shift) * *flat) : shift;
 }
 
 }  // namespace pfslam

@@ -9,6 +9,8 @@
 // the curvature (Hessian) of the score is estimated, and the update is kept only along
 // its well-conditioned eigen-directions; along a degenerate one the particle keeps its
 // predicted (odometry) position.
+#include <optional>
+
 #include <Eigen/Core>
 
 namespace pfslam {
@@ -18,9 +20,12 @@ namespace pfslam {
 // units per cell²). k ≥ 1.
 Eigen::Matrix2d scoreHessian(const double* scores, int k);
 
-// The part of `shift` (cells) along the directions the scores constrain: with κ₁ ≥ κ₂ the
-// curvatures (−eigenvalues of H), when κ₁ > 0 and κ₂ < ratio · κ₁ the component along κ₂'s
-// eigenvector is removed; otherwise `shift` is returned unchanged. ratio ≤ 0: unchanged.
+// The degenerate direction of the scores, if any: with κ₁ ≥ κ₂ the curvatures
+// (−eigenvalues of H), when κ₁ > 0 and κ₂ < ratio · κ₁ the unit eigenvector of κ₂ (the
+// direction along which the scan does not constrain the shift). ratio ≤ 0: none.
+std::optional<Eigen::Vector2d> degenerateDirection(const Eigen::Matrix2d& hessian, double ratio);
+
+// `shift` less its component along the degenerate direction, if there is one.
 Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
                                  double ratio);
 

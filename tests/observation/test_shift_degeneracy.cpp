@@ -48,7 +48,8 @@ Corridor makeCorridor() {
 CorrelationOptions corridorOptions(double degeneracyRatio) {
   CorrelationOptions o;
   o.windowHalfCells = 4;
-  o.yawOffsets = 1;
+  o.yawOffsets = 5;
+  o.yawStep = 0.0087266462599716477;  // 0.5°
   o.score = CorrelationScore::SmoothedBinary;
   o.shiftPenalty = 0.5;
   o.subCellRefine = true;
@@ -99,7 +100,8 @@ class TestShiftDegeneracy : public QObject {
   void corridorMatchKeepsThePredictedPositionAlongTheAxis() {
     const Corridor c = makeCorridor();
     CorrelationWorkspace work;
-    const Pose2 predicted{0.0, 0.1, 0.0};  // 2 cells off across the corridor, right along it
+    // 2 cells off across the corridor and 0.5° off in heading, right along it.
+    const Pose2 predicted{0.0, 0.1, 0.0087266462599716477};
     const MatchResult plain =
         CorrelationMatcher(corridorOptions(0.0)).match(c.grid, c.scan, predicted, work);
     // Without it the frontier drags the particle back: shifted back, the far endpoints
@@ -111,6 +113,10 @@ class TestShiftDegeneracy : public QObject {
              qPrintable(QString::number(aware.pose.x)));
     // Across the corridor the walls still pull it onto the truth (y = 0).
     QVERIFY2(std::abs(aware.pose.y) < 0.025, qPrintable(QString::number(aware.pose.y)));
+    // The heading moves towards the truth (0) too, though less surely than y: the walls
+    // near enough to be mapped move by under a cell for a 0.5° turn.
+    QVERIFY2(std::abs(aware.pose.theta) < 0.75 * predicted.theta,
+             qPrintable(QString::number(aware.pose.theta)));
   }
 };
 

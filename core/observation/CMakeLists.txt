@@ -1,6 +1,7 @@
 add_library(pfslam_observation STATIC
   correlation_options.cpp
   correlation_matcher.cpp
+  lattice_likelihood.cpp
   likelihood_field.cpp
   scan_refiner.cpp
   score_pyramid.cpp

@@ -42,6 +42,16 @@ class LikelihoodField {
   double logLikelihood(const std::vector<Eigen::Vector2f>& body, const Pose2& pose, int stride,
                        int* matched = nullptr) const;
 
+  // logLikelihood() at every pose of the (2k+1)³ lattice centre + (i·stepXY, j·stepXY,
+  // l·stepTheta), i, j, l ∈ [−k, k] (metres, metres, radians; world axes), into
+  // out[((i+k)·n + j+k)·n + l+k], n = 2k+1: the same values by the same arithmetic, each
+  // pose's sum in endpoint order, computed endpoint by endpoint so that the poses of one
+  // heading share the endpoint's rotation and its cells' corner look-ups
+  // (lattice_likelihood.cpp).
+  void latticeLogLikelihoods(const std::vector<Eigen::Vector2f>& body, const Pose2& centre, int k,
+                             double stepXY, double stepTheta, int stride,
+                             std::vector<double>& out) const;
+
  private:
   // The interpolation cell of (x, y): fractions a, b (cells) from the lower-left cell
   // centre and the distances (cells) at its four corners. Cell centres sit at

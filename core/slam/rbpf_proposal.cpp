@@ -113,6 +113,9 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const int k = o.sampleHalfSteps;
   std::vector<std::pair<Eigen::Vector3d, double>> samples;
   samples.reserve(static_cast<std::size_t>((2 * k + 1) * (2 * k + 1) * (2 * k + 1)));
+  std::vector<double> logZ;  // log p(z | m, x_j) in the lattice's (i, j, l) order
+  field.latticeLogLikelihoods(endpoints, match.pose, k, o.sampleStepXY, o.sampleStepTheta, stride,
+                              logZ);
   double maxLog = -1e300;
   for (int i = -k; i <= k; ++i) {
     for (int j = -k; j <= k; ++j) {
@@ -120,8 +123,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
         const Eigen::Vector3d offset(i * o.sampleStepXY, j * o.sampleStepXY, l * o.sampleStepTheta);
         const Pose2 x{match.pose.x + offset.x(), match.pose.y + offset.y(),
                       match.pose.theta + offset.z()};
-        const double logTau =
-            field.logLikelihood(endpoints, x, stride) + logPrior(x, priorCentre, sigmas);
+        const double logTau = logZ[samples.size()] + logPrior(x, priorCentre, sigmas);
         samples.emplace_back(offset, logTau);
         maxLog = std::max(maxLog, logTau);
       }

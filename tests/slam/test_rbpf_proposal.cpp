@@ -38,6 +38,42 @@ class TestRbpfProposal : public QObject {
     QVERIFY(g.y() > 0.5);
     QCOMPARE(field.distance(-2.0, 0.0), field.maxDistance());
   }
+  void latticeLikelihoodsEqualThosePosePerPose() {
+    // The batched lattice evaluation gives logLikelihood()'s values bit for bit, for
+    // lattices narrower and wider than a cell, with a stride, and with endpoints outside
+    // the map (no tile) and across tile boundaries.
+    const auto world = test::room();
+    const TiledGrid map = test::mapOf(world, {{0.0, 0.0, 0.0}, {-1.5, 1.0, 2.0}});
+    const LikelihoodField field(map, 0.05);
+    auto scan = test::castScan(world, {0.31, -0.22, 0.4});
+    scan.emplace_back(30.0F, -2.0F);
+    scan.emplace_back(-0.8F, 25.0F);
+    struct Lattice {
+      int k;
+      double stepXY, stepTheta;
+      int stride;
+    };
+    for (const Lattice& t : {Lattice{1, 0.01, 0.005, 1}, Lattice{2, 0.03, 0.01, 3},
+                             Lattice{0, 0.01, 0.005, 1}, Lattice{1, 0.07, 0.02, 2}}) {
+      const Pose2 centre{0.3 + 0.017 * t.k, -0.2, 0.41};
+      std::vector<double> lattice;
+      field.latticeLogLikelihoods(scan, centre, t.k, t.stepXY, t.stepTheta, t.stride, lattice);
+      const int n = 2 * t.k + 1;
+      QCOMPARE(lattice.size(), static_cast<std::size_t>(n * n * n));
+      std::size_t index = 0;
+      for (int i = -t.k; i <= t.k; ++i) {
+        for (int j = -t.k; j <= t.k; ++j) {
+          for (int l = -t.k; l <= t.k; ++l, ++index) {
+            const Pose2 x{centre.x + i * t.stepXY, centre.y + j * t.stepXY,
+                          centre.theta + l * t.stepTheta};
+            const double single = field.logLikelihood(scan, x, t.stride);
+            QVERIFY2(lattice[index] == single,  // exact, not QCOMPARE's fuzzy compare
+                     qPrintable(QString("%1 vs %2").arg(lattice[index], 0, 'g', 17).arg(single)));
+          }
+        }
+      }
+    }
+  }
   void roomMatchRecoversTheOffset() {
     const auto world = test::room();
     const Pose2 truth{0.4, 0.3, 0.2};

@@ -21,6 +21,20 @@ void forEachParticle(std::size_t n, Body&& body) {
   parallelFor(0, n, 1, std::forward<Body>(body));
 }
 
+// The wall time (ms) of the per-particle tasks as update and map time, in proportion to
+// the tasks' summed proposal and mapping times.
+void splitElapsed(double wallMs, const std::vector<double>& proposalMs,
+                  const std::vector<double>& mapMs, StepStats& stats) {
+  double proposal = 0.0, map = 0.0;
+  for (std::size_t i = 0; i < proposalMs.size(); ++i) {
+    proposal += proposalMs[i];
+    map += mapMs[i];
+  }
+  const double total = proposal + map;
+  stats.updateMs = total > 0.0 ? wallMs * proposal / total : wallMs;
+  stats.mapMs = wallMs - stats.updateMs;
+}
+
 MotionGateThresholds gateOf(const RbpfOptions& o) {
   return {.distance = o.mapping.updateDistance,
           .angle = o.mapping.updateAngle,
@@ -163,24 +177,27 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   std::vector<RbpfParticle>& particles = filter_.states();
   const auto start = Clock::now();
   const RevisitCue revisit{revisitDue(increment), pathLength_ - rbpf_.wideRevisitDistance};
+  // One task per particle: its proposal (which reads only its own map) and then the scan's
+  // integration into that map, so that the two cores share both halves and meet once per
+  // update. Shared tiles are cloned before a write (TiledGrid), never changed under a
+  // reader.
+  std::vector<double> proposalMs(particles.size()), mapMs(particles.size());
   forEachParticle(particles.size(), [&](std::size_t i) {
+    const auto taskStart = Clock::now();
     RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
-    const LikelihoodField field(p.map, rbpf_.sigma);
-    const ProposalResult r =
-        improvedProposal(field, scan_.hits, p.pose, increment, rbpf_, random, revisit);
+    const ProposalResult r = improvedProposal(LikelihoodField(p.map, rbpf_.sigma), scan_.hits,
+                                              p.pose, increment, rbpf_, random, revisit);
     p.pose = r.pose;
     filter_.weigh(i, rbpf_.weightGain * r.logEta);
-  });
-  stats.updateMs = elapsedMs(start);
-  const auto mapStart = Clock::now();
-  forEachParticle(particles.size(), [&](std::size_t i) {
-    RbpfParticle& p = particles[i];
+    const auto mapStart = Clock::now();
+    proposalMs[i] = std::chrono::duration<double, std::milli>(mapStart - taskStart).count();
     p.map.setWriteStamp(pathLength_, rbpf_.wideRevisitRange);
     p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
     p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
+    mapMs[i] = elapsedMs(mapStart);
   });
-  stats.mapMs = elapsedMs(mapStart);
+  splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
   resample(step, stats);

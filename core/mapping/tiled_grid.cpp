@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "mapping/bresenham.h"
-
 namespace pfslam {
 namespace {
 
@@ -147,11 +145,37 @@ void TiledGrid::updateCell(int cx, int cy, float delta) {
 }
 
 void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit) {
+  // bresenham.h's line, walked one tile at a time: the tile is looked up when the line
+  // enters it (and again after a write, which may clone it), and a cell that a miss would
+  // not change (clamped) is passed without updateCell(). Same cells, same updates, same
+  // order as updateCell() on every cell of the line but its end.
+  const int x1 = to.x(), y1 = to.y();
+  const int dx = std::abs(x1 - from.x()), dy = -std::abs(y1 - from.y());
+  const int sx = from.x() < x1 ? 1 : -1, sy = from.y() < y1 ? 1 : -1;
   const float miss = -params_.logOddsMiss;
-  bresenhamLine(from.x(), from.y(), to.x(), to.y(), [&](int c, int r) {
-    if (c != to.x() || r != to.y()) updateCell(c, r, miss);
-  });
-  if (hit) updateCell(to.x(), to.y(), params_.logOddsHit);
+  int x = from.x(), y = from.y(), error = dx + dy;
+  while (x != x1 || y != y1) {
+    const int index = tileIndex(x, y);
+    const int tx = x >> kTileShift, ty = y >> kTileShift;
+    const Tile* tile = tiles_[static_cast<std::size_t>(index)].get();
+    do {
+      const float old = tile ? tile->logOdds[localIndex(x, y)] : 0.0F;
+      if (std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax) != old) {
+        updateCell(x, y, miss);
+        tile = tiles_[static_cast<std::size_t>(index)].get();
+      }
+      const int e2 = 2 * error;
+      if (e2 >= dy) {
+        error += dy;
+        x += sx;
+      }
+      if (e2 <= dx) {
+        error += dx;
+        y += sy;
+      }
+    } while ((x != x1 || y != y1) && (x >> kTileShift) == tx && (y >> kTileShift) == ty);
+  }
+  if (hit) updateCell(x1, y1, params_.logOddsHit);
 }
 
 void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen::Vector2f>& hits,

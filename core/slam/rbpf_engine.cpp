@@ -58,6 +58,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   gate_.reset();
   scan_.clear();
   scans_.clear();
+  pending_.clear();
   updateOdometry_.clear();
   odometry_ = Pose2{};
   pathLength_ = lastRevisit_ = 0.0;
@@ -81,6 +82,7 @@ StepStats RbpfEngine::step(const Event& event) {
     stats.predictMs = elapsedMs(start);
   } else if (event.kind == EventKind::Scan) {
     scanStep(event, stats);
+    if (texture_.pending()) refinePending();
     if (texture_.pending() && scans_.size() >= 2)
       stats.textureMs = texture_.flush({scans_[scans_.size() - 2].t, scanPose(scans_.size() - 2)},
                                        {scans_.back().t, scanPose(scans_.size() - 1)});
@@ -124,10 +126,37 @@ void RbpfEngine::scanStep(const Event& event, StepStats& stats) {
   if (stats.updated) gate_.restart(event.t);
   // Scans before the first mapped one are placed by odometry from the origin.
   const std::size_t update = updateOdometry_.empty() ? 0 : updateOdometry_.size() - 1;
-  const auto start = Clock::now();
-  const Pose2 since = stats.updated ? Pose2{} : motionSinceUpdate();
-  if (!stats.updated) stats.updateMs = elapsedMs(start);  // the intermediate refinement
+  Pose2 since;  // the odometry since the update; refined later when refineIntermediate
+  if (!stats.updated && !updateOdometry_.empty()) {
+    since = Pose2::between(updateOdometry_.back(), odometry_);
+    if (rbpf_.refineIntermediate && !scan_.hits.empty())
+      pending_.push_back({scans_.size(), scan_.hits});
+  }
   scans_.push_back({event.t, odometry_, update, since});
+}
+
+Pose2 RbpfEngine::refinedMotion(const PendingScan& p, const TiledGrid& map,
+                                const Pose2& pose) const {
+  const Pose2 odometry = scans_[p.scan].sinceUpdate;
+  const LikelihoodField field(map, rbpf_.sigma);
+  const Pose2 guess = pose * odometry;
+  const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
+  const Eigen::Vector3d prior =
+      rbpf_.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
+  const Pose2 refined = gaussNewtonRefine(field, p.hits, guess, rbpf_.match.beamStride,
+                                          rbpf_.match.iterations, guess, prior);
+  int matched = 0;
+  field.logLikelihood(p.hits, refined, rbpf_.match.beamStride, &matched);
+  const double used = std::ceil(p.hits.size() / double(rbpf_.match.beamStride));
+  if (matched < rbpf_.match.minMatchedFraction * used) return odometry;
+  return Pose2::between(pose, refined);
+}
+
+void RbpfEngine::refinePending() const {
+  const RbpfParticle& best = filter_.best();
+  for (const PendingScan& p : pending_)
+    scans_[p.scan].sinceUpdate = refinedMotion(p, best.map, best.pose);
+  pending_.clear();
 }
 
 bool RbpfEngine::updateDue(double t) const {
@@ -139,25 +168,6 @@ bool RbpfEngine::updateDue(double t) const {
     if (dt > 0.0) turnRate = turn / dt;
   }
   return gate_.due(t, turnRate);
-}
-
-Pose2 RbpfEngine::motionSinceUpdate() const {
-  if (updateOdometry_.empty()) return Pose2{};
-  const Pose2 odometry = Pose2::between(updateOdometry_.back(), odometry_);
-  if (!rbpf_.refineIntermediate || scan_.hits.empty()) return odometry;
-  const RbpfParticle& best = filter_.best();
-  const LikelihoodField field(best.map, rbpf_.sigma);
-  const Pose2 guess = best.pose * odometry;
-  const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
-  const Eigen::Vector3d prior =
-      rbpf_.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
-  const Pose2 refined = gaussNewtonRefine(field, scan_.hits, guess, rbpf_.match.beamStride,
-                                          rbpf_.match.iterations, guess, prior);
-  int matched = 0;
-  field.logLikelihood(scan_.hits, refined, rbpf_.match.beamStride, &matched);
-  const double used = std::ceil(scan_.hits.size() / double(rbpf_.match.beamStride));
-  if (matched < rbpf_.match.minMatchedFraction * used) return odometry;
-  return Pose2::between(best.pose, refined);
 }
 
 void RbpfEngine::firstScan() {
@@ -181,9 +191,21 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   // integration into that map, so that the two cores share both halves and meet once per
   // update. Shared tiles are cloned before a write (TiledGrid), never changed under a
   // reader.
-  std::vector<double> proposalMs(particles.size()), mapMs(particles.size());
-  forEachParticle(particles.size(), [&](std::size_t i) {
+  // The scans since the last update are refined as tasks of the same loop, against a
+  // copy of the best particle's map as it is now (the copy shares its tiles; the
+  // particle's writes clone them).
+  const TiledGrid bestMap = pending_.empty() ? TiledGrid() : filter_.best().map;
+  const Pose2 bestPose = filter_.best().pose;
+  const std::size_t n = particles.size();
+  std::vector<double> proposalMs(n + pending_.size()), mapMs(n + pending_.size());
+  forEachParticle(n + pending_.size(), [&](std::size_t i) {
     const auto taskStart = Clock::now();
+    if (i >= n) {
+      const PendingScan& q = pending_[i - n];
+      scans_[q.scan].sinceUpdate = refinedMotion(q, bestMap, bestPose);
+      proposalMs[i] = elapsedMs(taskStart);
+      return;
+    }
     RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
     const ProposalResult r = improvedProposal(LikelihoodField(p.map, rbpf_.sigma), scan_.hits,
@@ -198,6 +220,7 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
     mapMs[i] = elapsedMs(mapStart);
   });
   splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);
+  pending_.clear();
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
   resample(step, stats);
@@ -233,6 +256,7 @@ std::size_t RbpfEngine::distinctTiles() const {
 }
 
 SnapshotPtr RbpfEngine::snapshot() const {
+  refinePending();
   auto s = std::make_shared<Snapshot>();
   s->engine = name();
   s->step = steps_;

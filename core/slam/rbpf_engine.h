@@ -19,6 +19,7 @@
 //    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
 //    against the best particle's map (one match per scan, not per particle; the map is
 //    not changed), so that the scans between updates do not carry the odometry's drift;
+//    these matches run as tasks of the next update's parallel loop (PendingScan);
 //  - camera frames are texture-mapped (texture/texture_feed.h) at the best particle's
 //    pose for their time, as in the "pf" engine.
 // Frames: odometry poses in the log's odometry frame, particle poses in the world frame
@@ -63,13 +64,25 @@ class RbpfEngine : public SlamEngine {
     std::size_t update = 0;  // the last filter update at or before the scan
     Pose2 sinceUpdate;       // motion from the pose at that update (its frame)
   };
+  // A scan between updates whose refined motion (refineIntermediate) is still to come:
+  // it is matched against the best particle's map from its pose at the last update, and
+  // both stay as they are until the next update, which runs these matches in its parallel
+  // loop beside the particles; a snapshot or the texture that needs them earlier runs
+  // them at once (refinePending). Either way the same match on the same inputs.
+  struct PendingScan {
+    std::size_t scan = 0;               // index into scans_
+    std::vector<Eigen::Vector2f> hits;  // body frame, metres
+  };
   void scanStep(const Event& event, StepStats& stats);
+  // The motion since the update of pending scan `p`, refined against `map` from `pose`
+  // (the best particle's at the last update), or its odometry when too few endpoints match.
+  Pose2 refinedMotion(const PendingScan& p, const TiledGrid& map, const Pose2& pose) const;
+  // Runs the pending matches here and now (for snapshot() and the texture).
+  void refinePending() const;
   // Whether the scan at time t triggers a filter update (the gate over distance, angle,
   // time since the last update, and the turn rate since the previous scan).
   bool updateDue(double t) const;
   void firstScan();
-  // The motion since the last update for the current scan (odometry, or refined).
-  Pose2 motionSinceUpdate() const;
   void filterUpdate(std::size_t step, StepStats& stats);
   void resample(std::size_t step, StepStats& stats);
   // Whether the best particle's predicted scan, leaving what it just visited, runs into
@@ -87,7 +100,10 @@ class RbpfEngine : public SlamEngine {
   ParticleFilter<RbpfParticle> filter_;
   MotionGate gate_;
   PreparedScan scan_;
-  std::vector<ScanRecord> scans_;
+  // scans_' refined motions are filled in lazily (refinePending), also from const
+  // accessors; pending_ lists the scans still to refine.
+  mutable std::vector<ScanRecord> scans_;
+  mutable std::vector<PendingScan> pending_;
   std::vector<Pose2> updateOdometry_;  // accumulated odometry at each filter update
   Pose2 odometry_;                     // accumulated odometry now
   double pathLength_ = 0.0;            // metres of odometry travelled (the maps' stamps)

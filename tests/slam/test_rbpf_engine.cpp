@@ -1,5 +1,6 @@
 // The "rbpf" engine (slam/rbpf_engine.h): selectable by name, strict options, one pose
-// per scan, identical seeded runs with one or two threads, copy-on-write map tiles
+// per scan, identical seeded runs with one or two threads, the scans between updates
+// refined alike however often snapshots are taken, copy-on-write map tiles
 // shared between particles after resampling, and the demo's loops closed (ATE bound);
 // camera frames texture the floor as in the "pf" engine.
 #include <QtTest>
@@ -76,6 +77,37 @@ class TestRbpfEngine : public QObject {
       QCOMPARE(two[i].pose.y, one[i].pose.y);
       QCOMPARE(two[i].pose.theta, one[i].pose.theta);
     }
+  }
+  void scansBetweenUpdatesAreRefinedAlikeWhenSnapshotsComeEveryStep() {
+    // The scans between updates are refined in the next update's parallel loop, or at
+    // once when a snapshot asks first: the same poses either way, and not the odometry's.
+    const SlamOptions options = demoOptions();
+    const auto atEnd = test::runEngines(dataset_, options, {"rbpf"});
+    const auto final = atEnd->engine(0).snapshot()->trajectory;
+    RunSession everyStep(dataset_, [&] {
+      std::vector<std::unique_ptr<SlamEngine>> e;
+      e.push_back(makeEngine("rbpf", options));
+      return e;
+    }());
+    while (!everyStep.finished()) {
+      everyStep.advance(1);
+      QVERIFY(everyStep.engine(0).snapshot());
+    }
+    const auto stepped = everyStep.engine(0).snapshot()->trajectory;
+    SlamOptions unrefined = options;
+    unrefined.rbpf.refineIntermediate = false;
+    const auto odometry =
+        test::runEngines(dataset_, unrefined, {"rbpf"})->engine(0).snapshot()->trajectory;
+    QCOMPARE(stepped.size(), final.size());
+    QCOMPARE(odometry.size(), final.size());
+    std::size_t refined = 0;
+    for (std::size_t i = 0; i < final.size(); ++i) {
+      QVERIFY(stepped[i].pose.x == final[i].pose.x);  // bit for bit
+      QVERIFY(stepped[i].pose.y == final[i].pose.y);
+      QVERIFY(stepped[i].pose.theta == final[i].pose.theta);
+      if (odometry[i].pose.x != final[i].pose.x) ++refined;
+    }
+    QVERIFY2(refined > final.size() / 4, qPrintable(QString::number(refined)));
   }
   void particlesShareMapTilesAfterResampling() {
     SlamOptions o = demoOptions();

@@ -24,8 +24,8 @@ struct AxisCell {
 
 AxisCell axisCell(double world, double inverseResolution) {
   const double u = world * inverseResolution - 0.5;
-  const double f = std::floor(u);
-  return {static_cast<int>(f), u - f};
+  const int f = LikelihoodField::floorToInt(u);
+  return {f, u - f};
 }
 
 }  // namespace

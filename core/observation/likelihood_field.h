@@ -7,7 +7,9 @@
 // sub-cell scan refinement (scan_refiner.h).
 //
 // Frames: endpoints in the body frame (metres), poses body → world.
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,6 +27,13 @@ class LikelihoodField {
   const TiledGrid& grid() const { return grid_; }
   double sigma() const { return sigma_; }
   double maxDistance() const { return maxDistance_; }  // metres
+
+  // ⌊u⌋ for |u| < 2³¹ (cells): truncation, one down below zero (the value std::floor
+  // gives, without SSE4.1's roundsd).
+  static int floorToInt(double u) {
+    const int t = static_cast<int>(u);
+    return t - static_cast<int>(u < t);
+  }
 
   // Distance (metres) at world point (x, y), bilinear between cell centres (the value
   // of the gradient overload below, by the same arithmetic; inline for logLikelihood()).
@@ -62,12 +71,22 @@ class LikelihoodField {
   };
   Cell cellAt(double x, double y) const {
     const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
-    const double fc = std::floor(u), fr = std::floor(v);
+    const int fc = floorToInt(u), fr = floorToInt(v);
     Cell c;
     c.a = u - fc;
     c.b = v - fr;
-    corners(static_cast<int>(fc), static_cast<int>(fr), c.d);
+    corners(fc, fr, c.d);
     return c;
+  }
+  // Stored distance code → cells (code / kDistanceScale, exact), by table.
+  static float codeCells(std::uint8_t code) {
+    static constexpr auto kTable = [] {
+      std::array<float, 256> t{};
+      for (int i = 0; i < 256; ++i)
+        t[i] = static_cast<float>(i) * (1.0F / TiledGrid::kDistanceScale);
+      return t;
+    }();
+    return kTable[code];
   }
   // Distances (cells) of the four cell centres around (u, v) (cell units, centre-based).
   void corners(int c0, int r0, float out[4]) const {
@@ -80,11 +99,10 @@ class LikelihoodField {
         return;
       }
       const int i = TiledGrid::localIndex(c0, r0);
-      constexpr float s = 1.0F / TiledGrid::kDistanceScale;
-      out[0] = tile->distance[i] * s;
-      out[1] = tile->distance[i + 1] * s;
-      out[2] = tile->distance[i + TiledGrid::kTileSide] * s;
-      out[3] = tile->distance[i + TiledGrid::kTileSide + 1] * s;
+      out[0] = codeCells(tile->distance[i]);
+      out[1] = codeCells(tile->distance[i + 1]);
+      out[2] = codeCells(tile->distance[i + TiledGrid::kTileSide]);
+      out[3] = codeCells(tile->distance[i + TiledGrid::kTileSide + 1]);
       return;
     }
     out[0] = grid_.distanceCells(c0, r0);

@@ -11,18 +11,6 @@ LikelihoodField::LikelihoodField(const TiledGrid& grid, double sigma)
       resolution_(grid.resolution()),
       maxDistance_(grid.maxDistanceCells() * grid.resolution()) {}
 
-double LikelihoodField::distance(double x, double y, Eigen::Vector2d& gradient) const {
-  const Cell cell = cellAt(x, y);
-  const double a = cell.a, b = cell.b;
-  const float* d = cell.d;
-  const double bottom = d[0] + a * (d[1] - d[0]);
-  const double top = d[2] + a * (d[3] - d[2]);
-  // d is in cells and (u, v) in cells: the gradient is metres per metre as it is.
-  gradient.x() = (1.0 - b) * (d[1] - d[0]) + b * (d[3] - d[2]);
-  gradient.y() = top - bottom;
-  return (bottom + b * (top - bottom)) * resolution_;
-}
-
 double LikelihoodField::logLikelihood(const std::vector<Eigen::Vector2f>& body, const Pose2& pose,
                                       int stride, int* matched) const {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);

@@ -43,8 +43,19 @@ class LikelihoodField {
     const double top = c.d[2] + c.a * (c.d[3] - c.d[2]);
     return (bottom + c.b * (top - bottom)) * resolution_;
   }
-  // The same, with its gradient ∂d/∂(x, y) (metres per metre).
-  double distance(double x, double y, Eigen::Vector2d& gradient) const;
+  // The same, with its gradient ∂d/∂(x, y) (metres per metre; inline for the
+  // Gauss–Newton loops of scan_refiner.cpp).
+  double distance(double x, double y, Eigen::Vector2d& gradient) const {
+    const Cell cell = cellAt(x, y);
+    const double a = cell.a, b = cell.b;
+    const float* d = cell.d;
+    const double bottom = d[0] + a * (d[1] - d[0]);
+    const double top = d[2] + a * (d[3] - d[2]);
+    // d is in cells and (u, v) in cells: the gradient is metres per metre as it is.
+    gradient.x() = (1.0 - b) * (d[1] - d[0]) + b * (d[3] - d[2]);
+    gradient.y() = top - bottom;
+    return (bottom + b * (top - bottom)) * resolution_;
+  }
 
   // Σ over every `stride`-th endpoint of −min(d, dmax)² / (2σ²) at `pose`; `matched`
   // (optional) counts endpoints closer than dmax to an occupied cell.

@@ -7,7 +7,9 @@
 // sub-cell scan refinement (scan_refiner.h).
 //
 // Frames: endpoints in the body frame (metres), poses body → world.
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,6 +28,13 @@ class LikelihoodField {
   double sigma() const { return sigma_; }
   double maxDistance() const { return maxDistance_; }  // metres
 
+  // ⌊u⌋ for |u| < 2³¹ (cells): truncation, one down below zero (the value std::floor
+  // gives, without SSE4.1's roundsd).
+  static int floorToInt(double u) {
+    const int t = static_cast<int>(u);
+    return t - static_cast<int>(u < t);
+  }
+
   // Distance (metres) at world point (x, y), bilinear between cell centres (the value
   // of the gradient overload below, by the same arithmetic; inline for logLikelihood()).
   double distance(double x, double y) const {
@@ -34,13 +43,34 @@ class LikelihoodField {
     const double top = c.d[2] + c.a * (c.d[3] - c.d[2]);
     return (bottom + c.b * (top - bottom)) * resolution_;
   }
-  // The same, with its gradient ∂d/∂(x, y) (metres per metre).
-  double distance(double x, double y, Eigen::Vector2d& gradient) const;
+  // The same, with its gradient ∂d/∂(x, y) (metres per metre; inline for the
+  // Gauss–Newton loops of scan_refiner.cpp).
+  double distance(double x, double y, Eigen::Vector2d& gradient) const {
+    const Cell cell = cellAt(x, y);
+    const double a = cell.a, b = cell.b;
+    const float* d = cell.d;
+    const double bottom = d[0] + a * (d[1] - d[0]);
+    const double top = d[2] + a * (d[3] - d[2]);
+    // d is in cells and (u, v) in cells: the gradient is metres per metre as it is.
+    gradient.x() = (1.0 - b) * (d[1] - d[0]) + b * (d[3] - d[2]);
+    gradient.y() = top - bottom;
+    return (bottom + b * (top - bottom)) * resolution_;
+  }
 
   // Σ over every `stride`-th endpoint of −min(d, dmax)² / (2σ²) at `pose`; `matched`
   // (optional) counts endpoints closer than dmax to an occupied cell.
   double logLikelihood(const std::vector<Eigen::Vector2f>& body, const Pose2& pose, int stride,
                        int* matched = nullptr) const;
+
+  // logLikelihood() at every pose of the (2k+1)³ lattice centre + (i·stepXY, j·stepXY,
+  // l·stepTheta), i, j, l ∈ [−k, k] (metres, metres, radians; world axes), into
+  // out[((i+k)·n + j+k)·n + l+k], n = 2k+1: the same values by the same arithmetic, each
+  // pose's sum in endpoint order, computed endpoint by endpoint so that the poses of one
+  // heading share the endpoint's rotation and its cells' corner look-ups
+  // (lattice_likelihood.cpp).
+  void latticeLogLikelihoods(const std::vector<Eigen::Vector2f>& body, const Pose2& centre, int k,
+                             double stepXY, double stepTheta, int stride,
+                             std::vector<double>& out) const;
 
  private:
   // The interpolation cell of (x, y): fractions a, b (cells) from the lower-left cell
@@ -52,12 +82,22 @@ class LikelihoodField {
   };
   Cell cellAt(double x, double y) const {
     const double u = x * inverseResolution_ - 0.5, v = y * inverseResolution_ - 0.5;
-    const double fc = std::floor(u), fr = std::floor(v);
+    const int fc = floorToInt(u), fr = floorToInt(v);
     Cell c;
     c.a = u - fc;
     c.b = v - fr;
-    corners(static_cast<int>(fc), static_cast<int>(fr), c.d);
+    corners(fc, fr, c.d);
     return c;
+  }
+  // Stored distance code → cells (code / kDistanceScale, exact), by table.
+  static float codeCells(std::uint8_t code) {
+    static constexpr auto kTable = [] {
+      std::array<float, 256> t{};
+      for (int i = 0; i < 256; ++i)
+        t[i] = static_cast<float>(i) * (1.0F / TiledGrid::kDistanceScale);
+      return t;
+    }();
+    return kTable[code];
   }
   // Distances (cells) of the four cell centres around (u, v) (cell units, centre-based).
   void corners(int c0, int r0, float out[4]) const {
@@ -70,11 +110,10 @@ class LikelihoodField {
         return;
       }
       const int i = TiledGrid::localIndex(c0, r0);
-      constexpr float s = 1.0F / TiledGrid::kDistanceScale;
-      out[0] = tile->distance[i] * s;
-      out[1] = tile->distance[i + 1] * s;
-      out[2] = tile->distance[i + TiledGrid::kTileSide] * s;
-      out[3] = tile->distance[i + TiledGrid::kTileSide + 1] * s;
+      out[0] = codeCells(tile->distance[i]);
+      out[1] = codeCells(tile->distance[i + 1]);
+      out[2] = codeCells(tile->distance[i + TiledGrid::kTileSide]);
+      out[3] = codeCells(tile->distance[i + TiledGrid::kTileSide + 1]);
       return;
     }
     out[0] = grid_.distanceCells(c0, r0);

@@ -147,8 +147,9 @@ class TestPanels : public QObject {
     QCOMPARE(panel.speed(), 10.0);
   }
 
-  // The CARMEN preset uses the smoothed binary score and sub-cell refinement: the form
-  // shows them (a combo without the item would show nothing and write back −1).
+  // The CARMEN preset uses the smoothed binary score, sub-cell refinement and degeneracy
+  // awareness: the form shows them (a combo without the item would show nothing and
+  // write back −1).
   void carmenPresetShowsEveryScoreOption() {
     ParametersPanel panel;
     panel.loadPreset(QString::fromStdString(findPreset("carmen").string()));
@@ -163,6 +164,12 @@ class TestPanels : public QObject {
     auto* update = qobject_cast<QDoubleSpinBox*>(panel.field("mapping.updateDistance"));
     QVERIFY(update);
     QCOMPARE(update->value(), expected.mapping.updateDistance);
+    auto* degenerate = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.degeneracyRatio"));
+    QVERIFY(degenerate);
+    QCOMPARE(degenerate->value(), expected.correlation.degeneracyRatio);
+    QVERIFY(degenerate->value() > 0.0);  // the preset turns it on
+    degenerate->setValue(0.0);
+    QCOMPARE(panel.options().correlation.degeneracyRatio, 0.0);
     score->setCurrentIndex(0);
     QCOMPARE(panel.options().correlation.score, CorrelationScore::Binary);
   }

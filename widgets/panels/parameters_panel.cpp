@@ -148,6 +148,7 @@ QWidget* ParametersPanel::buildCorrelationGroup() {
   addOption(form, "correlation.shiftPenalty", tr("Shift penalty"), {0.5, 2, {}});
   addOption(form, "correlation.yawPenalty", tr("Yaw penalty"), {0.5, 2, {}});
   addOption(form, "correlation.subCellRefine", tr("Sub-cell refinement"), {});
+  addOption(form, "correlation.degeneracyRatio", tr("Degenerate below"), {0.05, 2, {}});
   return box;
 }
 

@@ -6,25 +6,38 @@
 
 namespace pfslam {
 
-template <class Visit>
-void bresenhamLine(int x0, int y0, int x1, int y1, Visit&& visit) {
-  const int dx = std::abs(x1 - x0);
-  const int dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1;
-  const int sy = y0 < y1 ? 1 : -1;
-  int error = dx + dy;
-  for (;;) {
-    visit(x0, y0);
-    if (x0 == x1 && y0 == y1) return;
+// One step of the line at a time: (x, y) is the current cell; step() moves to the next.
+struct BresenhamStepper {
+  BresenhamStepper(int x0, int y0, int x1, int y1)
+      : x(x0),
+        y(y0),
+        dx(std::abs(x1 - x0)),
+        dy(-std::abs(y1 - y0)),
+        sx(x0 < x1 ? 1 : -1),
+        sy(y0 < y1 ? 1 : -1),
+        error(dx + dy) {}
+  void step() {
     const int e2 = 2 * error;
     if (e2 >= dy) {
       error += dy;
-      x0 += sx;
+      x += sx;
     }
     if (e2 <= dx) {
       error += dx;
-      y0 += sy;
+      y += sy;
     }
+  }
+  int x, y;
+  int dx, dy, sx, sy, error;
+};
+
+template <class Visit>
+void bresenhamLine(int x0, int y0, int x1, int y1, Visit&& visit) {
+  BresenhamStepper line(x0, y0, x1, y1);
+  for (;;) {
+    visit(line.x, line.y);
+    if (line.x == x1 && line.y == y1) return;
+    line.step();
   }
 }
 

@@ -1,5 +1,7 @@
 #include "mapping/tiled_grid.h"
 
+#include "mapping/bresenham.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -150,10 +152,10 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
   // not change (clamped) is passed without updateCell(). Same cells, same updates, same
   // order as updateCell() on every cell of the line but its end.
   const int x1 = to.x(), y1 = to.y();
-  const int dx = std::abs(x1 - from.x()), dy = -std::abs(y1 - from.y());
-  const int sx = from.x() < x1 ? 1 : -1, sy = from.y() < y1 ? 1 : -1;
   const float miss = -params_.logOddsMiss;
-  int x = from.x(), y = from.y(), error = dx + dy;
+  BresenhamStepper line(from.x(), from.y(), x1, y1);
+  int& x = line.x;
+  int& y = line.y;
   while (x != x1 || y != y1) {
     const int index = tileIndex(x, y);
     const int tx = x >> kTileShift, ty = y >> kTileShift;
@@ -164,15 +166,7 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
         updateCell(x, y, miss);
         tile = tiles_[static_cast<std::size_t>(index)].get();
       }
-      const int e2 = 2 * error;
-      if (e2 >= dy) {
-        error += dy;
-        x += sx;
-      }
-      if (e2 <= dx) {
-        error += dx;
-        y += sy;
-      }
+      line.step();
     } while ((x != x1 || y != y1) && (x >> kTileShift) == tx && (y >> kTileShift) == ty);
   }
   if (hit) updateCell(x1, y1, params_.logOddsHit);

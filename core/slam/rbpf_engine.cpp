@@ -216,7 +216,8 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
     proposalMs[i] = std::chrono::duration<double, std::milli>(mapStart - taskStart).count();
     p.map.setWriteStamp(pathLength_, rbpf_.wideRevisitRange);
     p.map.integrate(scan_.origin, scan_.hits, scan_.clearRays, p.pose, rbpf_.maxUrange);
-    p.path = std::make_shared<const PathNode>(p.pose, update, std::move(p.path));
+    p.path = std::make_shared<const PathNode>(rbpf_.pathAtMean ? r.mean : p.pose, update,
+                                              std::move(p.path));
     mapMs[i] = elapsedMs(mapStart);
   });
   splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);

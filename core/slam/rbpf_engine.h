@@ -15,7 +15,9 @@
 //  - the log weights, their normalisation, N_eff, the resampling decision and
 //    keep-the-best are the filter skeleton shared with "pf" (filter/particle_filter.h),
 //    the update gate is filter/motion_gate.h;
-//  - every scan gets a pose: the best particle's pose at the last update composed with
+//  - the path records, per update, the drawn pose or (RbpfOptions::pathAtMean) the
+//    proposal's mean; the particle's pose and map always follow the draw;
+//  - every scan gets a pose: the best particle's path at the last update composed with
 //    the motion since then — the odometry, refined (refineIntermediate) by Gauss–Newton
 //    against the best particle's map (one match per scan, not per particle; the map is
 //    not changed), so that the scans between updates do not carry the odometry's drift;

@@ -79,6 +79,8 @@ void addProposalRows(OptionTable<RbpfOptions>& t) {
   t.add("minSigmaTheta", &R::minSigmaTheta, "rad", positive(), "Smallest σ in yaw");
   t.add("hessianCovariance", &R::hessianCovariance, "", unbounded(),
         "Draw from (H + Σ_odo⁻¹)⁻¹ at the match instead of the lattice's spread");
+  t.add("pathAtMean", &R::pathAtMean, "", unbounded(),
+        "Report the proposal means μ as the path, not the drawn poses");
   t.add("weightGain", &R::weightGain, "", nonNegative(),
         "Log weights grow by this times log η, the proposal's normaliser [1/(ogain·N)]");
 }

@@ -113,6 +113,14 @@ struct RbpfOptions {
   // particles spread along it as far as the odometry allows, while across it they stay
   // tight. false = the lattice covariance (GMapping).
   bool hessianCovariance = false;
+  // The path (the trajectory the run reports) records the fitted Gaussian's mean μ at each
+  // update instead of the drawn pose x_t ~ N(μ, Σ); the particle's pose, its map and its
+  // weight still follow the draw, so the filter is unchanged. μ is the proposal's estimate
+  // of x_t given the particle's map and its pose at the previous update; the draw adds its
+  // sampling noise (of order √Σ, ~1 cm per axis) to every update of the reported path, which
+  // shows in the relations between nearby times. false = the path is the drawn poses
+  // (GMapping, Grisetti et al. 2007).
+  bool pathAtMean = false;
 
   // Log weights grow by weightGain · log η (η: the proposal's normaliser), a smoothing of
   // the likelihood so that weights do not collapse on one particle [1/(ogain·N)].

@@ -106,6 +106,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   }
   if (!match.ok) {
     result.pose = sampleOdometry(predicted, sigmas, random);
+    result.mean = predicted;
     result.logEta = field.logLikelihood(endpoints, result.pose, stride);
     return result;
   }
@@ -150,6 +151,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   covariance(2, 2) += o.minSigmaTheta * o.minSigmaTheta;
   const Eigen::Vector3d centre(match.pose.x, match.pose.y, match.pose.theta);
   result.pose = sampleGaussian(centre + mean, covariance, random);
+  result.mean = {centre.x() + mean.x(), centre.y() + mean.y(), wrapAngle(centre.z() + mean.z())};
   result.logEta = maxLog + std::log(eta);
   result.matched = true;
   result.covariance = covariance;

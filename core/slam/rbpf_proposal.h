@@ -6,7 +6,8 @@
 //  2. evaluate τ(x_j) = p(z | m, x_j) · p(x_j | x_{t−1}, u) on a (2k+1)³ lattice of
 //     poses x_j around x̂ (likelihood field × odometry Gaussian);
 //  3. fit μ = Σ x_j τ_j / η, Σ = Σ (x_j − μ)(x_j − μ)ᵀ τ_j / η with η = Σ τ_j, draw
-//     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η;
+//     x_t ~ N(μ, Σ), and return log η for the weight update w_t = w_{t−1} · η (and μ,
+//     which the path may report instead of x_t: RbpfOptions::pathAtMean);
 //  1b. when the local match is poor (or at a revisit: the scan falls on map written long
 //     ago, RbpfOptions::wideRevisitDistance) and RbpfOptions::wideMatch is on, a branch-and-bound
 //     search over a wide window (observation/branch_bound_matcher.h) may replace x̂ and
@@ -30,6 +31,7 @@ namespace pfslam {
 
 struct ProposalResult {
   Pose2 pose;              // x_t, world
+  Pose2 mean;              // the proposal's mean: μ, or the odometry prediction when unmatched
   double logEta = 0.0;     // log of the weight factor
   bool matched = false;    // the improved proposal was used
   bool recovered = false;  // the wide-window match replaced the local one (rbpf_options.h)

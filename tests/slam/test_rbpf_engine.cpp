@@ -196,6 +196,32 @@ class TestRbpfEngine : public QObject {
     turning.rbpf.maxTurnRate = 100.0;  // no turn that fast
     QCOMPARE(updates(turning), std::size_t{1});
   }
+  void pathAtMeanChangesOnlyTheReportedPath() {
+    // RbpfOptions::pathAtMean: the particles (poses, weights) are those of a run without
+    // it, bit for bit; the reported path moves to the proposals' means, off the drawn
+    // poses by their sampling noise (what that does to the error is measured on the
+    // benchmark logs, bench/leave_one_out_rbpf_path.json).
+    SlamOptions drawn = demoOptions(), atMean = demoOptions();
+    drawn.rbpf.pathAtMean = false;
+    atMean.rbpf.pathAtMean = true;
+    RbpfEngine a(drawn), b(atMean);
+    a.reset(dataset_);
+    b.reset(dataset_);
+    for (const Event& e : buildEventStream(*dataset_)) a.step(e), b.step(e);
+    QCOMPARE(b.particles().size(), a.particles().size());
+    for (std::size_t i = 0; i < a.particles().size(); ++i)
+      QVERIFY(b.particles()[i].pose == a.particles()[i].pose);
+    QVERIFY(b.snapshot()->weights == a.snapshot()->weights);
+    const auto pa = a.snapshot()->trajectory, pb = b.snapshot()->trajectory;
+    QCOMPARE(pb.size(), pa.size());
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      const double d = std::hypot(pb[i].pose.x - pa[i].pose.x, pb[i].pose.y - pa[i].pose.y);
+      QVERIFY2(d < 0.05, qPrintable(QString::number(d)));
+      if (d > 0.0) ++moved;
+    }
+    QVERIFY2(moved > pa.size() / 2, qPrintable(QString::number(moved)));
+  }
   void snapshotHoldsTheBestParticle() {
     RbpfEngine engine(demoOptions());
     engine.reset(dataset_);

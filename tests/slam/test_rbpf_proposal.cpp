@@ -123,6 +123,34 @@ class TestRbpfProposal : public QObject {
         improvedProposal(LikelihoodField(other, 0.05), scan, previous, increment, o, random);
     QVERIFY(worse.logEta < logEta);
   }
+  void meanIsTheFittedGaussiansCentre() {
+    // ProposalResult::mean (RbpfOptions::pathAtMean) is μ, the centre the pose is drawn
+    // around: the same for every random stream, and the average of many draws.
+    const auto world = test::room();
+    const Pose2 previous{0.0, 0.0, 0.0};
+    const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}});
+    const LikelihoodField field(map, 0.05);
+    const auto scan = test::castScan(world, {0.5, 0.1, 0.1});
+    const Pose2 increment{0.56, 0.12, 0.08};
+    RbpfOptions o;
+    RandomStream first(1, 2, 0);
+    const Pose2 mu = improvedProposal(field, scan, previous, increment, o, first).mean;
+    const int n = 400;
+    double x = 0, y = 0, theta = 0, spread = 0;
+    for (int i = 0; i < n; ++i) {
+      RandomStream random(7, 3, static_cast<std::uint64_t>(i));
+      const ProposalResult r = improvedProposal(field, scan, previous, increment, o, random);
+      QVERIFY(r.mean == mu);  // bit for bit: the draw does not move the centre
+      x += r.pose.x / n, y += r.pose.y / n, theta += r.pose.theta / n;
+      spread += std::hypot(r.pose.x - mu.x, r.pose.y - mu.y) / n;
+    }
+    qInfo("mean of draws - mu: %.5f %.5f m %.5f rad; mean draw distance %.4f m", x - mu.x, y - mu.y,
+          theta - mu.theta, spread);
+    QVERIFY(spread > 0.001);  // the draws do scatter
+    QVERIFY(std::abs(x - mu.x) < spread / 5);
+    QVERIFY(std::abs(y - mu.y) < spread / 5);
+    QVERIFY(angleError(theta, mu.theta) < 0.002);
+  }
   void corridorIsUnconstrainedAlongItsAxis() {
     const auto world = test::corridor();
     // Mapped from every metre of the corridor, so that walls erased by grazing rays are
@@ -262,7 +290,8 @@ class TestRbpfProposal : public QObject {
     const Eigen::Vector2d s = odometrySigmas(increment, o);
     QVERIFY(std::abs(r.pose.x - 0.5) < 4 * s.x());
     QVERIFY(std::abs(r.pose.theta - 0.1) < 4 * s.y());
-    QVERIFY(r.pose.x != 0.5);  // noise was drawn
+    QVERIFY(r.pose.x != 0.5);             // noise was drawn
+    QVERIFY(r.mean == Pose2(increment));  // the mean is the odometry prediction
   }
 };
 

@@ -172,6 +172,12 @@ class TestPanels : public QObject {
     QCOMPARE(panel.options().correlation.degeneracyRatio, 0.0);
     score->setCurrentIndex(0);
     QCOMPARE(panel.options().correlation.score, CorrelationScore::Binary);
+    auto* path = qobject_cast<QComboBox*>(panel.field("rbpf.pathAtMean"));
+    QVERIFY(path);
+    QCOMPARE(path->currentIndex(), 1);  // the preset reports the proposals' means
+    QVERIFY(expected.rbpf.pathAtMean);
+    path->setCurrentIndex(0);
+    QVERIFY(!panel.options().rbpf.pathAtMean);
   }
 
   // The rbpf engine's own fields: typed values reach options().rbpf and restart the run.

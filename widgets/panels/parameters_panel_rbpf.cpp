@@ -32,6 +32,8 @@ QWidget* ParametersPanel::buildRbpfGroup() {
   addOption(form, "rbpf.motion.alpha3", tr("Odometry σ trans ← trans"), {0.01, 3, {}});
   addOption(form, "rbpf.motion.alpha1", tr("Odometry σ rot ← rot"), {0.01, 3, {}});
   addOption(form, "rbpf.weightGain", tr("Weight gain"), {0.005, 4, {}});
+  addOption(form, "rbpf.pathAtMean", tr("Reported path"),
+            {0, 0, {tr("Drawn poses"), tr("Proposal means")}});
   return box;
 }
 

@@ -155,7 +155,7 @@ Pose2 RbpfEngine::refinedMotion(const PendingScan& p, const TiledGrid& map,
 void RbpfEngine::refinePending() const {
   const RbpfParticle& best = filter_.best();
   for (const PendingScan& p : pending_)
-    scans_[p.scan].sinceUpdate = refinedMotion(p, best.map, best.pose);
+    scans_[p.scan].sinceUpdate = refinedMotion(p, best.map, best.path->pose);
   pending_.clear();
 }
 
@@ -195,7 +195,9 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   // copy of the best particle's map as it is now (the copy shares its tiles; the
   // particle's writes clone them).
   const TiledGrid bestMap = pending_.empty() ? TiledGrid() : filter_.best().map;
-  const Pose2 bestPose = filter_.best().pose;
+  // The refinement starts from the best path's pose at the last update (the drawn pose, or
+  // the proposal's mean with pathAtMean), so that the scans follow the reported path.
+  const Pose2 bestPose = pending_.empty() ? Pose2() : filter_.best().path->pose;
   const std::size_t n = particles.size();
   std::vector<double> proposalMs(n + pending_.size()), mapMs(n + pending_.size());
   forEachParticle(n + pending_.size(), [&](std::size_t i) {

@@ -78,10 +78,18 @@ class TestRbpfEngine : public QObject {
       QCOMPARE(two[i].pose.theta, one[i].pose.theta);
     }
   }
+  void scansBetweenUpdatesAreRefinedAlikeWhenSnapshotsComeEveryStep_data() {
+    QTest::addColumn<bool>("pathAtMean");
+    QTest::newRow("drawn path") << false;
+    QTest::newRow("path at the means") << true;
+  }
   void scansBetweenUpdatesAreRefinedAlikeWhenSnapshotsComeEveryStep() {
     // The scans between updates are refined in the next update's parallel loop, or at
-    // once when a snapshot asks first: the same poses either way, and not the odometry's.
-    const SlamOptions options = demoOptions();
+    // once when a snapshot asks first: the same poses either way, and not the odometry's;
+    // both start from the best path's pose at the update (the drawn one or the mean).
+    QFETCH(bool, pathAtMean);
+    SlamOptions options = demoOptions();
+    options.rbpf.pathAtMean = pathAtMean;
     const auto atEnd = test::runEngines(dataset_, options, {"rbpf"});
     const auto final = atEnd->engine(0).snapshot()->trajectory;
     RunSession everyStep(dataset_, [&] {

@@ -81,6 +81,38 @@ class Search {
     }
   }
 
+  // score() of n's four child blocks (dx + ox·s, dy + oy·s), s = 2^(height−1), into
+  // out[2·oy + ox] (those of ox = 1 only when `right`, of oy = 1 only when `up`; not
+  // counted in scored()). The four sums run in one pass over the cells, each in score()'s
+  // order (the same floats): four independent chains of additions instead of one.
+  void scoreChildren(const Node& n, bool right, bool up, float out[4]) const {
+    const int h = n.height - 1, s = 1 << h;
+    const ScoreRaster& r = pyramid_.level(h);
+    if (offsets_.empty()) {
+      const auto& cells = lattice_.cells[static_cast<std::size_t>(n.yaw)];
+      for (int k = 0; k < 4; ++k) {
+        if (((k & 1) && !right) || ((k & 2) && !up)) continue;
+        out[k] = sumAt(r, cells, n.dx + (k & 1) * s, n.dy + (k >> 1) * s);
+      }
+      return;
+    }
+    // A child left out reads its sibling's cells instead (inside the raster).
+    const std::ptrdiff_t sx = right ? s : 0, sy = up ? static_cast<std::ptrdiff_t>(s) * r.width : 0;
+    const float* b0 = r.values.data() + static_cast<std::ptrdiff_t>(n.dy) * r.width + n.dx;
+    const float *b1 = b0 + sx, *b2 = b0 + sy, *b3 = b0 + sx + sy;
+    float s0 = 0.0F, s1 = 0.0F, s2 = 0.0F, s3 = 0.0F;
+    for (const std::ptrdiff_t i : offsets_[static_cast<std::size_t>(n.yaw)]) {
+      s0 += b0[i];
+      s1 += b1[i];
+      s2 += b2[i];
+      s3 += b3[i];
+    }
+    out[0] = s0;
+    out[1] = s1;
+    out[2] = s2;
+    out[3] = s3;
+  }
+
   void expand(const Node& n) {
     if (found_ && n.bound <= best_.bound) return;
     if (exclusion_.covers(n.dx, n.dy, 1 << n.height)) return;
@@ -90,15 +122,19 @@ class Search {
       return;
     }
     const int h = n.height - 1, s = 1 << h, w = lattice_.window;
+    // A child block that starts outside the window is not made.
+    const bool right = n.dx + s <= w, up = n.dy + s <= w;
+    float bounds[4];
+    scoreChildren(n, right, up, bounds);
     Node children[4];
     int count = 0;
     for (int oy = 0; oy < 2; ++oy) {
       for (int ox = 0; ox < 2; ++ox) {
-        const int dx = n.dx + ox * s, dy = n.dy + oy * s;
-        if (dx > w || dy > w) continue;  // the block starts outside the window
-        children[count++] = {n.yaw, dx, dy, h, score(n.yaw, dx, dy, h)};
+        if ((ox && !right) || (oy && !up)) continue;
+        children[count++] = {n.yaw, n.dx + ox * s, n.dy + oy * s, h, bounds[2 * oy + ox]};
       }
     }
+    scored_ += count;
     // Highest bound first, ties in generation order (the order std::sort's insertion
     // sort gives a range this short).
     for (int i = 1; i < count; ++i) {

@@ -7,7 +7,6 @@
 // interpolation cell along x for each i (and along y for each j), and the corner distances
 // of each distinct interpolation cell (the lattice spans a fraction of a cell, so 1–4 of
 // them per endpoint instead of (2k+1)² look-ups).
-#include <algorithm>
 #include <cmath>
 
 #include "observation/likelihood_field.h"
@@ -43,7 +42,10 @@ void LikelihoodField::latticeLogLikelihoods(const std::vector<Eigen::Vector2f>& 
     ys[i + k] = centre.y + i * stepXY;
   }
   std::vector<AxisCell> cu(n), cv(n);
-  std::vector<float> q(static_cast<std::size_t>(n) * 4);  // corners per j, current column
+  // Corner distances of the current column's distinct cells (q), and which of them each j
+  // reads (qj: a pointer, not a copy; a 16-byte reload of four just stored floats stalls).
+  std::vector<float> q(static_cast<std::size_t>(n) * 4);
+  std::vector<const float*> qj(n);
   for (int l = -k; l <= k; ++l) {
     const double theta = centre.theta + l * stepTheta;
     const double c = std::cos(theta), s = std::sin(theta);
@@ -56,16 +58,18 @@ void LikelihoodField::latticeLogLikelihoods(const std::vector<Eigen::Vector2f>& 
         if (i == 0 || cu[i].index != cu[i - 1].index) {
           for (int j = 0; j < n; ++j) {
             float* d = &q[static_cast<std::size_t>(j) * 4];
-            if (j > 0 && cv[j].index == cv[j - 1].index)
-              std::copy(d - 4, d, d);
-            else
+            if (j > 0 && cv[j].index == cv[j - 1].index) {
+              qj[j] = qj[j - 1];
+            } else {
               corners(cu[i].index, cv[j].index, d);
+              qj[j] = d;
+            }
           }
         }
         const double a = cu[i].fraction;
         for (int j = 0; j < n; ++j) {
           // distance(x, y)'s bilinear interpolation (cells → metres).
-          const float* d = &q[static_cast<std::size_t>(j) * 4];
+          const float* d = qj[j];
           const double b = cv[j].fraction;
           const double bottom = d[0] + a * (d[1] - d[0]);
           const double top = d[2] + a * (d[3] - d[2]);

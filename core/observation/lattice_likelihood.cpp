@@ -67,12 +67,16 @@ void LikelihoodField::latticeLogLikelihoods(const std::vector<Eigen::Vector2f>& 
           }
         }
         const double a = cu[i].fraction;
+        double bottom = 0.0, top = 0.0;
         for (int j = 0; j < n; ++j) {
-          // distance(x, y)'s bilinear interpolation (cells → metres).
+          // distance(x, y)'s bilinear interpolation (cells → metres); its interpolation
+          // along x depends only on a and the corners, so j's of one cell share it.
           const float* d = qj[j];
+          if (j == 0 || d != qj[j - 1]) {
+            bottom = d[0] + a * (d[1] - d[0]);
+            top = d[2] + a * (d[3] - d[2]);
+          }
           const double b = cv[j].fraction;
-          const double bottom = d[0] + a * (d[1] - d[0]);
-          const double top = d[2] + a * (d[3] - d[2]);
           const double dist = (bottom + b * (top - bottom)) * resolution_;
           out[(static_cast<std::size_t>(i) * n + j) * n + (l + k)] += scale * dist * dist;
         }

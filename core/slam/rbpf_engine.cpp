@@ -197,14 +197,14 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   const TiledGrid bestMap = pending_.empty() ? TiledGrid() : filter_.best().map;
   // The refinement starts from the best path's pose at the last update (the drawn pose, or
   // the proposal's mean with pathAtMean), so that the scans follow the reported path.
-  const Pose2 bestPose = pending_.empty() ? Pose2() : filter_.best().path->pose;
+  const Pose2 bestPathPose = pending_.empty() ? Pose2() : filter_.best().path->pose;
   const std::size_t n = particles.size();
   std::vector<double> proposalMs(n + pending_.size()), mapMs(n + pending_.size());
   forEachParticle(n + pending_.size(), [&](std::size_t i) {
     const auto taskStart = Clock::now();
     if (i >= n) {
       const PendingScan& q = pending_[i - n];
-      scans_[q.scan].sinceUpdate = refinedMotion(q, bestMap, bestPose);
+      scans_[q.scan].sinceUpdate = refinedMotion(q, bestMap, bestPathPose);
       proposalMs[i] = elapsedMs(taskStart);
       return;
     }

@@ -149,9 +149,9 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   covariance(0, 0) += o.minSigmaXY * o.minSigmaXY;
   covariance(1, 1) += o.minSigmaXY * o.minSigmaXY;
   covariance(2, 2) += o.minSigmaTheta * o.minSigmaTheta;
-  const Eigen::Vector3d centre(match.pose.x, match.pose.y, match.pose.theta);
-  result.pose = sampleGaussian(centre + mean, covariance, random);
-  result.mean = {centre.x() + mean.x(), centre.y() + mean.y(), wrapAngle(centre.z() + mean.z())};
+  const Eigen::Vector3d mu = Eigen::Vector3d(match.pose.x, match.pose.y, match.pose.theta) + mean;
+  result.pose = sampleGaussian(mu, covariance, random);
+  result.mean = {mu.x(), mu.y(), wrapAngle(mu.z())};
   result.logEta = maxLog + std::log(eta);
   result.matched = true;
   result.covariance = covariance;

@@ -88,9 +88,17 @@ waitJob "$job"
 reports=("$tmp"/slurm/runs/*/report.json)
 [[ ${#reports[@]} -eq 5 ]] ||
   fail "expected 5 finished runs after killing task 4, found ${#reports[@]} (task 4's run ended before scancel reached it?)"
-"$pfslam" sweep status "$tmp/slurm" | tee "$tmp/status.txt"
+# squeue drops the task before its killed run has exited and let go of its log's lock
+# (seen under load: "1 running" right after waitJob); the run must then be counted as
+# interrupted, never as done. Up to 30 s for the process to go.
+for _ in $(seq 300); do
+  "$pfslam" sweep status "$tmp/slurm" >"$tmp/status.txt"
+  grep -q "runs done, 0 running, " "$tmp/status.txt" && break
+  sleep 0.1
+done
+cat "$tmp/status.txt"
 grep -q "5/6 runs done, 0 running, 0 pending, 0 failed, 1 interrupted" "$tmp/status.txt" ||
-  fail "status after the kill does not report 5 done and 1 interrupted run"
+  fail "status after the kill does not report 5 done and 1 interrupted run: $(head -n1 "$tmp/status.txt")"
 stat -c '%n %i %Y %y' "${reports[@]}" >"$tmp/before.txt"
 
 "$pfslam" sweep "$tmp/spec.json" --out "$tmp/slurm" --backend slurm --max-parallel 2

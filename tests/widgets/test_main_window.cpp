@@ -4,8 +4,8 @@
 // window geometry, dock state and the recent list survive a restart (test-local
 // QSettings); opening applies the dataset family's preset and builds the run once; the
 // relations reach the plots and the report; any two engines can be compared; the FPS
-// probe measures; closing in the middle of a run stops the worker thread (run under
-// ASan: nothing leaks).
+// probe measures; closing in the middle of a run, or of a long step, stops the worker
+// thread (run under ASan: nothing leaks); pause ends a long step.
 #include <QtTest>
 
 #include <QAction>
@@ -93,6 +93,19 @@ bool stepUpdates(MainWindow& window, std::size_t updates) {
   for (std::size_t i = 0; i < updates; ++i) window.actions().step->trigger();
   return waitForFrame(
       window, [&](const RunFrame& f) { return f.primary && f.primary->scansProcessed >= updates; });
+}
+
+// A CARMEN log of odometry alone (no LiDAR: dead reckoning runs alone and never makes a
+// scan update, so one step would go to the end of the log): `lines` ODOM lines 0.01 s
+// apart.
+std::filesystem::path writeOdometryLog(const std::filesystem::path& dir, int lines) {
+  const auto file = dir / "odometry-only.clf";
+  std::ofstream log(file);
+  for (int i = 0; i < lines; ++i) {
+    const double t = 0.01 * i;
+    log << "ODOM " << 0.001 * i << " 0.0 0.0 0.1 0.0 0.0 " << t << " nohost " << t << '\n';
+  }
+  return file;
 }
 
 StartupOptions noDataset() {
@@ -308,12 +321,13 @@ class TestMainWindow : public QObject {
     QComboBox* comparison = window.displayPanel()->comparisonEngineBox();
     comparison->setCurrentIndex(comparison->findData(QString()));
     primary->setCurrentIndex(primary->findData("rbpf"));
-    QVERIFY(waitForFrame(window, [](const RunFrame& f) { return f.primary && f.primary->engine == "rbpf"; }));
+    QVERIFY(waitForFrame(
+        window, [](const RunFrame& f) { return f.primary && f.primary->engine == "rbpf"; }));
     QVERIFY(stepUpdates(window, 3));
     const SlamOptions& o = window.settings().slam;
     QVERIFY(o.rbpf.filter.particles != o.filter.particles);
-    QVERIFY(
-        QTest::qWaitFor([&] { return window.session().primaryHistory().particleCount > 0; }, kWaitMs));
+    QVERIFY(QTest::qWaitFor([&] { return window.session().primaryHistory().particleCount > 0; },
+                            kWaitMs));
     QCOMPARE(window.session().primaryHistory().particleCount, o.rbpf.filter.particles);
     QCOMPARE(o.rbpf.mapping.occupiedThreshold, 0.8);
     QCOMPARE(window.mapView()->sceneOptions().occupiedThreshold, 0.8);
@@ -362,6 +376,34 @@ class TestMainWindow : public QObject {
     QVERIFY(window->session().latestFrame()->done < window->session().latestFrame()->total);
     const QThread* thread = window->session().thread();
     QVERIFY(thread->isRunning());
+    QVERIFY(window->close());
+    QVERIFY(window->session().threadFinished());
+    delete window;
+  }
+
+  // A step runs in slices on the worker's event loop: pause ends it part way, and closing
+  // during one stops the thread (the step used to loop without end once the close had
+  // asked the run to stop: a sanitizer CI run of b2acd4b hung in ~MainWindow).
+  void aLongStepAnswersPauseAndClose() {
+    const auto odometry = writeOdometryLog(dataDir_.path(), 200000);
+    auto* window = new MainWindow(noDataset());
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window));
+    window->openPath(qpath(odometry));
+    QVERIFY(waitForDataset(*window, qpath(odometry)));
+    QCOMPARE(window->settings().primaryEngine, std::string("dr"));
+    window->session().stepOnce();
+    window->session().pause();
+    QVERIFY(waitForFrame(*window, [](const RunFrame& f) { return f.done > 0; }));
+    QTest::qWait(500);  // a step that ignored the pause would go on (or reach the end)
+    const std::size_t done = window->session().latestFrame()->done;
+    QVERIFY2(done < window->session().latestFrame()->total, "the pause ended the step");
+    QTest::qWait(500);
+    QCOMPARE(window->session().latestFrame()->done, done);
+    // Closing in the middle of the next step.
+    window->session().stepOnce();
+    QVERIFY(waitForFrame(*window, [&](const RunFrame& f) { return f.done > done; }));
+    QVERIFY(window->session().latestFrame()->done < window->session().latestFrame()->total);
     QVERIFY(window->close());
     QVERIFY(window->session().threadFinished());
     delete window;

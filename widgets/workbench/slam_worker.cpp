@@ -188,6 +188,7 @@ SlamWorker::PreparedRun SlamWorker::prepareRun(const DatasetPtr& dataset,
 
 void SlamWorker::beginRun(PreparedRun prepared) {
   session_ = std::move(prepared.session);
+  stepping_ = false;
   primaryTap_ = std::move(prepared.primaryTap);
   comparedTap_ = std::move(prepared.comparedTap);
   lastFrame_.reset();
@@ -217,11 +218,13 @@ void SlamWorker::setSettings(const RunSettings& settings) {
 
 void SlamWorker::run() {
   if (!session_ || session_->finished() || stop_.stop_requested()) return;
+  stepping_ = false;
   restartPacing();
   setRunning(true);
 }
 
 void SlamWorker::pause() {
+  stepping_ = false;
   setRunning(false);
   publish(true);
 }
@@ -229,11 +232,37 @@ void SlamWorker::pause() {
 void SlamWorker::stepOnce() {
   if (!session_ || stop_.stop_requested()) return;
   setRunning(false);
-  const std::size_t updates = session_->stats(0).scanUpdates;
-  while (!session_->finished() && session_->stats(0).scanUpdates == updates && stepEvent()) {
+  if (stepping_) {
+    ++stepTarget_;
+    return;
   }
-  publish(true);
-  if (session_->finished()) finishRun();
+  stepping_ = true;
+  stepTarget_ = session_->stats(0).scanUpdates + 1;
+  continueStep();
+}
+
+void SlamWorker::continueStep() {
+  if (!stepping_ || !session_ || stop_.stop_requested()) {
+    stepping_ = false;
+    return;
+  }
+  QElapsedTimer slice;
+  slice.start();
+  while (!session_->finished() && session_->stats(0).scanUpdates < stepTarget_ &&
+         slice.elapsed() < kSliceMs && !stop_.stop_requested()) {
+    if (!stepEvent()) {
+      stepping_ = false;
+      return;
+    }
+  }
+  if (session_->finished() || session_->stats(0).scanUpdates >= stepTarget_) {
+    stepping_ = false;
+    publish(true);
+    if (session_->finished()) finishRun();
+    return;
+  }
+  publish(false);
+  QMetaObject::invokeMethod(this, &SlamWorker::continueStep, Qt::QueuedConnection);
 }
 
 void SlamWorker::restart() {

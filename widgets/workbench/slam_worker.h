@@ -71,7 +71,10 @@ class SlamWorker : public QObject {
   void setSettings(const pfslam::RunSettings& settings);
   void run();
   void pause();
-  // Advances to the end of the next scan update (one filter step), then pauses.
+  // Advances to the end of the next scan update (one filter step), then pauses. The step
+  // runs in slices of kSliceMs, each re-queued on the worker's event loop, so a long gap
+  // between updates still answers pause, new settings and closing; a step asked for while
+  // one is under way goes one update further.
   void stepOnce();
   void restart();
   // 0 = as fast as possible, else dataset seconds per wall-clock second.
@@ -113,6 +116,8 @@ class SlamWorker : public QObject {
                           QString& warning) const;
   void beginRun(PreparedRun prepared);
   void tick();
+  // One slice of the step under way; re-queues itself until the step is done.
+  void continueStep();
   // Feeds one event; false (and the run paused) when an engine threw.
   bool stepEvent();
   void publish(bool force);
@@ -146,7 +151,9 @@ class SlamWorker : public QObject {
   std::shared_ptr<StepBatch> pending_;
   RunFramePtr lastFrame_;
   double speed_ = 0.0;
-  bool running_ = false;  // touched by the worker thread only
+  bool running_ = false;        // touched by the worker thread only
+  bool stepping_ = false;       // a step is under way (worker thread only)
+  std::size_t stepTarget_ = 0;  // the primary engine's scanUpdates that ends the step
 };
 
 }  // namespace pfslam

@@ -30,8 +30,10 @@ const std::array<std::uint8_t, OccupancyGrid::kRasterCells> kZeroRaster{};
 
 const std::uint8_t* const OccupancyGrid::zeroRaster_ = kZeroRaster.data();
 
-OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2d& centre)
+OccupancyGrid::OccupancyGrid(const MappingOptions& options, const Eigen::Vector2d& centre,
+                             GridRasters rasters)
     : options_(options),
+      keepRasters_(rasters == GridRasters::Kept),
       resolution_(options.resolution),
       occupiedLogOdds_(logit(options.occupiedThreshold)),
       freeLogOdds_(logit(options.freeThreshold)) {
@@ -55,17 +57,34 @@ OccupancyGrid::Tile& OccupancyGrid::tileForWrite(int X, int Y) {
   const std::size_t at = static_cast<std::size_t>(ty) * tablesX_ + tx;
   if (!tiles_[at]) {
     try {
+      auto tile = std::make_unique<Tile>();
+      tile->logOdds = std::make_shared<GridImage::TileValues>(kTileCells, 0.0F);
+      if (keepRasters_) tile->rasters = std::make_unique<TileRasters>();
       owned_.reserve(owned_.size() + 1);
-      owned_.push_back(std::make_unique<Tile>());
+      owned_.push_back(std::move(tile));
     } catch (const std::bad_alloc&) {
       throwGridTooLarge(width_, height_, resolution_);
     }
     Tile* t = owned_.back().get();
     tiles_[at] = t;
-    binaryTable_[at] = t->raster.data();
-    smoothedTable_[at] = t->smoothed.data();
+    binaryTable_[at] = t->rasters ? t->rasters->raster.data() : zeroRaster_;
+    smoothedTable_[at] = t->rasters ? t->rasters->smoothed.data() : zeroRaster_;
   }
   return *tiles_[at];
+}
+
+float* OccupancyGrid::writableLogOdds(Tile& tile) {
+  if (tile.shared) {
+    tile.logOdds = std::make_shared<GridImage::TileValues>(*tile.logOdds);
+    tile.shared = false;
+  }
+  return tile.logOdds->data();
+}
+
+std::size_t OccupancyGrid::tileBytes() const {
+  const std::size_t perTile =
+      kTileCells * sizeof(float) + (keepRasters_ ? sizeof(TileRasters) : 0) + sizeof(Tile);
+  return owned_.size() * perTile;
 }
 
 void OccupancyGrid::resizeTable() {
@@ -93,8 +112,8 @@ void OccupancyGrid::resizeTable() {
       const std::size_t at =
           static_cast<std::size_t>(ty + tableY0_ - y0) * nx + (tx + tableX0_ - x0);
       table[at] = t;
-      binary[at] = t->raster.data();
-      smoothed[at] = t->smoothed.data();
+      binary[at] = t->rasters ? t->rasters->raster.data() : zeroRaster_;
+      smoothed[at] = t->rasters ? t->rasters->smoothed.data() : zeroRaster_;
     }
   }
   tiles_.swap(table);
@@ -109,7 +128,7 @@ void OccupancyGrid::resizeTable() {
 float OccupancyGrid::logOdds(int col, int row) const {
   const int X = col + colBase_, Y = row + rowBase_;
   const Tile* t = findTile(X, Y);
-  return t ? t->logOdds[localIndex(X & kTileMask, Y & kTileMask)] : 0.0F;
+  return t ? (*t->logOdds)[localIndex(X & kTileMask, Y & kTileMask)] : 0.0F;
 }
 
 const OccupancyGrid::Tile* OccupancyGrid::tileOfCell(int col, int row) const {
@@ -137,11 +156,12 @@ void OccupancyGrid::addLattice(int X, int Y, float delta) {
 
 void OccupancyGrid::updateCell(Tile& t, int X, int Y, float delta) {
   const int lx = X & kTileMask, ly = Y & kTileMask;
-  float& l = t.logOdds[localIndex(lx, ly)];
+  float& l = writableLogOdds(t)[localIndex(lx, ly)];
   l = std::clamp(l + delta, static_cast<float>(options_.logOddsMin),
                  static_cast<float>(options_.logOddsMax));
+  if (!t.rasters) return;  // a map-only grid
   const std::uint8_t occupied = l > occupiedLogOdds_ ? 1 : 0;
-  if (occupied == t.raster[rasterIndex(lx, ly)]) return;
+  if (occupied == t.rasters->raster[rasterIndex(lx, ly)]) return;
   setRaster(X, Y, occupied, false);
   updateNeighbourhood(X, Y, occupied ? 1 : -1);
 }
@@ -160,7 +180,7 @@ void OccupancyGrid::setRaster(int X, int Y, std::uint8_t value, bool smoothed) {
       Tile* t = (dx == 0 && dy == 0) || value ? &tileForWrite(nx, ny) : findTile(nx, ny);
       if (!t) continue;
       const int at = (ly - dy * kTileSide + kHalo) * kRasterStride + (lx - dx * kTileSide + kHalo);
-      (smoothed ? t->smoothed : t->raster)[static_cast<std::size_t>(at)] = value;
+      (smoothed ? t->rasters->smoothed : t->rasters->raster)[static_cast<std::size_t>(at)] = value;
     }
   }
 }
@@ -170,11 +190,12 @@ void OccupancyGrid::updateNeighbourhood(int X, int Y, int delta) {
     for (int x = X - 1; x <= X + 1; ++x) {
       Tile& t = tileForWrite(x, y);
       const int lx = x & kTileMask, ly = y & kTileMask;
-      std::uint8_t& around = t.occupiedAround[localIndex(lx, ly)];
+      TileRasters& r = *t.rasters;
+      std::uint8_t& around = r.occupiedAround[localIndex(lx, ly)];
       around = static_cast<std::uint8_t>(around + delta);
       const int at = rasterIndex(lx, ly);
-      const std::uint8_t s = t.raster[at] ? 2 : (around > 0 ? 1 : 0);
-      if (s != t.smoothed[at]) setRaster(x, y, s, true);
+      const std::uint8_t s = r.raster[at] ? 2 : (around > 0 ? 1 : 0);
+      if (s != r.smoothed[at]) setRaster(x, y, s, true);
     }
   }
 }
@@ -253,7 +274,9 @@ GridImage OccupancyGrid::toImage() const {
   g.resolution = resolution_;
   g.width = width_;
   g.height = height_;
-  // Tiled like the grid: a copy of each allocated tile's log-odds, no dense bounding box.
+  // Tiled like the grid, no dense bounding box: each allocated tile's log-odds, shared
+  // (the tile is marked so that its next write copies them first; tiles_ holds non-const
+  // pointers, so the mark is set from this const member).
   g.tileSide = kTileSide;
   g.tileCol0 = tableX0_ * kTileSide - colBase_;
   g.tileRow0 = tableY0_ * kTileSide - rowBase_;
@@ -261,9 +284,10 @@ GridImage OccupancyGrid::toImage() const {
   g.tilesY = tablesY_;
   g.tiles.resize(tiles_.size());
   for (std::size_t i = 0; i < tiles_.size(); ++i) {
-    if (tiles_[i])
-      g.tiles[i] = std::make_shared<const GridImage::TileValues>(tiles_[i]->logOdds.begin(),
-                                                                 tiles_[i]->logOdds.end());
+    if (Tile* t = tiles_[i]) {
+      g.tiles[i] = t->logOdds;
+      t->shared = true;
+    }
   }
   g.occupiedThreshold = options_.occupiedThreshold;
   g.freeThreshold = options_.freeThreshold;

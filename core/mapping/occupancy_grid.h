@@ -12,11 +12,19 @@
 // unknown (log-odds 0, raster 0), so memory follows the mapped area — the cells near
 // the robot's path — not the bounding box, and growth copies no cell.
 //
-// Besides the float log-odds every tile keeps a binarised copy (1 = occupied,
-// p > occupiedThreshold) and a smoothed copy as uint8 rasters with a halo of kHalo
-// cells on every side that mirrors its neighbours' cells, so scan matching can read a
-// fixed-size window (up to kHalo cells around a cell) contiguously from the tile of the
-// window's centre, without bounds checks or tile look-ups per cell.
+// Besides the float log-odds every tile of a matching grid (GridRasters::Kept) keeps a
+// binarised copy (1 = occupied, p > occupiedThreshold) and a smoothed copy as uint8
+// rasters with a halo of kHalo cells on every side that mirrors its neighbours' cells,
+// so scan matching can read a fixed-size window (up to kHalo cells around a cell)
+// contiguously from the tile of the window's centre, without bounds checks or tile
+// look-ups per cell. A map-only grid (GridRasters::None: dead reckoning's, never
+// matched against) keeps the log-odds alone, 64 KiB per tile instead of 144 KiB, and
+// its raster look-ups read the all-zero raster.
+//
+// A tile's log-odds are shared with the GridImages made from the grid (toImage copies
+// no cell) and copied on the tile's next write (copy-on-write), so an image never
+// changes under its reader and a snapshot costs memory only for the tiles written
+// after it.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -32,6 +40,8 @@
 namespace pfslam {
 
 enum class CellState { Free, Unknown, Occupied };
+// Whether a grid keeps the binarised and smoothed rasters scan matching reads.
+enum class GridRasters { Kept, None };
 
 class OccupancyGrid {
  public:
@@ -43,15 +53,21 @@ class OccupancyGrid {
   static constexpr int kHalo = 24;
   static constexpr int kRasterStride = kTileSide + 2 * kHalo;  // bytes per raster row
   static constexpr int kRasterCells = kRasterStride * kRasterStride;
-  struct Tile {
-    std::array<float, kTileCells> logOdds{};                // row-major, kTileSide per row
+  struct TileRasters {
     std::array<std::uint8_t, kTileCells> occupiedAround{};  // occupied cells in each 3×3 block
     std::array<std::uint8_t, kRasterCells> raster{};        // binarised, with the halo
     std::array<std::uint8_t, kRasterCells> smoothed{};      // smoothedAt values, with the halo
   };
+  struct Tile {
+    // kTileCells log-odds, row-major, kTileSide per row; shared with images.
+    std::shared_ptr<GridImage::TileValues> logOdds;
+    bool shared = false;                   // an image holds logOdds: copy before writing
+    std::unique_ptr<TileRasters> rasters;  // nullptr on a map-only grid
+  };
 
   explicit OccupancyGrid(const MappingOptions& options = {},
-                         const Eigen::Vector2d& centre = {0.0, 0.0});
+                         const Eigen::Vector2d& centre = {0.0, 0.0},
+                         GridRasters rasters = GridRasters::Kept);
 
   double resolution() const { return resolution_; }
   double originX() const { return originX_; }
@@ -122,13 +138,16 @@ class OccupancyGrid {
             static_cast<unsigned>(tablesY_)};
   }
 
-  // Allocated tiles and their bytes (cells and rasters; the tile table is not counted).
+  // Allocated tiles and their bytes (cells and rasters; the tile table and copies held
+  // by images are not counted).
   std::size_t tileCount() const { return owned_.size(); }
-  std::size_t tileBytes() const { return owned_.size() * sizeof(Tile); }
+  std::size_t tileBytes() const;
+  bool keepsRasters() const { return keepRasters_; }
   // The tile holding cell (col, row), or nullptr where none was allocated.
   const Tile* tileOfCell(int col, int row) const;
 
-  // A copy for views and export, tiled like the grid (the allocated tiles' log-odds).
+  // An image for views and export, tiled like the grid: it shares the allocated tiles'
+  // log-odds (copy-on-write, above), so it costs no cell copy and stays as it was made.
   GridImage toImage() const;
 
  private:
@@ -151,12 +170,15 @@ class OccupancyGrid {
   void setRaster(int X, int Y, std::uint8_t value, bool smoothed);
   void addLattice(int X, int Y, float delta);
   void updateCell(Tile& tile, int X, int Y, float delta);  // (X, Y) in `tile`
+  // The tile's log-odds for writing: its own copy first when an image shares them.
+  static float* writableLogOdds(Tile& tile);
   // Adds `delta` (±1) to the occupied-neighbour counts around lattice cell (X, Y) and
   // refreshes their smoothed values.
   void updateNeighbourhood(int X, int Y, int delta);
   void integrateRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit);
 
   MappingOptions options_;
+  bool keepRasters_;
   double resolution_;
   double originX_ = 0.0, originY_ = 0.0;
   int width_ = 0, height_ = 0;

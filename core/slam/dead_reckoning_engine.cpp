@@ -8,7 +8,7 @@
 namespace pfslam {
 
 DeadReckoningEngine::DeadReckoningEngine(const SlamOptions& options)
-    : options_(options), map_(options) {}
+    : options_(options), map_(options, GridRasters::None) {}  // never matched against
 
 void DeadReckoningEngine::reset(DatasetPtr dataset) {
   dataset_ = std::move(dataset);

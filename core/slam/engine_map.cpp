@@ -6,13 +6,14 @@
 
 namespace pfslam {
 
-EngineMap::EngineMap(const SlamOptions& options)
+EngineMap::EngineMap(const SlamOptions& options, GridRasters rasters)
     : options_(options),
-      grid_(options.mapping),
+      rasters_(rasters),
+      grid_(options.mapping, {0.0, 0.0}, rasters),
       gate_({.distance = options.mapping.updateDistance, .angle = options.mapping.updateAngle}) {}
 
 void EngineMap::reset() {
-  grid_ = OccupancyGrid(options_.mapping);
+  grid_ = OccupancyGrid(options_.mapping, {0.0, 0.0}, rasters_);
   scan_.clear();
   trajectory_.clear();
   scans_ = 0;

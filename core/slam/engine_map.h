@@ -19,7 +19,8 @@ namespace pfslam {
 
 class EngineMap {
  public:
-  explicit EngineMap(const SlamOptions& options);
+  // `rasters`: GridRasters::None for a map nothing is matched against (dead reckoning's).
+  explicit EngineMap(const SlamOptions& options, GridRasters rasters = GridRasters::Kept);
 
   void reset();
   // Prepares scan `index` of `dataset` into preparedScan().
@@ -41,6 +42,7 @@ class EngineMap {
 
  private:
   SlamOptions options_;
+  GridRasters rasters_;
   OccupancyGrid grid_;
   PreparedScan scan_;
   std::vector<TimedPose> trajectory_;

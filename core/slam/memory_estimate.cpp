@@ -12,7 +12,8 @@
 namespace pfslam {
 namespace {
 
-constexpr double kGridBytesPerCell = 15.0;
+constexpr double kMatchingGridBytesPerCell = 9.0;  // pf: log-odds + rasters
+constexpr double kMapGridBytesPerCell = 4.0;       // dr: log-odds alone
 constexpr double kParticleBytes = 160.0;
 constexpr double kTileSide = 32.0;
 constexpr double kTileBytes = 5.0 * 1024.0;  // float log-odds + uint8 distance per cell
@@ -39,8 +40,9 @@ double datasetMaxRange(const Dataset& d, double optionMax) {
 
 void addGrid(MemoryEstimate& e, const std::string& engine, const SlamOptions& o) {
   const double side = sideCells(o.mapping.initialSize, o.mapping.resolution);
-  e.items.push_back({engine + " grid (" + cellsText(side) + ")", "mapping.resolution",
-                     side * side * kGridBytesPerCell});
+  e.items.push_back(
+      {engine + " grid (" + cellsText(side) + ")", "mapping.resolution",
+       side * side * (engine == "dr" ? kMapGridBytesPerCell : kMatchingGridBytesPerCell)});
 }
 
 void addRbpf(MemoryEstimate& e, const SlamOptions& o, double range) {

@@ -3,13 +3,14 @@
 // dataset before any engine allocates, so an impossible setting (a billion particles, a
 // 0.1 mm grid) is refused with the option that drives it instead of ending in the OOM
 // killer or std::bad_alloc. An order-of-magnitude model, not an accounting: per engine
-//   grid:       cells × 15 B, cells = (initialSize / resolution)², as if the whole
-//               initial area were mapped (its tiles hold ~8.7 B per cell: float log-odds,
-//               a uint8 count and two uint8 rasters with their halo; the snapshot copies
-//               4 B per allocated cell); how far it will grow is not known before the
-//               run, and a tile that cannot be allocated is a ResourceError naming the
-//               grid (occupancy_grid.cpp). Measured with the dense grid of before: demo
-//               at 0.002 m, 3.0 GB estimated for pf + dr, 2.0 GB peak RSS;
+//   grid:       cells × 9 B (pf) or 4 B (dr), cells = (initialSize / resolution)², as
+//               if the whole initial area were mapped: pf's tiles hold 8.8 B per cell
+//               (float log-odds, a uint8 count and two uint8 rasters with their halo),
+//               dead reckoning's the float log-odds alone (GridRasters::None); snapshots
+//               share the tiles (copy-on-write), so they add nothing at the end of a
+//               run. How far the grid will grow is not known before the run, and a tile
+//               that cannot be allocated is a ResourceError naming the grid
+//               (occupancy_grid.cpp);
 //   particles:  N × 160 B (pose, weight, match, resample buffer, snapshot copy);
 //   rbpf maps:  side max(initialSize, 2·maxUrange);
 //               shared tiles of the whole map (5 B per cell) + N × (the tile table,

@@ -43,7 +43,7 @@ class TestCliLimits : public QObject {
   void estimateBeyondMaxMemoryNamesTheDrivingOption() {
     test::TempDir tmp;
     PFSLAM_EXPECT_REFUSED(runCli({"run", "demo", "--quiet", "--out", str(tmp / "out"), "--set",
-                                  "mapping.resolution=0.002", "--max-memory", "500M"}),  // ≈ 3 GB
+                                  "mapping.resolution=0.002", "--max-memory", "500M"}),  // ≈ 1.3 GB
                           "would need about", "--max-memory 500.0 MB", "mapping.resolution",
                           "grid");
     PFSLAM_EXPECT_REFUSED(

@@ -1,7 +1,8 @@
 // OccupancyGrid's sparse storage: tiles are allocated only where cells are written (memory
 // follows the path, not the bounding box), reads elsewhere are unknown, growth moves no
 // tile, and every tile's raster halo mirrors its neighbours exactly (checked against a
-// dense reference computed from the log-odds alone).
+// dense reference computed from the log-odds alone); images share the tiles
+// (copy-on-write) and a map-only grid keeps the log-odds alone.
 #include <QtTest>
 
 #include <cmath>
@@ -162,14 +163,14 @@ class TestOccupancyTiles : public QObject {
     Grid g(o);
     g.addLogOdds(3, 4, 1.5F);
     const Grid::Tile* before = g.tileOfCell(3, 4);
-    const float* cell = &before->logOdds[0];
+    const float* cell = before->logOdds->data();
     const double x = g.originX() + 3.5 * g.resolution(), y = g.originY() + 4.5 * g.resolution();
     const std::size_t tiles = g.tileCount();
     g.ensureContains(-80.0, -60.0, 1.0, 1.0);  // grows to the left and down: the origin moves
     const Eigen::Vector2i moved = g.cellOf(x, y);
     QVERIFY(moved.x() > 3 && moved.y() > 4);
     QCOMPARE(g.tileOfCell(moved.x(), moved.y()), before);  // the same tile, not a copy
-    QCOMPARE(&g.tileOfCell(moved.x(), moved.y())->logOdds[0], cell);
+    QCOMPARE(g.tileOfCell(moved.x(), moved.y())->logOdds->data(), cell);
     QCOMPARE(g.tileCount(), tiles);
     QCOMPARE(g.logOdds(moved.x(), moved.y()), 1.5F);
     QCOMPARE(int(g.binaryAt(moved.x(), moved.y())), 1);
@@ -232,6 +233,74 @@ class TestOccupancyTiles : public QObject {
         }
       }
     }
+  }
+  void imageSharesTheTilesAndStaysAsMade() {
+    // toImage copies no cell: the image holds the tiles' own log-odds. A later scan
+    // copies the tiles it writes first (copy-on-write), so the image keeps the values it
+    // was made with and the grid moves on; a tile not written since stays shared.
+    MappingOptions o;
+    o.initialSize = 4.0;
+    Grid g(o);
+    g.integrate(corridorScan(), Pose2{0.0, 0.0, 0.0});
+    const Eigen::Vector2i farCell = g.cellOf(30.0, 0.0);
+    g.ensureContains(29.0, -1.0, 31.0, 1.0);
+    g.addLogOdds(g.cellOf(30.0, 0.0).x(), farCell.y(), 1.0F);
+    const GridImage im = g.toImage();
+    const std::vector<float> before = im.dense();
+    for (std::size_t i = 0; i < im.tiles.size(); ++i) {
+      const Grid::Tile* t =
+          g.tileOfCell(im.tileCol0 + static_cast<int>(i % im.tilesX) * im.tileSide,
+                       im.tileRow0 + static_cast<int>(i / im.tilesX) * im.tileSide);
+      QCOMPARE(im.tiles[i].get(), t ? t->logOdds.get() : nullptr);
+    }
+    const Eigen::Vector2i far = g.cellOf(30.0, 0.0);
+    const GridImage::TileValues* farTile = g.tileOfCell(far.x(), far.y())->logOdds.get();
+    g.integrate(corridorScan(), Pose2{0.2, 0.0, 0.1});  // writes near the origin only
+    QVERIFY(im.dense() == before);
+    const Eigen::Vector2i wall = g.cellOf(0.5, 1.5);
+    QVERIFY(g.logOdds(wall.x(), wall.y()) != im.at(wall.x(), wall.y()));
+    QCOMPARE(g.originX(), im.originX);  // no growth: the same cell coordinates
+    QCOMPARE(g.originY(), im.originY);
+    const int x = wall.x() - im.tileCol0, y = wall.y() - im.tileRow0;
+    const auto& shown =
+        im.tiles[static_cast<std::size_t>(y / im.tileSide) * im.tilesX + x / im.tileSide];
+    QVERIFY(shown);
+    QVERIFY(g.tileOfCell(wall.x(), wall.y())->logOdds != shown);       // written: its own copy
+    QCOMPARE(g.tileOfCell(far.x(), far.y())->logOdds.get(), farTile);  // not written: shared
+    // A new image shows the grid as it is now.
+    const GridImage now = g.toImage();
+    QCOMPARE(now.at(wall.x(), wall.y()), g.logOdds(wall.x(), wall.y()));
+  }
+  void mapOnlyGridKeepsTheSameLogOddsWithoutRasters() {
+    // Dead reckoning's grid (GridRasters::None): the same log-odds as a matching grid fed
+    // the same scans, no raster (every binaryAt / smoothedAt 0) and less than half the
+    // bytes per tile.
+    MappingOptions o;
+    o.initialSize = 4.0;
+    Grid kept(o), none(o, {0.0, 0.0}, GridRasters::None);
+    QVERIFY(kept.keepsRasters());
+    QVERIFY(!none.keepsRasters());
+    for (int i = 0; i < 20; ++i) {
+      const Pose2 pose{0.3 * i, 0.05 * i, 0.02 * i};
+      kept.integrate(corridorScan(), pose);
+      none.integrate(corridorScan(), pose);
+    }
+    QCOMPARE(none.width(), kept.width());
+    QCOMPARE(none.originX(), kept.originX());
+    int occupied = 0;
+    for (int row = 0; row < kept.height(); ++row) {
+      for (int col = 0; col < kept.width(); ++col) {
+        if (none.logOdds(col, row) != kept.logOdds(col, row) || none.binaryAt(col, row) != 0 ||
+            none.smoothedAt(col, row) != 0)
+          QFAIL(qPrintable(QString("cell %1, %2").arg(col).arg(row)));
+        occupied += kept.binaryAt(col, row);
+      }
+    }
+    QVERIFY(occupied > 100);  // the matching grid's rasters hold the walls
+    // The matching grid also allocates the tiles its rasters' halos reach.
+    QVERIFY(none.tileCount() <= kept.tileCount());
+    QVERIFY2(2 * none.tileBytes() < kept.tileBytes(),
+             qPrintable(QString("%1 vs %2 bytes").arg(none.tileBytes()).arg(kept.tileBytes())));
   }
 };
 

@@ -46,8 +46,21 @@ float TiledGrid::logOdds(int cx, int cy) const {
   return t ? t->logOdds[localIndex(cx, cy)] : 0.0F;
 }
 
+TiledGrid::Chunk& TiledGrid::writableChunk(int index) {
+  auto& slot = chunks_[static_cast<std::size_t>(index >> (2 * kChunkShift))];
+  if (!slot) {
+    slot = std::make_shared<Chunk>();
+    slot->stamps.fill(std::numeric_limits<float>::infinity());
+  } else if (slot.use_count() > 1) {
+    slot = std::make_shared<Chunk>(*slot);  // copy on write: its tiles are shared now
+  } else {
+    std::atomic_thread_fence(std::memory_order_acquire);  // as for tiles, below
+  }
+  return *slot;
+}
+
 TiledGrid::Tile& TiledGrid::writableTile(int index) {
-  auto& slot = tiles_[static_cast<std::size_t>(index)];
+  auto& slot = writableChunk(index).tiles[static_cast<std::size_t>(index & (kChunkTiles - 1))];
   if (!slot) {
     slot = std::make_shared<Tile>();
     slot->logOdds.fill(0.0F);
@@ -72,29 +85,29 @@ void TiledGrid::ensureCells(int minCx, int minCy, int maxCx, int maxCy) {
   const int ny0 = empty ? ay - kMargin : std::min(ty0_, ay - kMargin);
   const int nx1 = empty ? bx + kMargin : std::max(tx0_ + tilesX_ - 1, bx + kMargin);
   const int ny1 = empty ? by + kMargin : std::max(ty0_ + tilesY_ - 1, by + kMargin);
-  const auto entries = static_cast<std::size_t>(nx1 - nx0 + 1) * (ny1 - ny0 + 1);
-  std::vector<std::shared_ptr<Tile>> table(entries);
-  std::vector<float> stamps(entries, std::numeric_limits<float>::infinity());
-  for (int ty = 0; ty < tilesY_; ++ty) {
-    for (int tx = 0; tx < tilesX_; ++tx) {
-      const auto to =
-          static_cast<std::size_t>(ty + ty0_ - ny0) * (nx1 - nx0 + 1) + (tx + tx0_ - nx0);
-      const auto from = static_cast<std::size_t>(ty) * tilesX_ + tx;
-      table[to] = std::move(tiles_[from]);
-      stamps[to] = stamps_[from];
+  // In whole chunks, on the chunk lattice: growing moves chunk pointers, never a tile.
+  const int cx0 = nx0 >> kChunkShift, cy0 = ny0 >> kChunkShift;
+  const int ncx = (nx1 >> kChunkShift) - cx0 + 1, ncy = (ny1 >> kChunkShift) - cy0 + 1;
+  std::vector<std::shared_ptr<Chunk>> table(static_cast<std::size_t>(ncx) * ncy);
+  const int oldCx0 = tx0_ >> kChunkShift, oldCy0 = ty0_ >> kChunkShift;
+  const int oldChunksY = tilesY_ >> kChunkShift;
+  for (int cy = 0; cy < oldChunksY; ++cy) {
+    for (int cx = 0; cx < chunksX_; ++cx) {
+      const auto to = static_cast<std::size_t>(cy + oldCy0 - cy0) * ncx + (cx + oldCx0 - cx0);
+      table[to] = std::move(chunks_[static_cast<std::size_t>(cy) * chunksX_ + cx]);
     }
   }
-  tiles_.swap(table);
-  stamps_.swap(stamps);
-  tx0_ = nx0;
-  ty0_ = ny0;
-  tilesX_ = nx1 - nx0 + 1;
-  tilesY_ = ny1 - ny0 + 1;
+  chunks_.swap(table);
+  tx0_ = cx0 << kChunkShift;
+  ty0_ = cy0 << kChunkShift;
+  chunksX_ = ncx;
+  tilesX_ = ncx << kChunkShift;
+  tilesY_ = ncy << kChunkShift;
 }
 
 void TiledGrid::setDistance(int cx, int cy, std::uint8_t code) {
   const int i = tileIndex(cx, cy);
-  const Tile* t = tiles_[static_cast<std::size_t>(i)].get();
+  const Tile* t = tileAt(i);
   const int li = localIndex(cx, cy);
   if ((t ? t->distance[li] : maxDistanceCode_) == code) return;
   writableTile(i).distance[li] = code;
@@ -103,7 +116,7 @@ void TiledGrid::setDistance(int cx, int cy, std::uint8_t code) {
 void TiledGrid::markOccupied(int cx, int cy) {
   for (const Offset& o : *window_) {
     const int x = cx + o.dx, y = cy + o.dy;
-    const Tile* t = tiles_[static_cast<std::size_t>(tileIndex(x, y))].get();
+    const Tile* t = tileAt(tileIndex(x, y));
     if ((t ? t->distance[localIndex(x, y)] : maxDistanceCode_) > o.code) setDistance(x, y, o.code);
   }
 }
@@ -113,7 +126,7 @@ void TiledGrid::markCleared(int cx, int cy) {
   // again (brute force over the window, nearest first).
   for (const Offset& o : *window_) {
     const int x = cx + o.dx, y = cy + o.dy;
-    const Tile* t = tiles_[static_cast<std::size_t>(tileIndex(x, y))].get();
+    const Tile* t = tileAt(tileIndex(x, y));
     if (!t || t->distance[localIndex(x, y)] != o.code) continue;
     std::uint8_t best = maxDistanceCode_;
     for (const Offset& p : *window_) {
@@ -135,7 +148,7 @@ void TiledGrid::addLogOdds(int cx, int cy, float delta) {
 void TiledGrid::updateCell(int cx, int cy, float delta) {
   const int i = tileIndex(cx, cy);
   const int li = localIndex(cx, cy);
-  const Tile* t = tiles_[static_cast<std::size_t>(i)].get();
+  const Tile* t = tileAt(i);
   const float old = t ? t->logOdds[li] : 0.0F;
   const float now = std::clamp(old + delta, params_.logOddsMin, params_.logOddsMax);
   if (now == old) return;
@@ -159,12 +172,12 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
   while (x != x1 || y != y1) {
     const int index = tileIndex(x, y);
     const int tx = x >> kTileShift, ty = y >> kTileShift;
-    const Tile* tile = tiles_[static_cast<std::size_t>(index)].get();
+    const Tile* tile = tileAt(index);
     do {
       const float old = tile ? tile->logOdds[localIndex(x, y)] : 0.0F;
       if (std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax) != old) {
         updateCell(x, y, miss);
-        tile = tiles_[static_cast<std::size_t>(index)].get();
+        tile = tileAt(index);
       }
       line.step();
     } while ((x != x1 || y != y1) && (x >> kTileShift) == tx && (y >> kTileShift) == ty);
@@ -206,13 +219,21 @@ void TiledGrid::integrate(const Eigen::Vector2f& origin, const std::vector<Eigen
   for (const auto& p : hits) {
     if ((p - origin).norm() > stampRange_) continue;
     const Eigen::Vector2i e = toCell(p);
-    stamps_[static_cast<std::size_t>(tileIndex(e.x(), e.y()))] = writeStamp_;
+    const int i = tileIndex(e.x(), e.y());
+    if (stampAt(i) != writeStamp_)  // a shared chunk is cloned only for a new stamp
+      writableChunk(i).stamps[static_cast<std::size_t>(i & (kChunkTiles - 1))] = writeStamp_;
   }
 }
 
 float TiledGrid::stampOfCell(int cx, int cy) const {
   const int i = tileIndex(cx, cy);
-  return i < 0 ? std::numeric_limits<float>::infinity() : stamps_[static_cast<std::size_t>(i)];
+  return i < 0 ? std::numeric_limits<float>::infinity() : stampAt(i);
+}
+
+float TiledGrid::stampAt(int index) const {
+  const Chunk* c = chunks_[static_cast<std::size_t>(index >> (2 * kChunkShift))].get();
+  return c ? c->stamps[static_cast<std::size_t>(index & (kChunkTiles - 1))]
+           : std::numeric_limits<float>::infinity();
 }
 
 RevisitCounts TiledGrid::revisitCounts(const std::vector<Eigen::Vector2f>& endpoints,
@@ -237,24 +258,35 @@ RevisitCounts TiledGrid::revisitCounts(const std::vector<Eigen::Vector2f>& endpo
 }
 
 std::size_t TiledGrid::tileCount() const {
-  return static_cast<std::size_t>(
-      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+  std::size_t n = 0;
+  forEachTile([&](const Tile*) { ++n; });
+  return n;
 }
 
 std::size_t TiledGrid::sharedTileCount() const {
+  std::size_t n = 0;
+  for (const auto& c : chunks_) {
+    if (!c) continue;
+    for (const auto& t : c->tiles) n += t && (c.use_count() > 1 || t.use_count() > 1) ? 1 : 0;
+  }
+  return n;
+}
+
+std::size_t TiledGrid::chunkCount() const {
+  return static_cast<std::size_t>(
+      std::count_if(chunks_.begin(), chunks_.end(), [](const auto& c) { return c != nullptr; }));
+}
+
+std::size_t TiledGrid::sharedChunkCount() const {
   return static_cast<std::size_t>(std::count_if(
-      tiles_.begin(), tiles_.end(), [](const auto& t) { return t && t.use_count() > 1; }));
+      chunks_.begin(), chunks_.end(), [](const auto& c) { return c && c.use_count() > 1; }));
 }
 
 std::size_t TiledGrid::tilesSharedWith(const TiledGrid& other) const {
   std::size_t n = 0;
-  for (int ty = 0; ty < tilesY_; ++ty) {
-    for (int tx = 0; tx < tilesX_; ++tx) {
-      const Tile* mine = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx].get();
-      const int cx = (tx + tx0_) * kTileSide, cy = (ty + ty0_) * kTileSide;
-      if (mine && mine == other.tileOfCell(cx, cy)) ++n;
-    }
-  }
+  forEachTileAt([&](int tx, int ty, const Tile* mine) {
+    if (mine == other.tileOfCell(tx * kTileSide, ty * kTileSide)) ++n;
+  });
   return n;
 }
 
@@ -263,31 +295,27 @@ GridImage TiledGrid::toImage(double occupiedThreshold, double freeThreshold) con
   g.resolution = params_.resolution;
   g.occupiedThreshold = occupiedThreshold;
   g.freeThreshold = freeThreshold;
-  int ax = tilesX_, ay = tilesY_, bx = -1, by = -1;
-  for (int ty = 0; ty < tilesY_; ++ty) {
-    for (int tx = 0; tx < tilesX_; ++tx) {
-      if (!tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx]) continue;
-      ax = std::min(ax, tx), ay = std::min(ay, ty), bx = std::max(bx, tx), by = std::max(by, ty);
-    }
-  }
-  if (bx < 0) return g;
+  // Bounds of the allocated tiles, lattice tile coordinates.
+  int ax = 0, ay = 0, bx = -1, by = -1;
+  forEachTileAt([&](int tx, int ty, const Tile*) {
+    const bool first = bx < ax;
+    ax = first ? tx : std::min(ax, tx), ay = first ? ty : std::min(ay, ty);
+    bx = first ? tx : std::max(bx, tx), by = first ? ty : std::max(by, ty);
+  });
+  if (bx < ax) return g;
   g.width = (bx - ax + 1) * kTileSide;
   g.height = (by - ay + 1) * kTileSide;
-  g.originX = (ax + tx0_) * kTileSide * params_.resolution;
-  g.originY = (ay + ty0_) * kTileSide * params_.resolution;
+  g.originX = ax * kTileSide * params_.resolution;
+  g.originY = ay * kTileSide * params_.resolution;
   // Tiled like the grid (GridImage's tiled form): a copy of each allocated tile's log-odds.
   g.tileSide = kTileSide;
   g.tilesX = bx - ax + 1;
   g.tilesY = by - ay + 1;
   g.tiles.resize(static_cast<std::size_t>(g.tilesX) * g.tilesY);
-  for (int ty = ay; ty <= by; ++ty) {
-    for (int tx = ax; tx <= bx; ++tx) {
-      const Tile* t = tiles_[static_cast<std::size_t>(ty) * tilesX_ + tx].get();
-      if (!t) continue;
-      g.tiles[static_cast<std::size_t>(ty - ay) * g.tilesX + (tx - ax)] =
-          std::make_shared<const GridImage::TileValues>(t->logOdds.begin(), t->logOdds.end());
-    }
-  }
+  forEachTileAt([&](int tx, int ty, const Tile* t) {
+    g.tiles[static_cast<std::size_t>(ty - ay) * g.tilesX + (tx - ax)] =
+        std::make_shared<const GridImage::TileValues>(t->logOdds.begin(), t->logOdds.end());
+  });
   return g;
 }
 

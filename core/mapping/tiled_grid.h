@@ -3,9 +3,13 @@
 // the per-particle maps of a Rao-Blackwellized particle filter (Grisetti, Stachniss,
 // Burgard: "Improved techniques for grid mapping with Rao-Blackwellized particle
 // filters", IEEE T-RO 2007) share every tile they have not changed since their common
-// ancestor. Copying a TiledGrid copies only its table of tile pointers; a write to a tile
-// that another grid also holds (use_count() > 1) clones the tile first, and a write that
-// does not change a cell (a clamped log-odds) touches nothing.
+// ancestor. The table is two-level: chunks of kChunkSide × kChunkSide tile pointers
+// (with their stamps), themselves shared copy-on-write, so copying a TiledGrid copies
+// only its table of chunk pointers — one per 256 × 256 cells, not one per tile over the
+// bounding box (a 1000 m × 800 m run: 4.9 k entries instead of 312 k per particle). A
+// write clones a chunk another grid also holds (use_count() > 1), then a tile that
+// another chunk also holds; a write that does not change a cell (a clamped log-odds)
+// touches nothing.
 //
 // Besides the log-odds every cell keeps its distance to the nearest occupied cell
 // (a likelihood field, Thrun et al., Probabilistic Robotics §6.4), truncated at
@@ -42,9 +46,16 @@ class TiledGrid {
   static constexpr int kTileSide = 1 << kTileShift;  // 32 cells
   static constexpr int kTileCells = kTileSide * kTileSide;
   static constexpr float kDistanceScale = 16.0F;  // stored distance units per cell
+  static constexpr int kChunkShift = 3;
+  static constexpr int kChunkSide = 1 << kChunkShift;  // 8 × 8 tiles
+  static constexpr int kChunkTiles = kChunkSide * kChunkSide;
   struct Tile {
     std::array<float, kTileCells> logOdds;
     std::array<std::uint8_t, kTileCells> distance;  // cells · kDistanceScale, truncated
+  };
+  struct Chunk {
+    std::array<std::shared_ptr<Tile>, kChunkTiles> tiles;  // row-major, nullptr: unknown
+    std::array<float, kChunkTiles> stamps;                 // +∞ until an endpoint stamps it
   };
 
   explicit TiledGrid(const TiledGridParams& params = {});
@@ -65,8 +76,16 @@ class TiledGrid {
   float maxDistanceCells() const { return maxDistanceCode_ / kDistanceScale; }
   // The tile holding cell (cx, cy), or nullptr where nothing was written (all unknown).
   const Tile* tileOfCell(int cx, int cy) const {
-    const int i = tileIndex(cx, cy);
-    return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
+    // tileIndex() and tileAt() in one (the likelihood field's inner loops): unsigned
+    // compares for the bounds, no index packing.
+    const auto tx = static_cast<unsigned>((cx >> kTileShift) - tx0_);
+    const auto ty = static_cast<unsigned>((cy >> kTileShift) - ty0_);
+    if (tx >= static_cast<unsigned>(tilesX_) || ty >= static_cast<unsigned>(tilesY_))
+      return nullptr;
+    const Chunk* c =
+        chunks_[(ty >> kChunkShift) * static_cast<unsigned>(chunksX_) + (tx >> kChunkShift)].get();
+    return c ? c->tiles[((ty & (kChunkSide - 1)) << kChunkShift) | (tx & (kChunkSide - 1))].get()
+             : nullptr;
   }
   // Index of cell (cx, cy) in its tile's arrays.
   static int localIndex(int cx, int cy) {
@@ -106,11 +125,19 @@ class TiledGrid {
   std::size_t tileCount() const;
   std::size_t sharedTileCount() const;
   std::size_t tilesSharedWith(const TiledGrid& other) const;
+  // Chunks allocated in this grid; chunks also held by some other grid; bytes of the
+  // chunk-pointer table (what copying the grid copies).
+  std::size_t chunkCount() const;
+  std::size_t sharedChunkCount() const;
+  std::size_t tableBytes() const { return chunks_.size() * sizeof(chunks_[0]); }
   // Calls fn(const Tile*) for every allocated tile (for memory accounting).
   template <class Fn>
   void forEachTile(Fn&& fn) const {
-    for (const auto& t : tiles_)
-      if (t) fn(t.get());
+    for (const auto& c : chunks_) {
+      if (!c) continue;
+      for (const auto& t : c->tiles)
+        if (t) fn(t.get());
+    }
   }
 
   // The allocated area as a GridImage in its tiled form (unknown cells 0).
@@ -121,11 +148,34 @@ class TiledGrid {
     int dx, dy;
     std::uint8_t code;  // quantised distance
   };
-  // −1 outside the table (arithmetic shift: floor division for negative cells).
+  // The tile of cell (cx, cy) as chunk index · kChunkTiles + index in the chunk; −1
+  // outside the table (arithmetic shift: floor division for negative cells).
   int tileIndex(int cx, int cy) const {
     const int tx = (cx >> kTileShift) - tx0_, ty = (cy >> kTileShift) - ty0_;
     if (tx < 0 || ty < 0 || tx >= tilesX_ || ty >= tilesY_) return -1;
-    return ty * tilesX_ + tx;
+    const int chunk = (ty >> kChunkShift) * chunksX_ + (tx >> kChunkShift);
+    return (chunk << (2 * kChunkShift)) | ((ty & (kChunkSide - 1)) << kChunkShift) |
+           (tx & (kChunkSide - 1));
+  }
+  const Tile* tileAt(int index) const {
+    const Chunk* c = chunks_[static_cast<std::size_t>(index >> (2 * kChunkShift))].get();
+    return c ? c->tiles[static_cast<std::size_t>(index & (kChunkTiles - 1))].get() : nullptr;
+  }
+  float stampAt(int index) const;
+  Chunk& writableChunk(int index);  // of tile `index`: allocated or cloned when needed
+  // Calls fn(tx, ty, const Tile*) for every allocated tile, (tx, ty) on the tile lattice.
+  template <class Fn>
+  void forEachTileAt(Fn&& fn) const {
+    for (std::size_t ci = 0; ci < chunks_.size(); ++ci) {
+      const Chunk* c = chunks_[ci].get();
+      if (!c) continue;
+      const int x0 = tx0_ + static_cast<int>(ci % chunksX_) * kChunkSide;
+      const int y0 = ty0_ + static_cast<int>(ci / chunksX_) * kChunkSide;
+      for (int l = 0; l < kChunkTiles; ++l) {
+        if (const Tile* t = c->tiles[static_cast<std::size_t>(l)].get())
+          fn(x0 + (l & (kChunkSide - 1)), y0 + (l >> kChunkShift), t);
+      }
+    }
   }
   Tile& writableTile(int index);
   void setDistance(int cx, int cy, std::uint8_t code);
@@ -139,9 +189,11 @@ class TiledGrid {
   TiledGridParams params_;
   std::uint8_t maxDistanceCode_ = 0;
   std::shared_ptr<const std::vector<Offset>> window_;  // offsets within maxDistance
-  int tx0_ = 0, ty0_ = 0, tilesX_ = 0, tilesY_ = 0;    // table: tiles tx0 … tx0+tilesX−1
-  std::vector<std::shared_ptr<Tile>> tiles_;
-  std::vector<float> stamps_;  // per table entry; +∞ until an endpoint stamps it
+  // The table: chunks cx0 … cx0+chunksX−1 (row-major), i.e. tiles tx0 … tx0+tilesX−1
+  // with tx0 = cx0 · kChunkSide and tilesX = chunksX · kChunkSide.
+  int tx0_ = 0, ty0_ = 0, tilesX_ = 0, tilesY_ = 0;
+  int chunksX_ = 0;
+  std::vector<std::shared_ptr<Chunk>> chunks_;  // nullptr: no tile, no stamp
   std::uint64_t revision_ = 0;
   float writeStamp_ = 0.0F;
   float stampRange_ = 0.0F;  // m

@@ -17,7 +17,9 @@ constexpr double kMapGridBytesPerCell = 4.0;       // dr: log-odds alone
 constexpr double kParticleBytes = 160.0;
 constexpr double kTileSide = 32.0;
 constexpr double kTileBytes = 5.0 * 1024.0;  // float log-odds + uint8 distance per cell
-constexpr double kTablePointerBytes = 16.0;  // std::shared_ptr<Tile>
+constexpr double kChunkTiles = 64.0;         // 8 × 8 tiles per chunk (TiledGrid::Chunk)
+constexpr double kChunkBytes = 1280.0;       // 64 tile pointers + 64 stamps
+constexpr double kTablePointerBytes = 16.0;  // std::shared_ptr<Chunk>
 constexpr double kHistoryBytesPerScan = 200.0;
 
 double sideCells(double sideMetres, double resolution) {
@@ -59,7 +61,9 @@ void addRbpf(MemoryEstimate& e, const SlamOptions& o, double range) {
       {"rbpf shared map (" + cellsText(side) + ")", "rbpf.mapping.resolution", tiles * kTileBytes});
   e.items.push_back(
       {"rbpf per-particle maps (" + std::to_string(r.filter.particles) + " particles)",
-       "rbpf.filter.particles", n * (tiles * kTablePointerBytes + scanTiles * kTileBytes)});
+       "rbpf.filter.particles",
+       n * (std::ceil(tiles / kChunkTiles) * kTablePointerBytes + scanTiles * kTileBytes +
+            std::ceil(scanTiles / kChunkTiles + 1.0) * kChunkBytes)});
 }
 
 }  // namespace

@@ -13,8 +13,9 @@
 //               (occupancy_grid.cpp);
 //   particles:  N × 160 B (pose, weight, match, resample buffer, snapshot copy);
 //   rbpf maps:  side max(initialSize, 2·maxUrange);
-//               shared tiles of the whole map (5 B per cell) + N × (the tile table,
-//               16 B per 32×32 tile, + the tiles one scan writes, 5 KiB each);
+//               shared tiles of the whole map (5 B per cell) + N × (the chunk table,
+//               16 B per 256×256 cells, + the tiles one scan writes, 5 KiB each, and
+//               their chunks, 1.3 KiB each);
 //   history:    scans × 200 B (trajectory + snapshot copy + step record);
 // plus the dataset's ranges already in memory (4 B per beam).
 #include <cstddef>

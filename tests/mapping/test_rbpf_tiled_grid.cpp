@@ -1,10 +1,12 @@
-// TiledGrid (mapping/tiled_grid.h): copy-on-write tiles shared between copies, a write in
-// one copy never shows in another, no-op writes clone nothing, and the incremental
-// distance field equals a brute-force distance transform after cells are set and cleared;
-// the revisit stamps follow the endpoints without cloning tiles.
+// TiledGrid (mapping/tiled_grid.h): copy-on-write tiles shared between copies, in
+// chunks that are shared too (a copy's table grows with the map's extent / 256 cells,
+// not per tile), a write in one copy never shows in another, no-op writes clone nothing, and the
+// incremental distance field equals a brute-force distance transform after cells are set and
+// cleared; the revisit stamps follow the endpoints without cloning tiles.
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 #include "mapping/tiled_grid.h"
 
@@ -61,6 +63,36 @@ class TestRbpfTiledGrid : public QObject {
     a.addLogOdds(-50, -37, -3.0F);
     QCOMPARE(b.logOdds(-50, -37), 1.0F);
     QVERIFY(a.logOdds(-50, -37) < 0.0F);
+  }
+  void copiesShareChunksAndTheTableStaysSmall() {
+    // Two places 800 m × 600 m apart: a table of one pointer per tile over that box would
+    // be 500 × 375 entries (3.75 MB with the stamps, copied with every particle); the
+    // chunk table is 63 × 47 pointers.
+    TiledGrid a(params());
+    a.addLogOdds(0, 0, 1.0F);
+    a.addLogOdds(16000, 12000, 1.0F);
+    QVERIFY2(a.tableBytes() < 100 * 1024, qPrintable(QString::number(a.tableBytes())));
+    for (int i = 0; i < 2000; i += 7) a.addLogOdds(i, i / 2, 1.0F);  // along a 100 m diagonal
+    const std::size_t chunks = a.chunkCount();
+    QVERIFY(chunks > 8);
+    TiledGrid b = a;
+    QCOMPARE(b.sharedChunkCount(), chunks);
+    QCOMPARE(b.sharedTileCount(), b.tileCount());
+    // A write in b clones its chunk (and one tile); every other chunk stays shared, and
+    // the tiles of the cloned chunk that were not written are still a's.
+    b.addLogOdds(1003, 490, 0.5F);  // in the tile of (1001, 500)
+    QCOMPARE(b.chunkCount(), chunks);
+    QCOMPARE(b.sharedChunkCount(), chunks - 1);
+    QCOMPARE(b.tilesSharedWith(a), a.tileCount() - 1);
+    QCOMPARE(a.logOdds(1003, 490), 0.0F);
+    QCOMPARE(b.logOdds(1003, 490), 0.5F);
+    // Stamping copies a chunk only for a new stamp.
+    b.setWriteStamp(7.0, 100.0);
+    const Eigen::Vector2f origin(0.0F, 0.0F);
+    b.integrate(origin, {Eigen::Vector2f(0.5F, 0.0F)}, {}, Pose2{600.0, 300.0, 0.0}, 10.0);
+    QCOMPARE(b.stampOfCell(b.cellOf(600.5, 300.0).x(), b.cellOf(600.5, 300.0).y()), 7.0F);
+    QCOMPARE(a.stampOfCell(a.cellOf(600.5, 300.0).x(), a.cellOf(600.5, 300.0).y()),
+             std::numeric_limits<float>::infinity());
   }
   void clampedWritesCloneNothing() {
     TiledGridParams p = params();

@@ -161,11 +161,14 @@ void TiledGrid::updateCell(int cx, int cy, float delta) {
 
 void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit) {
   // bresenham.h's line, walked one tile at a time: the tile is looked up when the line
-  // enters it (and again after a write, which may clone it), and a cell that a miss would
-  // not change (clamped) is passed without updateCell(). Same cells, same updates, same
-  // order as updateCell() on every cell of the line but its end.
+  // enters it, and a cell that a miss would not change (clamped) is passed by. A cell that
+  // changes is written as updateCell() writes it, into the tile made writable for it:
+  // from then on the tile is this grid's own, and the distance updates that follow may
+  // clone other tiles or chunks but never move it. Same cells, same updates, same order
+  // as updateCell() on every cell of the line but its end.
   const int x1 = to.x(), y1 = to.y();
   const float miss = -params_.logOddsMiss;
+  const float occupied = params_.occupiedLogOdds;
   BresenhamStepper line(from.x(), from.y(), x1, y1);
   int& x = line.x;
   int& y = line.y;
@@ -174,10 +177,17 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
     const int tx = x >> kTileShift, ty = y >> kTileShift;
     const Tile* tile = tileAt(index);
     do {
-      const float old = tile ? tile->logOdds[localIndex(x, y)] : 0.0F;
-      if (std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax) != old) {
-        updateCell(x, y, miss);
-        tile = tileAt(index);
+      const int li = localIndex(x, y);
+      const float old = tile ? tile->logOdds[li] : 0.0F;
+      const float now = std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax);
+      if (now != old) {
+        Tile& own = writableTile(index);
+        own.logOdds[li] = now;
+        tile = &own;
+        ++revision_;
+        const bool was = old > occupied, is = now > occupied;
+        if (is && !was) markOccupied(x, y);
+        if (was && !is) markCleared(x, y);
       }
       line.step();
     } while ((x != x1 || y != y1) && (x >> kTileShift) == tx && (y >> kTileShift) == ty);

@@ -1,5 +1,6 @@
 add_library(pfslam_filter STATIC
   filter_options.cpp
+  local_mean.cpp
   log_weights.cpp
   motion_gate.cpp
   resampler.cpp)

@@ -13,6 +13,9 @@ const OptionTable<FilterOptions>& filterOptionTable() {
     t.choice("resampler", &FilterOptions::resampler, {"stratified", "systematic", "multinomial"},
              "How particles are redrawn in proportion to their weights (stratified and "
              "systematic: one uniform per stratum)");
+    t.add("estimateRadius", &FilterOptions::estimateRadius, "m", closedRange(0, 10),
+          "The pose mapped at and reported: the weighted mean of the particles within this "
+          "distance of the best one (0 = the best particle)");
     return t;
   }();
   return table;

@@ -8,6 +8,7 @@
 
 #include "common/elapsed_ms.h"
 #include "common/parallel_for.h"
+#include "filter/local_mean.h"
 #include "motion/motion_model.h"
 
 namespace pfslam {
@@ -68,7 +69,7 @@ StepStats ParticleSlamEngine::step(const Event& event) {
   // N_eff as the update left it: when it triggered resampling, resampleIfNeeded()
   // already recorded the value before the weights were reset.
   if (!stats.resampled) stats.neff = filter_.effectiveSampleSize();
-  stats.bestPose = filter_.best();
+  stats.bestPose = estimate();
   last_ = stats;
   return stats;
 }
@@ -93,8 +94,9 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
     correlate(stats);
   }
   const auto mapStart = Clock::now();
-  if (map_.integrate(event.t, filter_.best()) && revisitsOn(options_.correlation))
-    stamps_.stamp(scan.hits, filter_.best(), pathLength_, options_.correlation.wideRevisitRange);
+  const Pose2 pose = estimate();
+  if (map_.integrate(event.t, pose) && revisitsOn(options_.correlation))
+    stamps_.stamp(scan.hits, pose, pathLength_, options_.correlation.wideRevisitRange);
   stats.mapMs = elapsedMs(mapStart);
   stats.updated = true;
   if (!first) resampleIfNeeded(stats.step, stats);
@@ -178,7 +180,7 @@ void ParticleSlamEngine::resampleIfNeeded(std::size_t step, StepStats& stats) {
 
 void ParticleSlamEngine::imageStep(const Event& event, StepStats& stats) {
   stats.updated = false;
-  stats.textureMs = texture_.onImage(event, !map_.trajectory().empty(), filter_.best());
+  stats.textureMs = texture_.onImage(event, !map_.trajectory().empty(), estimate());
 }
 
 void ParticleSlamEngine::flushImages(StepStats& stats) {
@@ -189,12 +191,18 @@ void ParticleSlamEngine::flushImages(StepStats& stats) {
   stats.textureMs = texture_.flush(a, b);
 }
 
+Pose2 ParticleSlamEngine::estimate() const {
+  const double radius = options_.filter.estimateRadius;
+  if (radius <= 0.0) return filter_.best();
+  return localMean(filter_.states(), filter_.weights(), filter_.bestIndex(), radius);
+}
+
 SnapshotPtr ParticleSlamEngine::snapshot() const {
   auto s = std::make_shared<Snapshot>();
   s->engine = name();
   s->step = steps_;
   s->t = last_.t;
-  s->bestPose = filter_.best();
+  s->bestPose = estimate();
   s->particles = filter_.states();
   s->weights = filter_.weights();
   s->last = last_;

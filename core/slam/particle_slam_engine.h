@@ -11,7 +11,10 @@
 //    with mapping.updateDistance/updateAngle only after that much motion since the last
 //    integrated scan (EngineMap), so scans are matched against a map built from earlier,
 //    independent poses rather than one that follows the pose error scan by scan;
-//  - resample when N_eff = 1/Σw² < ratio·N.
+//  - resample when N_eff = 1/Σw² < ratio·N;
+//  - the pose mapped at, reported and texture-mapped is estimate(): the best particle,
+//    or with filter.estimateRadius the weighted mean of the particles around it
+//    (filter/local_mean.h).
 // Weights, normalisation, N_eff, resampling and keep-the-best are the filter skeleton
 // shared with "rbpf" (filter/particle_filter.h).
 #include <memory>
@@ -39,6 +42,9 @@ class ParticleSlamEngine : public SlamEngine {
   const ParticleSet<Pose2>& particles() const { return filter_.set(); }
   const EngineMap& map() const { return map_; }
   const SlamOptions& options() const { return options_; }
+  // The pose the cloud stands for now (FilterOptions::estimateRadius): the map is
+  // integrated and the trajectory recorded at it.
+  Pose2 estimate() const;
   // Scans at which the wide-window match moved the cloud (CorrelationOptions::wideMatch).
   std::size_t wideRecoveries() const { return wideRecoveries_; }
   // Scans at which the revisit trigger ran the wide match

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "filter/local_mean.h"
 #include "filter/motion_gate.h"
 #include "filter/particle_filter.h"
 #include "filter/particle_set.h"
@@ -215,6 +216,24 @@ class TestParticleFilter : public QObject {
     MotionGate everyScan{MotionGateThresholds{}};
     everyScan.restart(0.0);
     QVERIFY(everyScan.due(0.0));
+  }
+  // filter/local_mean.h: the weighted mean of the poses within the radius of the best one,
+  // heading through the ±π seam; a pose farther away (another mode) does not count.
+  void localMeanIsTheWeightedMeanAroundTheBest() {
+    const double pi = std::acos(-1.0);
+    const std::vector<Pose2> poses{
+        {1.0, 2.0, pi - 0.01}, {1.1, 2.0, -pi + 0.01}, {0.9, 2.0, pi - 0.03}, {6.0, 2.0, 0.0}};
+    const std::vector<double> w{0.3, 0.2, 0.3, 0.2};
+    const Pose2 m = localMean(poses, w, 0, 0.5);
+    QVERIFY(std::abs(m.x - (1.0 + (0.2 * 0.1 - 0.3 * 0.1) / 0.8)) < 1e-12);
+    QVERIFY(std::abs(m.y - 2.0) < 1e-12);
+    // heading differences from the best: 0, +0.02 (across the seam), −0.02
+    const double expected = pi - 0.01 + (0.2 * 0.02 - 0.3 * 0.02) / 0.8;
+    QVERIFY(std::abs(m.theta - expected) < 1e-12);
+    QCOMPARE(localMean(poses, w, 0, 0.0), poses[0]);  // radius 0: the best pose itself
+    // The far pose joins once the radius reaches it.
+    const Pose2 all = localMean(poses, w, 0, 10.0);
+    QVERIFY(std::abs(all.x - (0.3 * 1.0 + 0.2 * 1.1 + 0.3 * 0.9 + 0.2 * 6.0)) < 1e-12);
   }
   void randomStreamsDependOnlyOnTheirKey() {
     RandomStream a(5, 10, 3), b(5, 10, 3), c(5, 10, 4), d(5, 11, 3);

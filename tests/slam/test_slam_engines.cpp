@@ -4,7 +4,10 @@
 // (a pose every 0.1 s) and refuses the particle filters with the reason (issue 15, 3).
 #include <QtTest>
 
+#include <cmath>
+
 #include "common/error.h"
+#include "filter/local_mean.h"
 #include "motion/motion_model.h"
 #include "session_fixture.h"
 #include "sim_fixture.h"
@@ -68,6 +71,34 @@ class TestSlamEngines : public QObject {
     QVERIFY(occupied > 100);
     QCOMPARE(snap->particles.size(), std::size_t(40));
     QCOMPARE(snap->weights.size(), std::size_t(40));
+  }
+  // filter.estimateRadius: the trajectory records the weighted mean of the particles near
+  // the best one (filter/local_mean.h), taken before any resampling of that scan; 0 keeps
+  // the best particle (the reports' method).
+  void trajectoryRecordsTheLocalMeanOfTheCloud() {
+    for (const double radius : {0.0, 0.3}) {
+      SlamOptions o = simOptions();
+      o.filter.estimateRadius = radius;
+      ParticleSlamEngine pf(o);
+      pf.reset(dataset_);
+      std::size_t checked = 0, apart = 0;
+      for (const Event& e : buildEventStream(*dataset_)) {
+        const StepStats s = pf.step(e);
+        if (e.kind != EventKind::Scan || s.resampled) continue;
+        const auto& cloud = pf.particles();
+        const Pose2 best = cloud.states()[cloud.bestIndex()];
+        const Pose2 expected =
+            localMean(cloud.states(), cloud.weights(), cloud.bestIndex(), radius);
+        const Pose2 recorded = pf.map().trajectory().back().pose;
+        QCOMPARE(recorded, expected);
+        QCOMPARE(s.bestPose, expected);
+        ++checked;
+        if (std::hypot(recorded.x - best.x, recorded.y - best.y) > 1e-4) ++apart;
+      }
+      QVERIFY(checked > 20);
+      if (radius == 0.0) QCOMPARE(apart, std::size_t(0));
+      if (radius > 0.0) QVERIFY2(apart > checked / 2, "the mean should differ from the best");
+    }
   }
   void deadReckoningIntegratesTheMotion() {
     DeadReckoningEngine dr(simOptions());

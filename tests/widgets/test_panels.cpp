@@ -170,6 +170,11 @@ class TestPanels : public QObject {
     QVERIFY(degenerate->value() > 0.0);  // the preset turns it on
     degenerate->setValue(0.0);
     QCOMPARE(panel.options().correlation.degeneracyRatio, 0.0);
+    auto* estimate = qobject_cast<QDoubleSpinBox*>(panel.field("filter.estimateRadius"));
+    QVERIFY(estimate);
+    QCOMPARE(estimate->value(), expected.filter.estimateRadius);
+    estimate->setValue(0.2);
+    QCOMPARE(panel.options().filter.estimateRadius, 0.2);
     score->setCurrentIndex(0);
     QCOMPARE(panel.options().correlation.score, CorrelationScore::Binary);
     auto* path = qobject_cast<QComboBox*>(panel.field("rbpf.pathAtMean"));

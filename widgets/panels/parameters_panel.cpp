@@ -119,6 +119,7 @@ QWidget* ParametersPanel::buildFilterGroup() {
   addOption(form, "filter.resampler", tr("Resampling"),
             {0, 0, {tr("Stratified"), tr("Systematic"), tr("Multinomial")}});
   addOption(form, "filter.resampleRatio", tr("Resample below N_eff"), {0.05, 2, {}});
+  addOption(form, "filter.estimateRadius", tr("Pose: mean within"), {0.05, 2, {}});
   addOption(form, "seed", tr("Random seed"), {1, 0, {}});
   return box;
 }

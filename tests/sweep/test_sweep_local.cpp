@@ -273,7 +273,9 @@ class TestSweepLocal : public QObject {
         60000);
     QVERIFY(kill(sweep, SIGTERM) == 0);  // the sweep only, as `kill PID` does
     QCOMPARE(waitChild(sweep), -1);      // ended by the signal
-    for (const auto& log : logs) QTRY_VERIFY_WITH_TIMEOUT(!runLogLocked(log), 5000);  // runs too
+    // The runs end too, each at its next step of 20,000 particles: on a two-core machine
+    // loaded by two other runs besides the test suite, 5 s once fell short.
+    for (const auto& log : logs) QTRY_VERIFY_WITH_TIMEOUT(!runLogLocked(log), 30000);
     const std::string status = commandOutput("'" + pfslamBinary().string() + "' sweep status '" +
                                              layout.root.string() + "'");
     QVERIFY2(status.find("0/2 runs done, 0 running, 0 pending, 0 failed, 2 interrupted") !=

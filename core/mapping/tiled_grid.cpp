@@ -306,13 +306,12 @@ GridImage TiledGrid::toImage(double occupiedThreshold, double freeThreshold) con
   g.occupiedThreshold = occupiedThreshold;
   g.freeThreshold = freeThreshold;
   // Bounds of the allocated tiles, lattice tile coordinates.
-  int ax = 0, ay = 0, bx = -1, by = -1;
+  int ax = std::numeric_limits<int>::max(), ay = ax;
+  int bx = std::numeric_limits<int>::min(), by = bx;
   forEachTileAt([&](int tx, int ty, const Tile*) {
-    const bool first = bx < ax;
-    ax = first ? tx : std::min(ax, tx), ay = first ? ty : std::min(ay, ty);
-    bx = first ? tx : std::max(bx, tx), by = first ? ty : std::max(by, ty);
+    ax = std::min(ax, tx), ay = std::min(ay, ty), bx = std::max(bx, tx), by = std::max(by, ty);
   });
-  if (bx < ax) return g;
+  if (bx < ax) return g;  // no tile
   g.width = (bx - ax + 1) * kTileSide;
   g.height = (by - ay + 1) * kTileSide;
   g.originX = ax * kTileSide * params_.resolution;

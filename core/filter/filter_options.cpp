@@ -16,6 +16,9 @@ const OptionTable<FilterOptions>& filterOptionTable() {
     t.add("estimateRadius", &FilterOptions::estimateRadius, "m", closedRange(0, 10),
           "The pose mapped at and reported: the weighted mean of the particles within this "
           "distance of the best one (0 = the best particle)");
+    t.add("skipStationary", &FilterOptions::skipStationary, "", unbounded(),
+          "Do not match, weigh or resample on a scan when the odometry reported no motion "
+          "since the previous one");
     return t;
   }();
   return table;

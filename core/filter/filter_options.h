@@ -20,6 +20,15 @@ struct FilterOptions {
   // particles within estimateRadius metres of the largest-weight one; 0 = that particle
   // (the reports' method). Not used by "rbpf", whose estimate is its best particle's path.
   double estimateRadius = 0.0;
+  // "pf": a scan after no motion (every odometry increment since the previous scan
+  // below motion.stationaryTranslation and stationaryRotation) is not matched, weighed
+  // or resampled on, as GMapping processes a scan only once the robot has moved
+  // (Grisetti, Stachniss, Burgard, IEEE T-RO 2007). Matching the same view again and
+  // again while the robot stands moves the cloud by the matcher's bias at every scan
+  // (the frontier drag of observation/shift_degeneracy.h) and resamples it down to a
+  // few particles; frozen odometry, e.g. MIT CSAIL's four scans without an increment
+  // before a 0.5 m / 85° one, is also "no motion". false = every scan (the reports').
+  bool skipStationary = false;
 };
 
 // The schema rows of FilterOptions (keys relative to the "filter" object).

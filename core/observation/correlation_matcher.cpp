@@ -266,6 +266,7 @@ MatchResult CorrelationMatcher::match(const OccupancyGrid& grid,
   }
   best.result.score = best.score;
   best.result.pose = refinedPose(grid.resolution(), pose, best.result, flat, work);
+  best.result.degenerate = flat;
   return best.result;
 }
 

@@ -25,6 +25,9 @@ struct MatchResult {
   int dx = 0, dy = 0;  // best shift, cells (world axes)
   int yawIndex = 0;    // best yaw hypothesis, 0 … yawOffsets−1
   Pose2 pose;  // the hypothesis moved to the best shift (+ sub-cell part; − a degenerate part)
+  // The direction (unit, world axes) along which the scan did not constrain the shift
+  // (shift_degeneracy.h), when correlation.degeneracyRatio found one.
+  std::optional<Eigen::Vector2d> degenerate;
 };
 
 // Scratch memory of one thread (reused, so steps do not allocate).

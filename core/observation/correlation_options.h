@@ -49,7 +49,9 @@ struct CorrelationOptions {
   // ±wide.angularWindow radians around its pose looks for the scan; if its mean score
   // (occupancyScores(), in [0, 1]) reaches wideMinScore and it explains more endpoints,
   // every particle is moved rigidly with the best one onto the recovered pose (the
-  // odometry since the last scan taken as an outlier). false = the local window only.
+  // odometry since the last scan taken as an outlier). With degeneracyRatio, pf drops the
+  // part of that move along a direction the local match at the recovered pose finds
+  // unconstrained (withoutDegenerateMove, shift_degeneracy.h). false = the local window only.
   // Revisit trigger: the search also runs when at least wideRevisitFraction of the best
   // particle's endpoints within wideRevisitRange metres fall on map last visited (seen
   // within that range) more than wideRevisitDistance metres of odometry ago

@@ -41,4 +41,12 @@ Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Ve
   return flat ? Eigen::Vector2d(shift - flat->dot(shift) * *flat) : shift;
 }
 
+Pose2 withoutDegenerateMove(const Pose2& from, const Pose2& to,
+                            const std::optional<Eigen::Vector2d>& flat) {
+  if (!flat) return to;
+  Eigen::Vector2d move(to.x - from.x, to.y - from.y);
+  move -= flat->dot(move) * *flat;
+  return Pose2{from.x + move.x(), from.y + move.y(), to.theta};
+}
+
 }  // namespace pfslam

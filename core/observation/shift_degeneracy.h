@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "geometry/pose2.h"
+
 namespace pfslam {
 
 // Hessian of the least-squares quadratic s(x, y) ≈ c + gᵀd + ½ dᵀHd fitted to the
@@ -28,5 +30,15 @@ std::optional<Eigen::Vector2d> degenerateDirection(const Eigen::Matrix2d& hessia
 // `shift` less its component along the degenerate direction, if there is one.
 Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
                                  double ratio);
+
+// `to` with its move from `from` (metres, world axes) less the component along `flat`,
+// the direction in which the scan does not constrain the position at `to`
+// (MatchResult::degenerate of the local match there); the heading is `to`'s. pf's
+// wide-window recovery (correlation.wideMatch) moves the cloud so: along a corridor's
+// axis the wide search's best pose slides as far as its window for a few more
+// explained endpoints (sim long-corridor-7: 0.6-1.0 m at ten scans in a row), the
+// local shift's frontier drag writ large. No direction: `to`.
+Pose2 withoutDegenerateMove(const Pose2& from, const Pose2& to,
+                            const std::optional<Eigen::Vector2d>& flat);
 
 }  // namespace pfslam

@@ -10,6 +10,7 @@
 #include "common/parallel_for.h"
 #include "filter/local_mean.h"
 #include "motion/motion_model.h"
+#include "observation/shift_degeneracy.h"
 
 namespace pfslam {
 namespace {
@@ -44,6 +45,7 @@ void ParticleSlamEngine::reset(DatasetPtr dataset) {
   wideRecoveries_ = 0;
   revisits_ = 0;
   pathLength_ = lastRevisit_ = 0.0;
+  movedSinceScan_ = true;
   stamps_.clear();
   last_ = StepStats{};
   texture_.reset(options_.texture, options_.mapping.resolution, dataset_);
@@ -78,6 +80,7 @@ void ParticleSlamEngine::predict(const MotionInput& motion, std::size_t step, St
   const auto start = Clock::now();
   const Pose2 increment = motionIncrement(motion);
   pathLength_ += std::hypot(increment.x, increment.y);
+  if (!isStationary(increment, options_.motion)) movedSinceScan_ = true;
   auto& poses = filter_.states();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     RandomStream random(options_.seed, step, i);
@@ -90,7 +93,9 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
   if (!dataset_) return;
   const PreparedScan& scan = map_.prepare(*dataset_, event.index);
   const bool first = map_.trajectory().empty();
-  if (!first && !scan.hits.empty()) {
+  const bool skip = options_.filter.skipStationary && !movedSinceScan_;
+  movedSinceScan_ = false;
+  if (!first && !scan.hits.empty() && !skip) {
     correlate(stats);
   }
   const auto mapStart = Clock::now();
@@ -99,7 +104,7 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
     stamps_.stamp(scan.hits, pose, pathLength_, options_.correlation.wideRevisitRange);
   stats.mapMs = elapsedMs(mapStart);
   stats.updated = true;
-  if (!first) resampleIfNeeded(stats.step, stats);
+  if (!first && !skip) resampleIfNeeded(stats.step, stats);
   flushImages(stats);
 }
 
@@ -139,8 +144,11 @@ void ParticleSlamEngine::wideRecover() {
     return;
   }
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
-  if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, w.pose) <= before) return;
-  moveCloud(best, w.pose);
+  // The local match at the recovered pose tells whether the scan fixes its position there.
+  const MatchResult there = matcher_.match(grid, hits, w.pose, workspaces_->perThread.local());
+  const Pose2 target = withoutDegenerateMove(best, w.pose, there.degenerate);
+  if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, target) <= before) return;
+  moveCloud(best, target);
 }
 
 void ParticleSlamEngine::moveCloud(const Pose2& best, const Pose2& recovered) {

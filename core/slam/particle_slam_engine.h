@@ -12,6 +12,9 @@
 //    integrated scan (EngineMap), so scans are matched against a map built from earlier,
 //    independent poses rather than one that follows the pose error scan by scan;
 //  - resample when N_eff = 1/Σw² < ratio·N;
+//  - with filter.skipStationary, a scan after no odometry motion is neither matched,
+//    weighed nor resampled on; with correlation.wideMatch, a poor local match is
+//    followed by the wide-window search (wideRecover());
 //  - the pose mapped at, reported and texture-mapped is estimate(): the best particle,
 //    or with filter.estimateRadius the weighted mean of the particles around it
 //    (filter/local_mean.h).
@@ -87,8 +90,9 @@ class ParticleSlamEngine : public SlamEngine {
   std::size_t steps_ = 0;
   std::size_t wideRecoveries_ = 0;
   std::size_t revisits_ = 0;
-  double pathLength_ = 0.0;   // metres of odometry travelled (the revisit stamps)
-  double lastRevisit_ = 0.0;  // pathLength_ at the last revisit trigger
+  bool movedSinceScan_ = true;  // a motion event since the last scan moved (skipStationary)
+  double pathLength_ = 0.0;     // metres of odometry travelled (the revisit stamps)
+  double lastRevisit_ = 0.0;    // pathLength_ at the last revisit trigger
   RevisitStamps stamps_;
   StepStats last_;
   TextureFeed texture_;

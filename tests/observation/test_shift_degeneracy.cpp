@@ -1,11 +1,13 @@
 // Degeneracy awareness of the correlation's shift (observation/shift_degeneracy.h): the
 // fitted Hessian is exact on a quadratic, only the flat direction's shift is dropped, and
 // in a corridor mapped up to a frontier the match no longer drags the particle back
-// along the axis while still correcting it across.
+// along the axis while still correcting it across; pf's wide-window recovery there
+// keeps its predicted position along the axis too (withoutDegenerateMove).
 #include <QtTest>
 
 #include <cmath>
 
+#include "observation/branch_bound_matcher.h"
 #include "observation/correlation_matcher.h"
 #include "observation/shift_degeneracy.h"
 
@@ -117,6 +119,32 @@ class TestShiftDegeneracy : public QObject {
     // near enough to be mapped move by under a cell for a 0.5° turn.
     QVERIFY2(std::abs(aware.pose.theta) < 0.75 * predicted.theta,
              qPrintable(QString::number(aware.pose.theta)));
+  }
+
+  // The wide search slides back along the corridor (the frontier drag over ±1 m); the
+  // local match at its pose reports the axis as degenerate, and the move is kept only
+  // across it: the recovered pose keeps the predicted x, and the wide y and heading.
+  void wideMoveAlongTheDegenerateAxisIsDropped() {
+    const Corridor c = makeCorridor();
+    CorrelationWorkspace work;
+    const Pose2 predicted{0.0, 0.1, 0.0087266462599716477};
+    const WideMatchResult wide = wideMatch(c.grid, c.scan, predicted, WideMatchOptions{});
+    QVERIFY2(wide.pose.x < -0.2, qPrintable(QString::number(wide.pose.x)));
+    const CorrelationMatcher matcher(corridorOptions(0.3));
+    const MatchResult there = matcher.match(c.grid, c.scan, wide.pose, work);
+    QVERIFY(there.degenerate.has_value());
+    QVERIFY2(std::abs(there.degenerate->x()) > 0.99,
+             qPrintable(QString::number(there.degenerate->x())));
+    const Pose2 kept = withoutDegenerateMove(predicted, wide.pose, there.degenerate);
+    QVERIFY2(std::abs(kept.x - predicted.x) < 0.01 * std::abs(wide.pose.x),
+             qPrintable(QString::number(kept.x)));
+    QVERIFY(std::abs(kept.y - wide.pose.y) < 0.01 * std::abs(wide.pose.y - predicted.y) + 1e-3);
+    QCOMPARE(kept.theta, wide.pose.theta);
+    // Without a degenerate direction (degeneracyRatio 0) the wide pose is taken whole.
+    const MatchResult plain =
+        CorrelationMatcher(corridorOptions(0.0)).match(c.grid, c.scan, wide.pose, work);
+    QVERIFY(!plain.degenerate.has_value());
+    QCOMPARE(withoutDegenerateMove(predicted, wide.pose, plain.degenerate), wide.pose);
   }
 };
 

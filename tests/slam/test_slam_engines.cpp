@@ -100,6 +100,51 @@ class TestSlamEngines : public QObject {
       if (radius > 0.0) QVERIFY2(apart > checked / 2, "the mean should differ from the best");
     }
   }
+  // filter.skipStationary: while the odometry reports no motion the scans are not
+  // matched, weighed or resampled on, so the cloud stands; without it (the reports') the
+  // same view matched again reweighs the cloud, and resamples it when N_eff < N (ratio
+  // 1). The first increment that moves is matched again.
+  void stationaryScansAreSkippedWhenAsked() {
+    for (const bool skip : {false, true}) {
+      for (const double ratio : {0.0, 1.0}) {
+        SlamOptions o = simOptions();
+        o.filter.skipStationary = skip;
+        o.filter.resampleRatio = ratio;
+        ParticleSlamEngine pf(o);
+        pf.reset(dataset_);
+        const auto events = buildEventStream(*dataset_);
+        std::size_t lastScan = 0;
+        double t = 0.0;
+        // Half the run, ending at a scan: the robot has moved, and stands from here on.
+        for (std::size_t i = 0; i < events.size() / 2 || events[i - 1].kind != EventKind::Scan;
+             ++i) {
+          pf.step(events[i]);
+          if (events[i].kind == EventKind::Scan) lastScan = events[i].index;
+          t = events[i].t;
+        }
+        const std::vector<Pose2> cloud = pf.particles().states();
+        std::vector<double> weights = pf.particles().weights();
+        std::size_t resampled = 0;
+        const auto standAndScan = [&](const Pose2& delta) {
+          t += 0.1;
+          Event motion{t, EventKind::Motion, 0, {}};
+          motion.motion.delta = delta;  // OdometryDelta, metres / radians, robot frame
+          pf.step(motion);
+          weights = pf.particles().weights();
+          resampled += pf.step(Event{t, EventKind::Scan, lastScan, {}}).resampled ? 1 : 0;
+        };
+        for (int k = 0; k < 10; ++k) standAndScan(Pose2{});
+        if (ratio == 1.0) {
+          QCOMPARE(resampled, skip ? std::size_t(0) : std::size_t(10));
+          continue;
+        }
+        QCOMPARE(pf.particles().states() == cloud, skip);
+        QCOMPARE(pf.particles().weights() == weights, skip);
+        standAndScan(Pose2{0.05, 0.0, 0.0});
+        QVERIFY(pf.particles().weights() != weights);  // a moving increment is matched
+      }
+    }
+  }
   void deadReckoningIntegratesTheMotion() {
     DeadReckoningEngine dr(simOptions());
     dr.reset(dataset_);

@@ -3,6 +3,8 @@
 // timeline follows the run until the user moves it.
 #include <QtTest>
 
+#include <cmath>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -170,6 +172,27 @@ class TestPanels : public QObject {
     QVERIFY(degenerate->value() > 0.0);  // the preset turns it on
     degenerate->setValue(0.0);
     QCOMPARE(panel.options().correlation.degeneracyRatio, 0.0);
+    auto* skip = qobject_cast<QComboBox*>(panel.field("filter.skipStationary"));
+    QVERIFY(skip);
+    QCOMPARE(skip->currentIndex(), 1);  // the preset skips scans at a standstill
+    QVERIFY(expected.filter.skipStationary);
+    skip->setCurrentIndex(0);
+    QVERIFY(!panel.options().filter.skipStationary);
+    auto* wide = qobject_cast<QComboBox*>(panel.field("correlation.wideMatch"));
+    QVERIFY(wide);
+    QCOMPARE(wide->currentIndex(), 1);  // and recovers with the wide window
+    auto* below = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.wideMatchBelow"));
+    QVERIFY(below);
+    QCOMPARE(below->value(), expected.correlation.wideMatchBelow);
+    auto* yaw = qobject_cast<QDoubleSpinBox*>(panel.field("correlation.wideAngularWindow"));
+    QVERIFY(yaw);
+    QCOMPARE(panel.options().correlation.wide.angularWindow,
+             expected.correlation.wide.angularWindow);
+    QVERIFY(std::abs(yaw->value() - 57.2958) < 0.01);  // shown in degrees
+    yaw->setValue(30.0);
+    QVERIFY(std::abs(panel.options().correlation.wide.angularWindow - 0.5236) < 1e-4);
+    for (const char* key : {"correlation.wideMinScore", "correlation.wideLinearWindow"})
+      QVERIFY2(panel.field(key), key);
     auto* estimate = qobject_cast<QDoubleSpinBox*>(panel.field("filter.estimateRadius"));
     QVERIFY(estimate);
     QCOMPARE(estimate->value(), expected.filter.estimateRadius);

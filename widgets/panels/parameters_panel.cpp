@@ -120,6 +120,7 @@ QWidget* ParametersPanel::buildFilterGroup() {
             {0, 0, {tr("Stratified"), tr("Systematic"), tr("Multinomial")}});
   addOption(form, "filter.resampleRatio", tr("Resample below N_eff"), {0.05, 2, {}});
   addOption(form, "filter.estimateRadius", tr("Pose: mean within"), {0.05, 2, {}});
+  addOption(form, "filter.skipStationary", tr("Skip scans at a standstill"), {});
   addOption(form, "seed", tr("Random seed"), {1, 0, {}});
   return box;
 }
@@ -150,6 +151,11 @@ QWidget* ParametersPanel::buildCorrelationGroup() {
   addOption(form, "correlation.yawPenalty", tr("Yaw penalty"), {0.5, 2, {}});
   addOption(form, "correlation.subCellRefine", tr("Sub-cell refinement"), {});
   addOption(form, "correlation.degeneracyRatio", tr("Degenerate below"), {0.05, 2, {}});
+  addOption(form, "correlation.wideMatch", tr("Wide recovery"), {});
+  addOption(form, "correlation.wideMatchBelow", tr("… when explained below"), {0.05, 2, {}});
+  addOption(form, "correlation.wideMinScore", tr("… if its score reaches"), {0.05, 2, {}});
+  addOption(form, "correlation.wideLinearWindow", tr("… within ±"), {0.25, 2, {}});
+  addOption(form, "correlation.wideAngularWindow", tr("… and ±"), {5.0, 1, {}});
   return box;
 }
 

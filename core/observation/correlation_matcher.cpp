@@ -322,8 +322,8 @@ Pose2 CorrelationMatcher::refinedPose(double resolution, const Pose2& pose, cons
     if (j > 0 && j + 1 < options_.yawOffsets)
       fyaw = parabolaVertex(at(j - 1, dy, dx), best.score, at(j + 1, dy, dx));
   }
-  Eigen::Vector2d shift(dx + fx, dy + fy);      // cells, world axes
-  if (flat) shift -= flat->dot(shift) * *flat;  // nothing along the degenerate direction
+  // Cells, world axes; nothing along the degenerate direction.
+  const Eigen::Vector2d shift = withoutComponent(Eigen::Vector2d(dx + fx, dy + fy), flat);
   return Pose2{pose.x + shift.x() * resolution, pose.y + shift.y() * resolution,
                wrapAngle(pose.theta + yawOffset(j) + fyaw * options_.yawStep)};
 }

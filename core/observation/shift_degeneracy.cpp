@@ -37,15 +37,18 @@ std::optional<Eigen::Vector2d> degenerateDirection(const Eigen::Matrix2d& hessia
 
 Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
                                  double ratio) {
-  const std::optional<Eigen::Vector2d> flat = degenerateDirection(hessian, ratio);
-  return flat ? Eigen::Vector2d(shift - flat->dot(shift) * *flat) : shift;
+  return withoutComponent(shift, degenerateDirection(hessian, ratio));
+}
+
+Eigen::Vector2d withoutComponent(const Eigen::Vector2d& v,
+                                 const std::optional<Eigen::Vector2d>& flat) {
+  return flat ? Eigen::Vector2d(v - flat->dot(v) * *flat) : v;
 }
 
 Pose2 withoutDegenerateMove(const Pose2& from, const Pose2& to,
                             const std::optional<Eigen::Vector2d>& flat) {
   if (!flat) return to;
-  Eigen::Vector2d move(to.x - from.x, to.y - from.y);
-  move -= flat->dot(move) * *flat;
+  const Eigen::Vector2d move = withoutComponent({to.x - from.x, to.y - from.y}, flat);
   return Pose2{from.x + move.x(), from.y + move.y(), to.theta};
 }
 

@@ -27,6 +27,10 @@ Eigen::Matrix2d scoreHessian(const double* scores, int k);
 // direction along which the scan does not constrain the shift). ratio ≤ 0: none.
 std::optional<Eigen::Vector2d> degenerateDirection(const Eigen::Matrix2d& hessian, double ratio);
 
+// `v` less its component along the unit vector `flat`; no direction: `v`.
+Eigen::Vector2d withoutComponent(const Eigen::Vector2d& v,
+                                 const std::optional<Eigen::Vector2d>& flat);
+
 // `shift` less its component along the degenerate direction, if there is one.
 Eigen::Vector2d constrainedShift(const Eigen::Matrix2d& hessian, const Eigen::Vector2d& shift,
                                  double ratio);

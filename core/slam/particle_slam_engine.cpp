@@ -144,10 +144,14 @@ void ParticleSlamEngine::wideRecover() {
     return;
   }
   const WideMatchResult w = wideMatch(grid, hits, best, o.wide);
-  // The local match at the recovered pose tells whether the scan fixes its position there.
-  const MatchResult there = matcher_.match(grid, hits, w.pose, workspaces_->perThread.local());
-  const Pose2 target = withoutDegenerateMove(best, w.pose, there.degenerate);
-  if (w.meanScore < o.wideMinScore || nearOccupiedFraction(grid, hits, target) <= before) return;
+  if (w.meanScore < o.wideMinScore) return;
+  // The local match at the recovered pose tells whether the scan fixes its position
+  // there (only degeneracy awareness finds a direction it does not).
+  std::optional<Eigen::Vector2d> flat;
+  if (o.degeneracyRatio > 0.0)
+    flat = matcher_.match(grid, hits, w.pose, workspaces_->perThread.local()).degenerate;
+  const Pose2 target = withoutDegenerateMove(best, w.pose, flat);
+  if (nearOccupiedFraction(grid, hits, target) <= before) return;
   moveCloud(best, target);
 }
 

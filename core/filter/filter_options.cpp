@@ -14,8 +14,9 @@ const OptionTable<FilterOptions>& filterOptionTable() {
              "How particles are redrawn in proportion to their weights (stratified and "
              "systematic: one uniform per stratum)");
     t.add("estimateRadius", &FilterOptions::estimateRadius, "m", closedRange(0, 10),
-          "The pose mapped at and reported: the weighted mean of the particles within this "
-          "distance of the best one (0 = the best particle)");
+          "The pose reported (trajectory, texture map): the weighted mean of the particles "
+          "within this distance of the best one (0 = the best particle); the occupancy map "
+          "is integrated at the best particle");
     t.add("skipStationary", &FilterOptions::skipStationary, "", unbounded(),
           "Do not match, weigh or resample on a scan when the odometry reported no motion "
           "since the previous one");

@@ -16,9 +16,10 @@ struct FilterOptions {
   // Resample when N_eff < resampleRatio · N (report 000: 40 %).
   double resampleRatio = 0.4;
   ResampleMethod resampler = ResampleMethod::Stratified;
-  // The pose "pf" maps at and reports (filter/local_mean.h): the weighted mean of the
-  // particles within estimateRadius metres of the largest-weight one; 0 = that particle
-  // (the reports' method). Not used by "rbpf", whose estimate is its best particle's path.
+  // The pose "pf" reports (filter/local_mean.h): the weighted mean of the particles
+  // within estimateRadius metres of the largest-weight one; 0 = that particle (the
+  // reports' method). The occupancy map is integrated at that particle either way. Not
+  // used by "rbpf", whose estimate is its best particle's path.
   double estimateRadius = 0.0;
   // "pf": a scan after no motion (every odometry increment since the previous scan
   // below motion.stationaryTranslation and stationaryRotation) is not matched, weighed

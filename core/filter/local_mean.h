@@ -1,5 +1,7 @@
 #pragma once
-// The pose a particle cloud stands for, as the "pf" engine maps at and reports it.
+// The pose a particle cloud stands for, as the "pf" engine reports it (it maps at the
+// best particle: a mean between two modes blurs the map, and the blur feeds back into
+// the next matches — mapped at the mean, ACES seed 5 diverged, 1.55 m).
 //
 // The reports' filter (ECE276A reports 000–004) takes the particle with the largest
 // weight. Along a direction the scans do not constrain (a corridor's axis, with
@@ -10,7 +12,8 @@
 // one update is ~0.015 m). The local mean is the weighted mean of the particles within a
 // radius of the best one — one mean-shift step from the mode (Comaniciu and Meer, IEEE
 // T-PAMI 2002), so a second mode farther away does not pull it — and follows the centre
-// of the spread instead.
+// of the spread instead. Reported, not mapped at, it leaves the filter and its map as
+// they are with radius 0 and smooths only the trajectory.
 #include <cstddef>
 #include <vector>
 

@@ -33,7 +33,11 @@ void EngineMap::addPose(double t, const Pose2& bodyPose) {
 }
 
 bool EngineMap::integrate(double t, const Pose2& bodyPose) {
-  trajectory_.push_back({t, bodyPose});
+  return integrate(t, bodyPose, bodyPose);
+}
+
+bool EngineMap::integrate(double t, const Pose2& bodyPose, const Pose2& reportedPose) {
+  trajectory_.push_back({t, reportedPose});
   ++scans_;
   if (lastIntegrated_) {
     const Pose2& last = *lastIntegrated_;

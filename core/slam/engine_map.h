@@ -31,6 +31,10 @@ class EngineMap {
   // after that much motion since the last integrated scan (the gate of filter/motion_gate.h
   // fed with the displacement from that scan's pose). Returns whether it integrated.
   bool integrate(double t, const Pose2& bodyPose);
+  // The same, with `reportedPose` appended to the trajectory instead of `bodyPose` (pf's
+  // filter.estimateRadius: the scan is integrated at the best particle, the reported
+  // pose is the mean of the particles near it).
+  bool integrate(double t, const Pose2& bodyPose, const Pose2& reportedPose);
   // Appends (t, bodyPose) to the trajectory without a scan (a dataset without LiDAR:
   // dead reckoning's path is still drawn and written).
   void addPose(double t, const Pose2& bodyPose);

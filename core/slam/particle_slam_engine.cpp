@@ -99,8 +99,8 @@ void ParticleSlamEngine::update(const Event& event, StepStats& stats) {
     correlate(stats);
   }
   const auto mapStart = Clock::now();
-  const Pose2 pose = estimate();
-  if (map_.integrate(event.t, pose) && revisitsOn(options_.correlation))
+  const Pose2 pose = filter_.best();
+  if (map_.integrate(event.t, pose, estimate()) && revisitsOn(options_.correlation))
     stamps_.stamp(scan.hits, pose, pathLength_, options_.correlation.wideRevisitRange);
   stats.mapMs = elapsedMs(mapStart);
   stats.updated = true;

@@ -15,9 +15,9 @@
 //  - with filter.skipStationary, a scan after no odometry motion is neither matched,
 //    weighed nor resampled on; with correlation.wideMatch, a poor local match is
 //    followed by the wide-window search (wideRecover());
-//  - the pose mapped at, reported and texture-mapped is estimate(): the best particle,
-//    or with filter.estimateRadius the weighted mean of the particles around it
-//    (filter/local_mean.h).
+//  - the scan is integrated into the map at the best particle; the pose reported and
+//    texture-mapped is estimate(): the best particle, or with filter.estimateRadius the
+//    weighted mean of the particles around it (filter/local_mean.h).
 // Weights, normalisation, N_eff, resampling and keep-the-best are the filter skeleton
 // shared with "rbpf" (filter/particle_filter.h).
 #include <memory>
@@ -45,8 +45,8 @@ class ParticleSlamEngine : public SlamEngine {
   const ParticleSet<Pose2>& particles() const { return filter_.set(); }
   const EngineMap& map() const { return map_; }
   const SlamOptions& options() const { return options_; }
-  // The pose the cloud stands for now (FilterOptions::estimateRadius): the map is
-  // integrated and the trajectory recorded at it.
+  // The pose the cloud stands for now (FilterOptions::estimateRadius): the trajectory
+  // records it and the texture map is built at it (the occupancy map at the best particle).
   Pose2 estimate() const;
   // Scans at which the wide-window match moved the cloud (CorrelationOptions::wideMatch).
   std::size_t wideRecoveries() const { return wideRecoveries_; }

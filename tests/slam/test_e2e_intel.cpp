@@ -24,8 +24,8 @@ class TestE2eIntel : public QObject {
     QCOMPARE(run.poses(0), std::size_t(1500));
     QVERIFY(pf.scored > 100);
     QCOMPARE(pf.scored, dr.scored);
-    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0175 m,
-    // 0.214°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
+    // Measured with the carmen preset (seed 1): 167 relations in the span; PF 0.0158 m,
+    // 0.188°; dead reckoning 0.0199 m, 1.327°. These relations span at most a few
     // seconds, so the odometry is already good in translation; the filter must keep that
     // and remove most of the odometry's rotational error. Bounds: about 2× the measured
     // PF error, and better than dead reckoning in rotation.
@@ -45,7 +45,7 @@ class TestE2eIntel : public QObject {
     qInfo("relations: %zu; pf %.4f m %.3f deg", pf.scored, pf.translation.mean, pf.rotation.mean);
     QCOMPARE(run.poses(0), run.dataset->scans.size());
     QVERIFY(pf.scored > 2900);
-    // Measured with the carmen preset: 0.0449 m, 0.372° (seed 1; seeds 2–5: 0.041, 0.051,
+    // Measured with the carmen preset: 0.0444 m, 0.368° (seed 1; seeds 2–5: 0.041, 0.050,
     // 0.035, 0.036 m; seeds 6–10 up to 0.079 m; most of it in the relations between
     // revisits, which pf, without loop closing, leaves to its drift). Bound: half the
     // issue's 0.22 m, 1.4× the worst seed of 1–10.

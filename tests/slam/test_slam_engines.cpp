@@ -74,31 +74,37 @@ class TestSlamEngines : public QObject {
   }
   // filter.estimateRadius: the trajectory records the weighted mean of the particles near
   // the best one (filter/local_mean.h), taken before any resampling of that scan; 0 keeps
-  // the best particle (the reports' method).
+  // the best particle (the reports' method). The map is integrated at the best particle
+  // whatever the radius, so the cloud and the map follow the same filter: run side by
+  // side with radius 0, the particles and the grid stay bit for bit the same.
   void trajectoryRecordsTheLocalMeanOfTheCloud() {
-    for (const double radius : {0.0, 0.3}) {
-      SlamOptions o = simOptions();
-      o.filter.estimateRadius = radius;
-      ParticleSlamEngine pf(o);
-      pf.reset(dataset_);
-      std::size_t checked = 0, apart = 0;
-      for (const Event& e : buildEventStream(*dataset_)) {
-        const StepStats s = pf.step(e);
-        if (e.kind != EventKind::Scan || s.resampled) continue;
-        const auto& cloud = pf.particles();
-        const Pose2 best = cloud.states()[cloud.bestIndex()];
-        const Pose2 expected =
-            localMean(cloud.states(), cloud.weights(), cloud.bestIndex(), radius);
-        const Pose2 recorded = pf.map().trajectory().back().pose;
-        QCOMPARE(recorded, expected);
-        QCOMPARE(s.bestPose, expected);
-        ++checked;
-        if (std::hypot(recorded.x - best.x, recorded.y - best.y) > 1e-4) ++apart;
-      }
-      QVERIFY(checked > 20);
-      if (radius == 0.0) QCOMPARE(apart, std::size_t(0));
-      if (radius > 0.0) QVERIFY2(apart > checked / 2, "the mean should differ from the best");
+    const double radius = 0.3;
+    SlamOptions o = simOptions();
+    ParticleSlamEngine atBest(o);
+    o.filter.estimateRadius = radius;
+    ParticleSlamEngine pf(o);
+    atBest.reset(dataset_);
+    pf.reset(dataset_);
+    std::size_t checked = 0, apart = 0;
+    for (const Event& e : buildEventStream(*dataset_)) {
+      const StepStats s = pf.step(e);
+      const StepStats b = atBest.step(e);
+      QCOMPARE(pf.particles().states(), atBest.particles().states());
+      if (e.kind != EventKind::Scan || s.resampled) continue;
+      const auto& cloud = pf.particles();
+      const Pose2 best = cloud.states()[cloud.bestIndex()];
+      const Pose2 expected = localMean(cloud.states(), cloud.weights(), cloud.bestIndex(), radius);
+      const Pose2 recorded = pf.map().trajectory().back().pose;
+      QCOMPARE(recorded, expected);
+      QCOMPARE(s.bestPose, expected);
+      QCOMPARE(atBest.map().trajectory().back().pose, best);
+      QCOMPARE(b.bestPose, best);
+      ++checked;
+      if (std::hypot(recorded.x - best.x, recorded.y - best.y) > 1e-4) ++apart;
     }
+    QVERIFY(checked > 20);
+    QVERIFY2(apart > checked / 2, "the mean should differ from the best");
+    QCOMPARE(pf.map().grid().toImage().dense(), atBest.map().grid().toImage().dense());
   }
   // filter.skipStationary: while the odometry reports no motion the scans are not
   // matched, weighed or resampled on, so the cloud stands; without it (the reports') the

@@ -1,5 +1,6 @@
 #include "support/workbench_window.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QSettings>
 #include <QTest>
@@ -37,6 +38,17 @@ std::unique_ptr<MainWindow> openWorkbench(const std::filesystem::path& dataset, 
       },
       kWorkbenchWaitMs);
   return open ? std::move(window) : nullptr;
+}
+
+bool activateWindow(QWidget& window) {
+  constexpr int kRetryMs = 1000;
+  constexpr int kFocusWaitMs = 10000;
+  for (int waited = 0; waited < kFocusWaitMs && !window.isActiveWindow(); waited += kRetryMs) {
+    window.activateWindow();
+    QTest::qWaitFor([&] { return window.isActiveWindow(); }, kRetryMs);
+  }
+  if (!window.isActiveWindow()) QApplication::setActiveWindow(&window);
+  return window.isActiveWindow();
 }
 
 void saveScreen(QWidget& window, const char* name) {

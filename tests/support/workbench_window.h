@@ -30,6 +30,12 @@ void useTestSettings(const std::filesystem::path& folder, const QString& applica
 // events) within kWorkbenchWaitMs.
 std::unique_ptr<MainWindow> openWorkbench(const std::filesystem::path& dataset, QSize size);
 
+// Makes `window` the active window, as a window manager would on a click: asks the X
+// server for the input focus, again every second; when no focus arrives within 10 s
+// (Xvfb has no window manager and ignores a request whose timestamp is
+// older than its last focus change), sets Qt's active window directly. True when active.
+bool activateWindow(QWidget& window);
+
 // Saves `window`'s picture as $PFSLAM_SCREENS_DIR/<name> when the variable is set.
 void saveScreen(QWidget& window, const char* name);
 

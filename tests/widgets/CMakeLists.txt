@@ -13,7 +13,7 @@ pfslam_add_test(test_main_window SOURCES test_main_window.cpp
   LIBS pfslam_widgets LABELS widgets TIMEOUT 600 GL)
 # The Sweeps dock on a sweep folder written by the test (table, filter, figures, hand-over).
 pfslam_add_test(test_sweeps_panel SOURCES test_sweeps_panel.cpp
-  LIBS pfslam_widgets LABELS widgets sweep TIMEOUT 120 GL)
+  LIBS pfslam_workbench_test_support LABELS widgets sweep TIMEOUT 120 GL)
 # Issue 15 defect 1: export → restart → run → export, five times, on the main window;
 # the map view keeps its pixels (also run under ASan).
 pfslam_add_test(test_export_restart SOURCES test_export_restart.cpp

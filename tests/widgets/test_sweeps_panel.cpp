@@ -26,6 +26,7 @@
 #include "panels/sweeps_panel.h"
 #include "slam/slam_options.h"
 #include "support/temp_dir.h"
+#include "support/workbench_window.h"
 #include "workbench/main_window.h"
 #include "workbench/workbench_actions.h"
 
@@ -155,8 +156,7 @@ class TestSweepsPanel : public QObject {
     MainWindow window(none);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QVERIFY(test::activateWindow(window));
     auto* dock = window.findChild<QDockWidget*>("sweepsDock");
     QVERIFY(dock);
     dock->hide();

@@ -184,8 +184,7 @@ class TestWorkbenchViews : public QObject {
     auto* particles = qobject_cast<QSpinBox*>(window->parametersPanel()->field("filter.particles"));
     QVERIFY(particles);
     // Shortcuts act in the active window (a window manager would activate it).
-    window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(window.get()));
+    QVERIFY(test::activateWindow(*window));
     particles->setFocus();
     const int before = particles->value();
     QSignalSpy running(&window->session(), &SessionController::runningChanged);

@@ -18,7 +18,7 @@ pfslam_add_test(test_rbpf_proposal SOURCES test_rbpf_proposal.cpp
 pfslam_add_test(test_rbpf_engine SOURCES test_rbpf_engine.cpp
   LIBS pfslam_slam pfslam_sim TBB::tbb LABELS slam TIMEOUT 120)
 pfslam_add_test(test_e2e_rbpf_sim SOURCES test_e2e_rbpf_sim.cpp
-  LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 120)
+  LIBS pfslam_slam pfslam_sim pfslam_datasets pfslam_eval LABELS slam e2e TIMEOUT 240)
 pfslam_add_test(test_e2e_rbpf_intel SOURCES test_e2e_rbpf_intel.cpp
   LIBS pfslam_slam pfslam_datasets LABELS slam e2e TIMEOUT 120)
 pfslam_add_test(test_memory_estimate SOURCES test_memory_estimate.cpp

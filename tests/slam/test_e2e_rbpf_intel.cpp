@@ -26,8 +26,8 @@ class TestE2eRbpfIntel : public QObject {
     QVERIFY(rbpf.scored > 100);
     QCOMPARE(rbpf.scored, dr.scored);
     // Measured with the carmen preset (seed 1, 30 particles): 246 relations in the span;
-    // rbpf 0.0204 m, 0.242° (0.0221 m, 0.255° before rbpf.pathAtMean); dead reckoning
-    // 0.1890 m, 3.942°. Bounds: ~2× the measurement, and better than dead reckoning in
+    // rbpf 0.0218 m, 0.267° (0.0204 m, 0.242° with rbpf.wideMatchBelow 0.5; 0.0221 m,
+    // 0.255° before rbpf.pathAtMean); dead reckoning 0.1890 m, 3.942°. Bounds: ~2× the measurement, and better than dead reckoning in
     // rotation.
     QVERIFY2(rbpf.translation.mean < 0.04, "relations translation");
     QVERIFY2(rbpf.rotation.mean < 0.6, "relations rotation");

@@ -1,13 +1,19 @@
 // End to end on the simulated demo world: the rbpf engine with the demo preset drives the
 // demo's corridor loops and closes them; its ATE against the true path is bounded and
-// below dead reckoning's.
+// below dead reckoning's. And on the fast-turns stress scenario, written as a CARMEN log
+// and read back as `pfslam run` reads it: rbpf with the carmen preset follows the in-place
+// turns (relations of Kümmerle et al. 2009, sim/relations_sampler.h).
 #include <QtTest>
 
+#include "datasets/open_dataset.h"
+#include "eval/relations.h"
 #include "eval/trajectory_metrics.h"
 #include "session_fixture.h"
+#include "sim/scenario_export.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
+#include "support/temp_dir.h"
 
 using namespace pfslam;
 
@@ -32,6 +38,30 @@ class TestE2eRbpfSim : public QObject {
     // for other noise seeds and compilers while still failing a filter that loses the loop.
     QVERIFY2(e.ateRmse < 0.08, "rbpf ATE");
     QVERIFY2(e.ateRmse < drError.ateRmse, "better than dead reckoning");
+  }
+
+  void followsFastInPlaceTurns() {
+    // fast-turns world 1 at filter seed 2: turns of 90-180 deg/s, odometry heading off
+    // the truth by 10-20 deg between two updates.
+    const test::TempDir dir;
+    const auto log = sim::writeScenarioLog("fast-turns", 1, dir.path());
+    const auto d = std::make_shared<const Dataset>(openDataset(log.string()));
+    SlamOptions o = loadSlamOptions(findPreset("carmen"));
+    o.seed = 2;
+    const auto session = test::runEngines(d, o, {"rbpf", "dr"});
+    QVERIFY(session->finished());
+    const auto truth = readRelations(std::filesystem::path(log).replace_extension(".relations"));
+    const RelationsError rbpf = evaluateRelations(session->engine(0).snapshot()->trajectory, truth);
+    const RelationsError dr = evaluateRelations(session->engine(1).snapshot()->trajectory, truth);
+    qInfo("relations: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
+          rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
+    QCOMPARE(rbpf.unmatched, std::size_t{0});
+    // Measured (carmen preset, rbpf.wideMatchBelow 0.7): 0.0152 m, dead reckoning 0.626 m.
+    // With wideMatchBelow 0.5 (the preset before) the local match settles 6 deg and 0.2 m
+    // off at the turn of t = 1067 s with 55 % of the endpoints explained, the wide search
+    // is not asked, and the run scores 0.487 m. Bound: the 0.05 m per scenario.
+    QVERIFY2(rbpf.translation.mean < 0.05, "rbpf relations translation");
+    QVERIFY2(rbpf.translation.mean < dr.translation.mean, "better than dead reckoning");
   }
 };
 

@@ -43,11 +43,12 @@ std::unique_ptr<MainWindow> openWorkbench(const std::filesystem::path& dataset, 
 bool activateWindow(QWidget& window) {
   constexpr int kRetryMs = 1000;
   constexpr int kFocusWaitMs = 10000;
-  for (int waited = 0; waited < kFocusWaitMs && !window.isActiveWindow(); waited += kRetryMs) {
+  bool active = window.isActiveWindow();
+  for (int waited = 0; waited < kFocusWaitMs && !active; waited += kRetryMs) {
     window.activateWindow();
-    QTest::qWaitFor([&] { return window.isActiveWindow(); }, kRetryMs);
+    active = QTest::qWaitFor([&] { return window.isActiveWindow(); }, kRetryMs);
   }
-  if (!window.isActiveWindow()) QApplication::setActiveWindow(&window);
+  if (!active) QApplication::setActiveWindow(&window);
   return window.isActiveWindow();
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // End-to-end runs on a CARMEN log with the carmen preset, scored by the relations metric
-// (Kümmerle et al. 2009), shared by the Intel end-to-end tests of the pf and rbpf engines.
+// (Kümmerle et al. 2009), shared by the end-to-end tests of the pf and rbpf engines.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,16 +27,20 @@ struct CarmenRun {
 
 // Runs `engines` (makeEngine names) side by side with the carmen preset over the first
 // `scans` scans of `log` (0 = all) and scores each trajectory against `relationsFile`.
-// Throws on a load or configuration error; an unfinished run leaves `relations` empty.
+// `seed` replaces the preset's filter seed when given. Throws on a load or configuration
+// error; an unfinished run leaves `relations` empty.
 inline CarmenRun runCarmenLog(const std::filesystem::path& log,
                               const std::filesystem::path& relationsFile, std::size_t scans,
-                              const std::vector<std::string>& engines) {
+                              const std::vector<std::string>& engines,
+                              std::optional<std::uint64_t> seed = std::nullopt) {
   CarmenRun run;
   run.dataset = std::make_shared<const Dataset>(openDataset(log.string()));
   EventStreamOptions span;
   if (scans > 0 && scans <= run.dataset->scans.size())
     span.endTime = run.dataset->scans[scans - 1].t;
-  run.session = runEngines(run.dataset, loadSlamOptions(findPreset("carmen")), engines, span);
+  SlamOptions options = loadSlamOptions(findPreset("carmen"));
+  if (seed) options.seed = *seed;
+  run.session = runEngines(run.dataset, options, engines, span);
   if (!run.session->finished()) return run;
   const auto relations = readRelations(relationsFile);
   for (std::size_t i = 0; i < engines.size(); ++i)

@@ -5,8 +5,7 @@
 // turns (relations of Kümmerle et al. 2009, sim/relations_sampler.h).
 #include <QtTest>
 
-#include "datasets/open_dataset.h"
-#include "eval/relations.h"
+#include "carmen_fixture.h"
 #include "eval/trajectory_metrics.h"
 #include "session_fixture.h"
 #include "sim/scenario_export.h"
@@ -45,14 +44,11 @@ class TestE2eRbpfSim : public QObject {
     // the truth by 10-20 deg between two updates.
     const test::TempDir dir;
     const auto log = sim::writeScenarioLog("fast-turns", 1, dir.path());
-    const auto d = std::make_shared<const Dataset>(openDataset(log.string()));
-    SlamOptions o = loadSlamOptions(findPreset("carmen"));
-    o.seed = 2;
-    const auto session = test::runEngines(d, o, {"rbpf", "dr"});
-    QVERIFY(session->finished());
-    const auto truth = readRelations(std::filesystem::path(log).replace_extension(".relations"));
-    const RelationsError rbpf = evaluateRelations(session->engine(0).snapshot()->trajectory, truth);
-    const RelationsError dr = evaluateRelations(session->engine(1).snapshot()->trajectory, truth);
+    const auto relationsFile = std::filesystem::path(log).replace_extension(".relations");
+    const auto run = test::runCarmenLog(log, relationsFile, 0, {"rbpf", "dr"}, 2);
+    QVERIFY(run.session->finished());
+    const RelationsError& rbpf = run.relations[0];
+    const RelationsError& dr = run.relations[1];
     qInfo("relations: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
           rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
     QCOMPARE(rbpf.unmatched, std::size_t{0});

@@ -113,6 +113,11 @@ const OptionTable<RbpfOptions>& rbpfOptionTable() {
     addOwnRows(t);
     addMatchRows(t);
     addWideMatchRows(t);
+    t.add("wideMaxSigmas", &RbpfOptions::wideMaxSigmas, "σ", nonNegative(),
+          "A wide match farther than this many odometry σ from the prediction must explain "
+          "more than wideFarFraction (0 = no bound)");
+    t.add("wideFarFraction", &RbpfOptions::wideFarFraction, "", closedRange(0, 1),
+          "… of the endpoints, on or next to the map (1 = never taken)");
     addOldMapRows(t);
     addProposalRows(t);
     t.check([](const RbpfOptions& o, const OptionFail& fail) {

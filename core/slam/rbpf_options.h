@@ -72,6 +72,18 @@ struct RbpfOptions {
   double wideMatchBelow = 0.5;
   double wideMinScore = 0.5;
   WideMatchOptions wide;
+  // Plausibility of that recovery under the motion model: a recovered pose whose offset
+  // from the odometry prediction, in the prediction's frame and in units of the odometry
+  // model's standard deviations for this increment (odometrySigmas: σ_xy on x and y, σ_θ
+  // on yaw), has a Mahalanobis norm above wideMaxSigmas is taken only when it explains
+  // more than wideFarFraction of the endpoints (1 = never). A heading that a fast turn's odometry
+  // got 10–20° wrong is a few σ_θ off; a 1 m jump after 0.5 m of travel (σ_xy ≈ 6 cm) is ~16 σ:
+  // right when the end of a long corridor corrects the drift along it (the scan then fits almost
+  // entirely), wrong when it lands on a door frame or a pillar one period along a corridor that
+  // fits a little better than the true pose. A revisit's wide match (below, without wideOldMap) is
+  // not bounded: a loop closure moves the pose by all the drift since. wideMaxSigmas 0 = no bound.
+  double wideMaxSigmas = 0.0;
+  double wideFarFraction = 1.0;
   // Revisit trigger of the wide match: it also runs when at least wideRevisitFraction of
   // the endpoints within wideRevisitRange metres fall on map tiles the particle last
   // visited (saw within that range) more than wideRevisitDistance metres of odometry ago

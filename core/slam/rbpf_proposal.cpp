@@ -43,17 +43,30 @@ Eigen::Matrix3d laplaceCovariance(const LikelihoodField& field,
   return information.inverse();
 }
 
+// Mahalanobis norm of x's offset from the prediction under the odometry model's σ
+// (logPrior's metric): 0 at the prediction, 1 at one standard deviation.
+double odometrySigmaDistance(const Pose2& x, const Pose2& predicted,
+                             const Eigen::Vector2d& sigmas) {
+  return std::sqrt(-2.0 * logPrior(x, predicted, sigmas));
+}
+
 // The wide-window recovery of rbpf_options.h: replaces `match` (and the motion prior's
-// centre `priorCentre`) when the branch-and-bound match explains the scan better.
+// centre `priorCentre`) when the branch-and-bound match explains the scan better and lies
+// within maxSigmas odometry σ of the prediction or explains more than wideFarFraction of
+// the endpoints (maxSigmas 0 = anywhere in the window).
 void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
-                 const Pose2& predicted, const Eigen::Vector3d& prior, const RbpfOptions& o,
-                 RefinedMatch& match, Pose2& priorCentre) {
+                 const Pose2& predicted, const Eigen::Vector2d& sigmas, double maxSigmas,
+                 const Eigen::Vector3d& prior, const RbpfOptions& o, RefinedMatch& match,
+                 Pose2& priorCentre) {
   WideMatchOptions wide = o.wide;
   wide.beamStride = o.match.beamStride;
   const WideMatchResult w = wideMatch(field.grid(), o.sigma, endpoints, predicted, wide);
   if (w.meanScore < o.wideMinScore) return;
   const RefinedMatch r = refineScan(field, endpoints, w.pose, o.match, prior);
   if (!r.ok || r.matchedFraction <= match.matchedFraction) return;
+  if (maxSigmas > 0.0 && !(r.matchedFraction > o.wideFarFraction) &&
+      odometrySigmaDistance(r.pose, predicted, sigmas) > maxSigmas)
+    return;
   match = r;
   priorCentre = r.pose;
 }
@@ -101,7 +114,9 @@ ProposalResult improvedProposal(const LikelihoodField& field,
     oldMapRecover(field, endpoints, predicted, prior, o, revisit.before, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   } else if (o.wideMatch && (revisit.due || match.matchedFraction < o.wideMatchBelow)) {
-    wideRecover(field, endpoints, predicted, prior, o, match, priorCentre);
+    // A loop closure at a revisit may move the pose by the drift since: not bounded.
+    const double maxSigmas = revisit.due ? 0.0 : o.wideMaxSigmas;
+    wideRecover(field, endpoints, predicted, sigmas, maxSigmas, prior, o, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   }
   if (!match.ok) {

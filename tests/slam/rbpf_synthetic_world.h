@@ -111,6 +111,24 @@ inline std::vector<Segment> pillaredCorridor() {
   return shifted(w);
 }
 
+// A corridor along x (walls at y = ±1.2 from x = −20 to 20) with a post (0.2 m square) on
+// each wall at every whole metre: any shift along it by a whole number of metres looks the
+// same. `blockX` places a wall across its southern part (x = blockX, y from −1.2 to 0.5),
+// the one thing that tells the periods apart.
+inline std::vector<Segment> periodicCorridor(double blockX) {
+  std::vector<Segment> w = {
+      {{-20, -1.2}, {20, -1.2}}, {{-20, 1.2}, {20, 1.2}}, {{blockX, -1.2}, {blockX, 0.5}}};
+  for (int x = -19; x <= 19; ++x) {
+    for (const double y : {-1.2, 1.0}) {  // the post's south side
+      w.push_back({{x - 0.1, y}, {x + 0.1, y}});
+      w.push_back({{x + 0.1, y}, {x + 0.1, y + 0.2}});
+      w.push_back({{x + 0.1, y + 0.2}, {x - 0.1, y + 0.2}});
+      w.push_back({{x - 0.1, y + 0.2}, {x - 0.1, y}});
+    }
+  }
+  return shifted(w);
+}
+
 // A revisit after drift in pillaredCorridor(): the east part was mapped long ago from the
 // true poses (stamp 0 m of odometry); the robot then went round a loop and mapped the west
 // part from poses that had drifted by `drift` (world frame: a drifted pose is drift ⊕ the

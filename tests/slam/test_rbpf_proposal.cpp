@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 #include "filter/random_stream.h"
 #include "observation/likelihood_field.h"
@@ -201,14 +202,78 @@ class TestRbpfProposal : public QObject {
     QVERIFY(std::hypot(wide.pose.x - truth.x, wide.pose.y - truth.y) < 0.02);
     QVERIFY(angleError(wide.pose.theta, truth.theta) < 0.01);
   }
+  void wideMatchFarFromTheMotionModelIsRefused() {
+    // The robot is where odometry says; its map holds the corridor's cross wall 1 m further
+    // east than the scan sees it, and the scan also sees a box the map lacks: the local
+    // match explains under half of the scan (0.48), and a pose one post period (1 m) along
+    // the corridor explains the cross wall too (0.84). After 0.5 m of travel (σ_xy = 6 cm)
+    // that jump is ~16 odometry σ: with wideMaxSigmas 6 it is refused unless the wide match
+    // explains more than wideFarFraction 0.9, and the draw stays at the prediction; without
+    // the bound the wide match takes it.
+    const Pose2 previous{-0.5, 0.0, 0.0}, increment{0.5, 0.0, 0.0}, truth{0.0, 0.0, 0.0};
+    RbpfOptions o;
+    o.wideMatch = true;
+    o.wideMatchBelow = 0.7;
+    const TiledGrid map = test::mapOf(test::periodicCorridor(2.0),
+                                      {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}, o.gridParams());
+    const LikelihoodField field(map, o.sigma);
+    auto seen = test::periodicCorridor(1.0);
+    seen.push_back({{0.3, 0.7}, {0.9, 0.7}});  // the box's south face
+    const auto scan = test::castScan(seen, truth, 181, std::numbers::pi);
+    const double local = refineScan(field, scan, truth, o.match).matchedFraction;
+    const double period = refineScan(field, scan, {1.0, 0.0, 0.0}, o.match).matchedFraction;
+    const auto draw = [&](double maxSigmas, double farFraction) {
+      o.wideMaxSigmas = maxSigmas;
+      o.wideFarFraction = farFraction;
+      RandomStream random(1, 2, 3);
+      return improvedProposal(field, scan, previous, increment, o, random);
+    };
+    const ProposalResult unbounded = draw(0.0, 1.0), bounded = draw(6.0, 0.9);
+    qInfo("explained: %.2f at the truth, %.2f one period on; unbounded x %.3f, bounded x %.3f",
+          local, period, unbounded.pose.x, bounded.pose.x);
+    QVERIFY(local < 0.5 && period > 0.8 && period < 0.9);
+    QVERIFY(unbounded.recovered);
+    QVERIFY(std::abs(unbounded.pose.x - 1.0) < 0.05);
+    QVERIFY(!bounded.recovered && bounded.matched);
+    QVERIFY(std::hypot(bounded.pose.x - truth.x, bounded.pose.y - truth.y) < 0.05);
+    QVERIFY(draw(6.0, 0.8).recovered);  // it explains more than 0.8
+  }
+  void wideMatchBeyondTheBoundMustFitAlmostAll() {
+    // wideMatchRecoversAWrongIncrement's odometry error (0.78 m and 0.4 rad after a
+    // 1.2 m, 0.5 rad increment: σ_xy 0.18 m, σ_θ 0.22 rad) is 4.7 σ: within wideMaxSigmas 6
+    // the wide match recovers it; beyond a bound of 4 it is refused, unless it explains
+    // more than wideFarFraction (0.9) of the scan, as it does here (all of it).
+    const auto world = test::room();
+    const Pose2 previous{0.0, 0.0, 0.0}, truth{0.5, 0.1, 0.1};
+    RbpfOptions o;
+    o.wideMatch = true;
+    const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}}, o.gridParams());
+    const LikelihoodField field(map, o.sigma);
+    const auto scan = test::castScan(world, truth);
+    const Pose2 increment{1.1, -0.4, 0.1 + 0.4};
+    const auto draw = [&](double maxSigmas, double farFraction) {
+      o.wideMaxSigmas = maxSigmas;
+      o.wideFarFraction = farFraction;
+      RandomStream random(1, 2, 3);
+      return improvedProposal(field, scan, previous, increment, o, random);
+    };
+    const ProposalResult within = draw(6.0, 1.0), beyond = draw(4.0, 1.0), fits = draw(4.0, 0.9);
+    QVERIFY(within.recovered);
+    QVERIFY(std::hypot(within.pose.x - truth.x, within.pose.y - truth.y) < 0.02);
+    QVERIFY(!beyond.recovered);
+    QVERIFY(fits.recovered);
+    QVERIFY(std::hypot(fits.pose.x - truth.x, fits.pose.y - truth.y) < 0.02);
+  }
   void revisitTriggersTheWideMatch() {
     // The same wrong increment with the poor-match trigger off (wideMatchBelow 0): the
-    // wide match runs only when the engine flags a revisit of old map.
+    // wide match runs only when the engine flags a revisit of old map. wideMaxSigmas 4,
+    // which refuses this 4.7 σ move at a poor match, does not bound a revisit's.
     const auto world = test::room();
     const Pose2 previous{0.0, 0.0, 0.0}, truth{0.5, 0.1, 0.1};
     RbpfOptions o;
     o.wideMatch = true;
     o.wideMatchBelow = 0.0;
+    o.wideMaxSigmas = 4.0;
     const TiledGrid map = test::mapOf(world, {previous, {-1.5, 1.0, 2.0}}, o.gridParams());
     const LikelihoodField field(map, o.sigma);
     const auto scan = test::castScan(world, truth);

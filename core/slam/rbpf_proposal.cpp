@@ -50,22 +50,29 @@ double odometrySigmaDistance(const Pose2& x, const Pose2& predicted,
   return std::sqrt(-2.0 * logPrior(x, predicted, sigmas));
 }
 
+// The motion model's prediction x' of one particle with its odometry σ (σ_xy m, σ_θ rad)
+// and how far (in those σ) a wide recovery may move it; maxSigmas 0 = anywhere.
+struct BoundedPrediction {
+  Pose2 pose;
+  Eigen::Vector2d sigmas;
+  double maxSigmas = 0.0;
+};
+
 // The wide-window recovery of rbpf_options.h: replaces `match` (and the motion prior's
 // centre `priorCentre`) when the branch-and-bound match explains the scan better and lies
 // within maxSigmas odometry σ of the prediction or explains more than wideFarFraction of
-// the endpoints (maxSigmas 0 = anywhere in the window).
+// the endpoints.
 void wideRecover(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
-                 const Pose2& predicted, const Eigen::Vector2d& sigmas, double maxSigmas,
-                 const Eigen::Vector3d& prior, const RbpfOptions& o, RefinedMatch& match,
-                 Pose2& priorCentre) {
+                 const BoundedPrediction& predicted, const Eigen::Vector3d& prior,
+                 const RbpfOptions& o, RefinedMatch& match, Pose2& priorCentre) {
   WideMatchOptions wide = o.wide;
   wide.beamStride = o.match.beamStride;
-  const WideMatchResult w = wideMatch(field.grid(), o.sigma, endpoints, predicted, wide);
+  const WideMatchResult w = wideMatch(field.grid(), o.sigma, endpoints, predicted.pose, wide);
   if (w.meanScore < o.wideMinScore) return;
   const RefinedMatch r = refineScan(field, endpoints, w.pose, o.match, prior);
   if (!r.ok || r.matchedFraction <= match.matchedFraction) return;
-  if (maxSigmas > 0.0 && !(r.matchedFraction > o.wideFarFraction) &&
-      odometrySigmaDistance(r.pose, predicted, sigmas) > maxSigmas)
+  if (predicted.maxSigmas > 0.0 && r.matchedFraction <= o.wideFarFraction &&
+      odometrySigmaDistance(r.pose, predicted.pose, predicted.sigmas) > predicted.maxSigmas)
     return;
   match = r;
   priorCentre = r.pose;
@@ -115,8 +122,8 @@ ProposalResult improvedProposal(const LikelihoodField& field,
     result.recovered = !(priorCentre == predicted);
   } else if (o.wideMatch && (revisit.due || match.matchedFraction < o.wideMatchBelow)) {
     // A loop closure at a revisit may move the pose by the drift since: not bounded.
-    const double maxSigmas = revisit.due ? 0.0 : o.wideMaxSigmas;
-    wideRecover(field, endpoints, predicted, sigmas, maxSigmas, prior, o, match, priorCentre);
+    const BoundedPrediction bounded{predicted, sigmas, revisit.due ? 0.0 : o.wideMaxSigmas};
+    wideRecover(field, endpoints, bounded, prior, o, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   }
   if (!match.ok) {

@@ -88,6 +88,15 @@ inline TiledGrid mapOf(const std::vector<Segment>& world, const std::vector<Pose
   return grid;
 }
 
+// Appends the outline of the axis-aligned box with corners lo (south-west) and hi
+// (north-east), anticlockwise from lo.
+inline void addBox(std::vector<Segment>& w, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  w.push_back({lo, {hi.x(), lo.y()}});
+  w.push_back({{hi.x(), lo.y()}, hi});
+  w.push_back({hi, {lo.x(), hi.y()}});
+  w.push_back({{lo.x(), hi.y()}, lo});
+}
+
 // A 20 m corridor (walls at y = ±1.2, ends at x = ±10) with pillars at irregular places,
 // so that no direction is unconstrained.
 inline std::vector<Segment> pillaredCorridor() {
@@ -103,10 +112,7 @@ inline std::vector<Segment> pillaredCorridor() {
                              {5.9, -0.3},
                              {7.6, 0.45}}) {
     const double h = 0.15;
-    w.push_back({{x - h, y - h}, {x + h, y - h}});
-    w.push_back({{x + h, y - h}, {x + h, y + h}});
-    w.push_back({{x + h, y + h}, {x - h, y + h}});
-    w.push_back({{x - h, y + h}, {x - h, y - h}});
+    addBox(w, {x - h, y - h}, {x + h, y + h});
   }
   return shifted(w);
 }
@@ -120,10 +126,7 @@ inline std::vector<Segment> periodicCorridor(double blockX) {
       {{-20, -1.2}, {20, -1.2}}, {{-20, 1.2}, {20, 1.2}}, {{blockX, -1.2}, {blockX, 0.5}}};
   for (int x = -19; x <= 19; ++x) {
     for (const double y : {-1.2, 1.0}) {  // the post's south side
-      w.push_back({{x - 0.1, y}, {x + 0.1, y}});
-      w.push_back({{x + 0.1, y}, {x + 0.1, y + 0.2}});
-      w.push_back({{x + 0.1, y + 0.2}, {x - 0.1, y + 0.2}});
-      w.push_back({{x - 0.1, y + 0.2}, {x - 0.1, y}});
+      addBox(w, {x - 0.1, y}, {x + 0.1, y + 0.2});
     }
   }
   return shifted(w);

@@ -10,7 +10,7 @@ target_compile_definitions(test_option_schema PRIVATE PFSLAM_SOURCE_DIR_FOR_TEST
 pfslam_add_test(test_slam_engines SOURCES test_slam_engines.cpp
   LIBS pfslam_slam pfslam_sim TBB::tbb LABELS slam TIMEOUT 180)
 pfslam_add_test(test_e2e_sim SOURCES test_e2e_sim.cpp
-  LIBS pfslam_slam pfslam_sim LABELS slam e2e TIMEOUT 240)
+  LIBS pfslam_slam pfslam_sim pfslam_datasets pfslam_eval LABELS slam e2e TIMEOUT 240)
 pfslam_add_test(test_e2e_intel SOURCES test_e2e_intel.cpp
   LIBS pfslam_slam pfslam_datasets LABELS slam e2e TIMEOUT 240)
 pfslam_add_test(test_rbpf_proposal SOURCES test_rbpf_proposal.cpp

@@ -1,13 +1,18 @@
 // End to end on the simulated demo world: the particle filter with the demo preset
-// tracks the true path and maps the true walls.
+// tracks the true path and maps the true walls. And on a big-loop stress scenario written
+// as a CARMEN log and read back as `pfslam run` reads it: pf with the carmen preset closes
+// the loop (relations of Kümmerle et al. 2009, sim/relations_sampler.h).
 #include <QtTest>
 
+#include "carmen_fixture.h"
 #include "eval/map_agreement.h"
 #include "eval/trajectory_metrics.h"
 #include "session_fixture.h"
+#include "sim/scenario_export.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
+#include "support/temp_dir.h"
 
 using namespace pfslam;
 
@@ -64,6 +69,28 @@ class TestE2eSim : public QObject {
       // Old preset, in memory: seed 1 pf 0.293 m, dr 0.312 m. Now: see the line above.
       QVERIFY2(pf.ateRmse < 0.5 * dr.ateRmse, "pf at most half the dead-reckoning error");
     }
+  }
+
+  void particleFilterClosesTheBigLoop() {
+    // big-loop world 8 (a held-out world of the stress scenarios), filter seed 1: the
+    // robot comes back to the start of a 300-600 m loop with metres of odometry drift
+    // (core/sim/README.md).
+    const test::TempDir dir;
+    const auto log = sim::writeScenarioLog("big-loop", 8, dir.path());
+    const auto relationsFile = std::filesystem::path(log).replace_extension(".relations");
+    const auto run = test::runCarmenLog(log, relationsFile, 0, {"pf", "dr"}, 1);
+    QVERIFY(run.session->finished());
+    const RelationsError& pf = run.relations[0];
+    const RelationsError& dr = run.relations[1];
+    qInfo("relations: %zu; pf %.4f m %.3f deg; dr %.4f m %.3f deg", pf.scored, pf.translation.mean,
+          pf.rotation.mean, dr.translation.mean, dr.rotation.mean);
+    QCOMPARE(pf.unmatched, std::size_t{0});
+    // Measured (carmen preset, correlation.wideRevisitDistance 20 m + wideOldMap): 0.0066
+    // m. Without the loop closing (wideRevisitDistance 0, the preset before) the revisit
+    // is matched locally and the loop closes 0.55 m off (the relations across it err 0.55
+    // m instead of 0.004-0.02): 0.0337 m.
+    QVERIFY2(pf.translation.mean < 0.02, "pf relations translation");
+    QVERIFY2(pf.translation.mean < dr.translation.mean, "better than dead reckoning");
   }
 };
 

@@ -206,6 +206,30 @@ class TestPanels : public QObject {
     QVERIFY(expected.rbpf.pathAtMean);
     path->setCurrentIndex(0);
     QVERIFY(!panel.options().rbpf.pathAtMean);
+    // Both engines close loops at a revisit 20 m of travel on, scored on the old map.
+    for (const char* key : {"correlation.wideRevisitDistance", "rbpf.wideRevisitDistance"}) {
+      auto* revisit = qobject_cast<QDoubleSpinBox*>(panel.field(key));
+      QVERIFY2(revisit, key);
+      QCOMPARE(revisit->value(), 20.0);
+      QCOMPARE(revisit->suffix(), QString(" m"));
+    }
+    for (const char* key : {"correlation.wideOldMap", "rbpf.wideOldMap", "rbpf.wideMatch"}) {
+      auto* on = qobject_cast<QComboBox*>(panel.field(key));
+      QVERIFY2(on && on->currentIndex() == 1, key);
+    }
+    qobject_cast<QDoubleSpinBox*>(panel.field("correlation.wideRevisitDistance"))->setValue(0.0);
+    QCOMPARE(panel.options().correlation.wideRevisitDistance, 0.0);
+    QCOMPARE(panel.options().rbpf.wideRevisitDistance, expected.rbpf.wideRevisitDistance);
+    // rbpf's wide recovery and its motion-model bound.
+    auto* sigmas = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.wideMaxSigmas"));
+    auto* far = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.wideFarFraction"));
+    auto* rbpfBelow = qobject_cast<QDoubleSpinBox*>(panel.field("rbpf.wideMatchBelow"));
+    QVERIFY(sigmas && far && rbpfBelow);
+    QCOMPARE(sigmas->value(), expected.rbpf.wideMaxSigmas);
+    QCOMPARE(far->value(), expected.rbpf.wideFarFraction);
+    QCOMPARE(rbpfBelow->value(), expected.rbpf.wideMatchBelow);
+    far->setValue(1.0);
+    QCOMPARE(panel.options().rbpf.wideFarFraction, 1.0);
   }
 
   // The rbpf engine's own fields: typed values reach options().rbpf and restart the run.

@@ -156,6 +156,8 @@ QWidget* ParametersPanel::buildCorrelationGroup() {
   addOption(form, "correlation.wideMinScore", tr("… if its score reaches"), {0.05, 2, {}});
   addOption(form, "correlation.wideLinearWindow", tr("… within ±"), {0.25, 2, {}});
   addOption(form, "correlation.wideAngularWindow", tr("… and ±"), {5.0, 1, {}});
+  addOption(form, "correlation.wideRevisitDistance", tr("Loop closing after"), {5.0, 1, {}});
+  addOption(form, "correlation.wideOldMap", tr("… on the old map only"), {});
   return box;
 }
 

@@ -32,6 +32,12 @@ QWidget* ParametersPanel::buildRbpfGroup() {
   addOption(form, "rbpf.motion.alpha3", tr("Odometry σ trans ← trans"), {0.01, 3, {}});
   addOption(form, "rbpf.motion.alpha1", tr("Odometry σ rot ← rot"), {0.01, 3, {}});
   addOption(form, "rbpf.weightGain", tr("Weight gain"), {0.005, 4, {}});
+  addOption(form, "rbpf.wideMatch", tr("Wide recovery"), {});
+  addOption(form, "rbpf.wideMatchBelow", tr("… when explained below"), {0.05, 2, {}});
+  addOption(form, "rbpf.wideMaxSigmas", tr("… if farther than"), {0.5, 1, {}});
+  addOption(form, "rbpf.wideFarFraction", tr("… only explaining over"), {0.05, 2, {}});
+  addOption(form, "rbpf.wideRevisitDistance", tr("Loop closing after"), {5.0, 1, {}});
+  addOption(form, "rbpf.wideOldMap", tr("… on the old map only"), {});
   addOption(form, "rbpf.pathAtMean", tr("Reported path"),
             {0, 0, {tr("Drawn poses"), tr("Proposal means")}});
   return box;

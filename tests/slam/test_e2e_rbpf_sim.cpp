@@ -5,14 +5,12 @@
 // turns (relations of Kümmerle et al. 2009, sim/relations_sampler.h).
 #include <QtTest>
 
-#include "carmen_fixture.h"
 #include "eval/trajectory_metrics.h"
+#include "scenario_fixture.h"
 #include "session_fixture.h"
-#include "sim/scenario_export.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
-#include "support/temp_dir.h"
 
 using namespace pfslam;
 
@@ -42,10 +40,7 @@ class TestE2eRbpfSim : public QObject {
   void followsFastInPlaceTurns() {
     // fast-turns world 1 at filter seed 2: turns of 90-180 deg/s, odometry heading off
     // the truth by 10-20 deg between two updates.
-    const test::TempDir dir;
-    const auto log = sim::writeScenarioLog("fast-turns", 1, dir.path());
-    const auto relationsFile = std::filesystem::path(log).replace_extension(".relations");
-    const auto run = test::runCarmenLog(log, relationsFile, 0, {"rbpf", "dr"}, 2);
+    const auto run = test::runScenarioLog("fast-turns", 1, {"rbpf", "dr"}, 2);
     QVERIFY(run.session->finished());
     const RelationsError& rbpf = run.relations[0];
     const RelationsError& dr = run.relations[1];

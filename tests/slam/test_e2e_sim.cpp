@@ -4,15 +4,13 @@
 // the loop (relations of Kümmerle et al. 2009, sim/relations_sampler.h).
 #include <QtTest>
 
-#include "carmen_fixture.h"
 #include "eval/map_agreement.h"
 #include "eval/trajectory_metrics.h"
+#include "scenario_fixture.h"
 #include "session_fixture.h"
-#include "sim/scenario_export.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/run_session.h"
-#include "support/temp_dir.h"
 
 using namespace pfslam;
 
@@ -75,10 +73,7 @@ class TestE2eSim : public QObject {
     // big-loop world 8 (a held-out world of the stress scenarios), filter seed 1: the
     // robot comes back to the start of a 300-600 m loop with metres of odometry drift
     // (core/sim/README.md).
-    const test::TempDir dir;
-    const auto log = sim::writeScenarioLog("big-loop", 8, dir.path());
-    const auto relationsFile = std::filesystem::path(log).replace_extension(".relations");
-    const auto run = test::runCarmenLog(log, relationsFile, 0, {"pf", "dr"}, 1);
+    const auto run = test::runScenarioLog("big-loop", 8, {"pf", "dr"}, 1);
     QVERIFY(run.session->finished());
     const RelationsError& pf = run.relations[0];
     const RelationsError& dr = run.relations[1];

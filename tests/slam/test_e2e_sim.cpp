@@ -48,9 +48,13 @@ class TestE2eSim : public QObject {
     // to 0.4: seed 1 0.306 / 0.275 m, the filter worse than no filter: one grazing or
     // noisy ray erased a pillar or a wall cell, and the map lost the features the
     // correlation holds on to. Measured with 0.4 (ATE rmse, pf / dr): seed 1 0.021 /
-    // 0.312 m, seed 2 0.015 / 0.246 m, seed 3 0.017 / 0.366 m.
+    // 0.312 m, seed 2 0.015 / 0.246 m, seed 3 0.017 / 0.366 m. Worlds 7 and 8 were never
+    // tuned on (the preset was set on worlds 1-5); here 0.056 / 0.403 m and 0.030 /
+    // 0.281 m. Of worlds 6-10 at filter seeds 1-5 (`pfslam sim --seed N`, `pfslam run
+    // --seed S`: 25 runs, pf 0.014-0.099 m, dr 0.28-0.42 m) they are the two where pf
+    // comes closest to the bound: world 7 at most 0.099 m (filter seed 1), world 8 0.082 m.
     const SlamOptions o = loadSlamOptions(findPreset("ece276a"));
-    for (std::uint64_t seed : {1, 2, 3}) {
+    for (std::uint64_t seed : {1, 2, 3, 7, 8}) {
       sim::SimOptions so = sim::demoOptions(seed);
       so.renderImages = false;
       Dataset data = sim::simulate(so);

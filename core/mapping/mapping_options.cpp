@@ -23,6 +23,8 @@ void addGridRows(OptionTable<MappingOptions>& t) {
         "Probability above which a cell is occupied (thresholded view, exported map)");
   t.add("freeThreshold", &M::freeThreshold, "", kProbability,
         "Probability below which a cell is free (between the two: unknown)");
+  t.add("hitGuardCells", &M::hitGuardCells, "cells", closedRange(0, M::kMaxHitGuardCells),
+        "A beam's miss spares occupied cells this close before its endpoint (0 = none)");
   t.add("updateDistance", &M::updateDistance, "m", nonNegative(),
         "Integrate a scan only after this much travel since the last one (0 = off)");
   t.add("updateAngle", &M::updateAngle, "rad", nonNegative(),

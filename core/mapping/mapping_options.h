@@ -22,6 +22,18 @@ struct MappingOptions {
   double logOddsMax = 4.0 * std::log(4.0);
   double occupiedThreshold = 0.65;  // p above: occupied (binarised map, export)
   double freeThreshold = 0.35;      // p below: free; between: unknown
+  // A beam with a return leaves alone the occupied cells among the last hitGuardCells
+  // cells of its ray before the endpoint (Bresenham steps, i.e. cells along the ray's
+  // major axis); 0 = every traversed cell takes the miss. A ray grazing a wall (a
+  // corridor's side wall seen far ahead) runs within a cell of the wall for
+  // cell / tan(incidence) metres before its endpoint (1 m at 3°) and, without the guard,
+  // erases the wall that earlier scans hit there: the wall is then mapped only ahead of the
+  // newest endpoints, and matching against it pulls every pose back along the corridor
+  // (long-corridor scenarios: rbpf under-travelled a 114 m corridor by 1.4-2.8 m, the
+  // odometry's own scale error being 3.4 m). The guard's cells are inside the beam's
+  // footprint on the surface it hit: no evidence that they are free.
+  int hitGuardCells = 0;
+  static constexpr int kMaxHitGuardCells = 1000;
   // Map update only after motion (GMapping's linearUpdate/angularUpdate, Grisetti et al.
   // 2007; report 002 skips stationary steps): a scan is integrated only once the pose
   // has moved ≥ updateDistance (m) or turned ≥ updateAngle (rad) since the last

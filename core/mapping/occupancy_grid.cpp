@@ -222,6 +222,7 @@ void OccupancyGrid::ensureContains(double minX, double minY, double maxX, double
 
 void OccupancyGrid::integrateRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool hit) {
   const float miss = -static_cast<float>(options_.logOddsMiss);
+  const int guard = hit ? options_.hitGuardCells : 0;  // MappingOptions::hitGuardCells
   // The tile of the previous cell, looked up again only when the ray leaves it (tiles
   // never move, and allocating one does not move the others).
   Tile* tile = nullptr;
@@ -234,6 +235,9 @@ void OccupancyGrid::integrateRay(const Eigen::Vector2i& from, const Eigen::Vecto
       tileX = X >> kTileShift;
       tileY = Y >> kTileShift;
     }
+    if (std::max(std::abs(to.x() - c), std::abs(to.y() - r)) <= guard &&
+        (*tile->logOdds)[localIndex(X & kTileMask, Y & kTileMask)] > occupiedLogOdds_)
+      return;  // spared: inside the beam's footprint on the surface it hit
     updateCell(*tile, X, Y, miss);
   });
   if (hit)

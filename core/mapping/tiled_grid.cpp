@@ -169,6 +169,7 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
   const int x1 = to.x(), y1 = to.y();
   const float miss = -params_.logOddsMiss;
   const float occupied = params_.occupiedLogOdds;
+  const int guard = hit ? params_.hitGuardCells : 0;  // TiledGridParams::hitGuardCells
   BresenhamStepper line(from.x(), from.y(), x1, y1);
   int& x = line.x;
   int& y = line.y;
@@ -179,7 +180,9 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
     do {
       const int li = localIndex(x, y);
       const float old = tile ? tile->logOdds[li] : 0.0F;
-      const float now = std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax);
+      const bool spared = old > occupied && std::max(std::abs(x1 - x), std::abs(y1 - y)) <= guard;
+      const float now =
+          spared ? old : std::clamp(old + miss, params_.logOddsMin, params_.logOddsMax);
       if (now != old) {
         Tile& own = writableTile(index);
         own.logOdds[li] = now;

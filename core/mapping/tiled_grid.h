@@ -38,6 +38,7 @@ struct TiledGridParams {
   float logOddsMax = 5.5452F;
   float occupiedLogOdds = 0.619F;  // a cell is occupied above this (logit 0.65)
   double maxDistance = 0.3;        // metres, truncation of the distance field (≤ 15 cells)
+  int hitGuardCells = 0;           // MappingOptions::hitGuardCells
 };
 
 class TiledGrid {

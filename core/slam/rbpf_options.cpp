@@ -22,7 +22,7 @@ NestRule filterRule() {
 NestRule mappingRule() {
   return {
       {"resolution", "logOddsHit", "logOddsMiss", "logOddsMin", "logOddsMax", "occupiedThreshold",
-       "freeThreshold", "updateDistance", "updateAngle"},
+       "freeThreshold", "hitGuardCells", "updateDistance", "updateAngle"},
       0,
       [](OptionInfo& i) {
         if (i.key == "mapping.updateDistance")
@@ -139,6 +139,7 @@ TiledGridParams RbpfOptions::gridParams() const {
   p.logOddsMax = static_cast<float>(mapping.logOddsMax);
   p.occupiedLogOdds = logit(mapping.occupiedThreshold);
   p.maxDistance = maxDistance;
+  p.hitGuardCells = mapping.hitGuardCells;
   return p;
 }
 

@@ -70,6 +70,41 @@ class TestOccupancyGrid : public QObject {
     QCOMPARE(int(g.binaryAt(15, 10)), 1);
     QCOMPARE(int(g.binaryAt(12, 10)), 0);
   }
+  void grazingRaySparesTheWallNearItsEnd() {
+    // test_rbpf_tiled_grid's scene on the pf engine's grid: a wall along y = 0.5 m mapped
+    // square-on, then three beams at 3° incidence onto it at x = 10 m. The wall's cells
+    // among the ray's last hitGuardCells (6) keep their hit; without the guard the misses
+    // erase them (1.39 - 3 × 0.4 below the occupied threshold).
+    for (const int guard : {0, 6}) {
+      MappingOptions o;
+      o.resolution = 0.05;
+      o.initialSize = 30.0;  // origin (-15, -15): the whole scene, no growth
+      o.logOddsMiss = 0.4;
+      o.hitGuardCells = guard;
+      OccupancyGrid g(o);
+      for (int i = 150; i <= 205; ++i) {
+        PreparedScan square;
+        const float x = static_cast<float>((i + 0.5) * o.resolution);
+        square.origin = {x, 0.0F};
+        square.hits = {{x, 0.52F}};
+        g.integrate(square, Pose2{});
+      }
+      PreparedScan grazing;
+      grazing.origin = {0.0F, 0.0F};
+      grazing.hits = {{10.01F, 0.52F}};
+      const Eigen::Vector2i end = g.cellOf(10.01, 0.52);
+      QCOMPARE(g.state(end.x() - 5, end.y()), CellState::Occupied);
+      for (int i = 0; i < 3; ++i) g.integrate(grazing, Pose2{});
+      for (int k = 1; k <= 10; ++k) {
+        const bool occupied = g.state(end.x() - k, end.y()) == CellState::Occupied;
+        QVERIFY2(occupied == (k <= guard),
+                 qPrintable(QString("guard %1, %2 cells before the end").arg(guard).arg(k)));
+      }
+      QCOMPARE(g.state(end.x(), end.y()), CellState::Occupied);
+      const Eigen::Vector2i mid = g.cellOf(5.0, 0.26);
+      QVERIFY(g.logOdds(mid.x(), mid.y()) < 0.0F);
+    }
+  }
   void growthKeepsExistingCells() {
     OccupancyGrid g(smallGrid());
     g.addLogOdds(3, 4, 1.5F);

@@ -149,6 +149,31 @@ class TestRbpfTiledGrid : public QObject {
     QCOMPARE(g.logOdds(far.x(), far.y()), 0.0F);
     QVERIFY(g.logOdds(near.x(), near.y()) < 0.0F);
   }
+  void grazingRaySparesTheWallNearItsEnd() {
+    // A wall along y = 0.5 m (cell row 10) mapped by beams square to it, then three beams at
+    // 3° incidence from the origin onto it at x = 10 m (cell 200): the ray's cells 190-199
+    // lie in the wall's row. Without the guard their misses erase the wall there
+    // (1.39 - 3 × 0.4 below the occupied threshold 0.62); with hitGuardCells 6 the six cells
+    // before the endpoint stay occupied, the four before them take the misses as before,
+    // and so does the free space along the ray.
+    for (const int guard : {0, 6}) {
+      TiledGridParams p = params();
+      p.hitGuardCells = guard;
+      TiledGrid g(p);
+      for (int cx = 150; cx <= 205; ++cx) {
+        const float x = static_cast<float>((cx + 0.5) * p.resolution);
+        g.integrate({x, 0.0F}, {{x, 0.52F}}, {}, Pose2{}, 30.0);
+      }
+      QVERIFY(g.occupied(195, 10) && g.occupied(191, 10));
+      for (int i = 0; i < 3; ++i) g.integrate({0.0F, 0.0F}, {{10.01F, 0.52F}}, {}, Pose2{}, 30.0);
+      for (int cx = 190; cx < 200; ++cx)
+        QVERIFY2(
+            g.occupied(cx, 10) == (cx >= 200 - guard),
+            qPrintable(QString("guard %1, cell %2: %3").arg(guard).arg(cx).arg(g.logOdds(cx, 10))));
+      QVERIFY(g.occupied(200, 10));
+      QVERIFY(g.logOdds(100, 5) < 0.0F);
+    }
+  }
   void stampsMarkTilesWhereNearEndpointsFell() {
     // The revisit trigger's stamps (rbpf: metres travelled): kept per grid beside the
     // tile table, set wherever a near hit endpoint falls even when no cell changes.

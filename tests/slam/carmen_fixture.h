@@ -3,6 +3,7 @@
 // (Kümmerle et al. 2009), shared by the end-to-end tests of the pf and rbpf engines.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,12 +28,14 @@ struct CarmenRun {
 
 // Runs `engines` (makeEngine names) side by side with the carmen preset over the first
 // `scans` scans of `log` (0 = all) and scores each trajectory against `relationsFile`.
-// `seed` replaces the preset's filter seed when given. Throws on a load or configuration
-// error; an unfinished run leaves `relations` empty.
+// `seed` replaces the preset's filter seed when given; `edit`, when given, changes the
+// preset's options before the run. Throws on a load or configuration error; an
+// unfinished run leaves `relations` empty.
 inline CarmenRun runCarmenLog(const std::filesystem::path& log,
                               const std::filesystem::path& relationsFile, std::size_t scans,
                               const std::vector<std::string>& engines,
-                              std::optional<std::uint64_t> seed = std::nullopt) {
+                              std::optional<std::uint64_t> seed = std::nullopt,
+                              const std::function<void(SlamOptions&)>& edit = {}) {
   CarmenRun run;
   run.dataset = std::make_shared<const Dataset>(openDataset(log.string()));
   EventStreamOptions span;
@@ -40,6 +43,7 @@ inline CarmenRun runCarmenLog(const std::filesystem::path& log,
     span.endTime = run.dataset->scans[scans - 1].t;
   SlamOptions options = loadSlamOptions(findPreset("carmen"));
   if (seed) options.seed = *seed;
+  if (edit) edit(options);
   run.session = runEngines(run.dataset, options, engines, span);
   if (!run.session->finished()) return run;
   const auto relations = readRelations(relationsFile);

@@ -54,6 +54,28 @@ class TestE2eRbpfSim : public QObject {
     QVERIFY2(rbpf.translation.mean < 0.05, "rbpf relations translation");
     QVERIFY2(rbpf.translation.mean < dr.translation.mean, "better than dead reckoning");
   }
+  void keepsTheGrazedWallsOfALongCorridor() {
+    // long-corridor world 2 at filter seed 3: a ring of 114 m corridors with a door or
+    // alcove every 10-20 m, odometry 3.0 % short. With the carmen preset's
+    // rbpf.mapping.hitGuardCells (6) the 114 m side comes out 0.4 m long; measured 0.0274 m,
+    // dead reckoning 0.0941 m. With 0 (the preset before) the rays grazing the side walls
+    // erase them just before their far endpoints, the walls are then mapped only ahead of
+    // the newest endpoints, every match pulls the pose back along the corridor, the side
+    // comes out 2.8 m short, and the relations of the revisit at the run's end are 2.2 m
+    // off: 0.131 m, worse than dead reckoning.
+    const auto guarded = test::runScenarioLog("long-corridor", 2, {"rbpf", "dr"}, 3);
+    const auto unguarded = test::runScenarioLog(
+        "long-corridor", 2, {"rbpf"}, 3, [](SlamOptions& o) { o.rbpf.mapping.hitGuardCells = 0; });
+    QVERIFY(guarded.session->finished() && unguarded.session->finished());
+    const double with = guarded.relations[0].translation.mean;
+    const double dr = guarded.relations[1].translation.mean;
+    const double without = unguarded.relations[0].translation.mean;
+    qInfo("relations: rbpf %.4f m (guard %d), %.4f m (no guard); dr %.4f m", with,
+          loadSlamOptions(findPreset("carmen")).rbpf.mapping.hitGuardCells, without, dr);
+    QVERIFY2(with < 0.05, "the issue's 0.05 m per scenario");
+    QVERIFY2(with < dr, "better than dead reckoning");
+    QVERIFY2(without > 2.0 * with, "the guard is what keeps the corridor's length");
+  }
 };
 
 QTEST_GUILESS_MAIN(TestE2eRbpfSim)

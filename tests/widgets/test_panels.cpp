@@ -230,6 +230,16 @@ class TestPanels : public QObject {
     QCOMPARE(rbpfBelow->value(), expected.rbpf.wideMatchBelow);
     far->setValue(1.0);
     QCOMPARE(panel.options().rbpf.wideFarFraction, 1.0);
+    // rbpf's grid keeps the walls that grazing rays cross just before their endpoints.
+    auto* guard = qobject_cast<QSpinBox*>(panel.field("rbpf.mapping.hitGuardCells"));
+    auto* pfGuard = qobject_cast<QSpinBox*>(panel.field("mapping.hitGuardCells"));
+    QVERIFY(guard && pfGuard);
+    QCOMPARE(guard->value(), expected.rbpf.mapping.hitGuardCells);
+    QVERIFY(guard->value() > 0);
+    QCOMPARE(pfGuard->value(), expected.mapping.hitGuardCells);
+    guard->setValue(0);
+    QCOMPARE(panel.options().rbpf.mapping.hitGuardCells, 0);
+    QCOMPARE(panel.options().mapping.hitGuardCells, expected.mapping.hitGuardCells);
   }
 
   // The rbpf engine's own fields: typed values reach options().rbpf and restart the run.

@@ -172,6 +172,7 @@ QWidget* ParametersPanel::buildMapGroup() {
   addOption(form, "mapping.logOddsMiss", tr("Log-odds miss"), {0.1, 3, {}});
   addOption(form, "mapping.logOddsMin", tr("Clamp min"), {0.5, 3, {}});
   addOption(form, "mapping.logOddsMax", tr("Clamp max"), {0.5, 3, {}});
+  addOption(form, "mapping.hitGuardCells", tr("Walls kept before a hit"), {1, 0, {}});
   addOption(form, "mapping.updateDistance", tr("Map update after"), {0.05, 2, {}});
   addOption(form, "mapping.updateAngle", tr("… or turned"), {0.5, 2, {}});
   // Display only (the thresholded view and the exported map): no restart.

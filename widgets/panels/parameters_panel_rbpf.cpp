@@ -25,6 +25,7 @@ QWidget* ParametersPanel::buildRbpfGroup() {
   addOption(form, "rbpf.mapping.resolution", tr("Map resolution"), {0.01, 3, {}});
   addOption(form, "rbpf.mapping.occupiedThreshold", tr("Occupied above"), {0.05, 2, {}});
   addOption(form, "rbpf.mapping.freeThreshold", tr("Free below"), {0.05, 2, {}});
+  addOption(form, "rbpf.mapping.hitGuardCells", tr("Walls kept before a hit"), {1, 0, {}});
   addOption(form, "rbpf.maxUrange", tr("Usable range"), {1.0, 1, {}});
   addOption(form, "rbpf.sigma", tr("Endpoint σ"), {0.01, 3, {}});
   addOption(form, "rbpf.maxDistance", tr("Field truncation"), {0.05, 2, {}});

@@ -58,6 +58,19 @@ bool waitForFrame(MainWindow& window, const std::function<bool(const RunFrame&)>
       test::kWorkbenchWaitMs);
 }
 
+// Waits until the shown frame stays the same for four repaint intervals: after a pause the
+// worker's last frame can still be waiting in the session's coalescing timer
+// (SessionController::kRepaintMs), so the frame shown right then may be one step behind.
+bool waitForSettledFrame(MainWindow& window) {
+  return QTest::qWaitFor(
+      [&] {
+        const RunFramePtr before = window.session().latestFrame();
+        QTest::qWait(4 * SessionController::kRepaintMs);
+        return before && window.session().latestFrame() == before;
+      },
+      test::kWorkbenchWaitMs);
+}
+
 bool stepUpdates(MainWindow& window, std::size_t updates) {
   for (std::size_t i = 0; i < updates; ++i) window.actions().step->trigger();
   return waitForFrame(
@@ -194,6 +207,7 @@ class TestWorkbenchViews : public QObject {
     QCOMPARE(particles->value(), before);           // and did not edit the field
     QTest::keyClick(particles, Qt::Key_Space);
     QVERIFY(QTest::qWaitFor([&] { return !window->session().running(); }, 10000));
+    QVERIFY(waitForSettledFrame(*window));
     // S steps one scan update from the field.
     const std::size_t scans = window->session().latestFrame()->primary->scansProcessed;
     QTest::keyClick(particles, Qt::Key_S);

@@ -29,7 +29,7 @@ struct MappingOptions {
   // cell / tan(incidence) metres before its endpoint (1 m at 3°) and, without the guard,
   // erases the wall that earlier scans hit there: the wall is then mapped only ahead of the
   // newest endpoints, and matching against it pulls every pose back along the corridor
-  // (long-corridor scenarios: rbpf under-travelled a 114 m corridor by 1.4-2.8 m, the
+  // (long-corridor scenarios: rbpf under-travelled a 114 m corridor by 1.5-2.8 m, the
   // odometry's own scale error being 3.4 m). The guard's cells are inside the beam's
   // footprint on the surface it hit: no evidence that they are free.
   int hitGuardCells = 0;

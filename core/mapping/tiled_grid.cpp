@@ -165,7 +165,8 @@ void TiledGrid::traceRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to,
   // changes is written as updateCell() writes it, into the tile made writable for it:
   // from then on the tile is this grid's own, and the distance updates that follow may
   // clone other tiles or chunks but never move it. Same cells, same updates, same order
-  // as updateCell() on every cell of the line but its end.
+  // as updateCell() on every cell of the line but its end, except the occupied cells that
+  // a hit's guard spares (TiledGridParams::hitGuardCells).
   const int x1 = to.x(), y1 = to.y();
   const float miss = -params_.logOddsMiss;
   const float occupied = params_.occupiedLogOdds;

@@ -1,7 +1,9 @@
 #include "slam/rbpf_engine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include "common/elapsed_ms.h"
@@ -62,6 +64,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   updateOdometry_.clear();
   odometry_ = Pose2{};
   pathLength_ = lastRevisit_ = 0.0;
+  residualVariance_ = rbpf_.adaptivePriorReference;
   revisits_ = 0;
   steps_ = 0;
   last_ = StepStats{};
@@ -142,7 +145,7 @@ Pose2 RbpfEngine::refinedMotion(const PendingScan& p, const TiledGrid& map,
   const Pose2 guess = pose * odometry;
   const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
   const Eigen::Vector3d prior =
-      rbpf_.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
+      rbpf_.matchPriorGain * priorScale() * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
   const Pose2 refined = gaussNewtonRefine(field, p.hits, guess, rbpf_.match.beamStride,
                                           rbpf_.match.iterations, guess, prior);
   int matched = 0;
@@ -200,6 +203,8 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   const Pose2 bestPathPose = pending_.empty() ? Pose2() : filter_.best().path->pose;
   const std::size_t n = particles.size();
   std::vector<double> proposalMs(n + pending_.size()), mapMs(n + pending_.size());
+  const double scale = priorScale();
+  std::vector<double> residuals(n, std::numeric_limits<double>::quiet_NaN());
   forEachParticle(n + pending_.size(), [&](std::size_t i) {
     const auto taskStart = Clock::now();
     if (i >= n) {
@@ -211,7 +216,8 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
     RbpfParticle& p = particles[i];
     RandomStream random(options_.seed, step, i);
     const ProposalResult r = improvedProposal(LikelihoodField(p.map, rbpf_.sigma), scan_.hits,
-                                              p.pose, increment, rbpf_, random, revisit);
+                                              p.pose, increment, rbpf_, random, revisit, scale);
+    residuals[i] = r.strongResidual;
     p.pose = r.pose;
     filter_.weigh(i, rbpf_.weightGain * r.logEta);
     const auto mapStart = Clock::now();
@@ -224,9 +230,28 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   });
   splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);
   pending_.clear();
+  updateResidualVariance(residuals);
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
   resample(step, stats);
+}
+
+double RbpfEngine::priorScale() const {
+  if (!rbpf_.adaptivePrior) return 1.0;
+  return std::clamp(rbpf_.adaptivePriorReference / residualVariance_, 1.0, rbpf_.adaptivePriorMax);
+}
+
+void RbpfEngine::updateResidualVariance(const std::vector<double>& residuals) {
+  double sum = 0.0;
+  int count = 0;
+  for (const double r : residuals) {
+    if (std::isnan(r)) continue;
+    sum += r * r;
+    ++count;
+  }
+  if (count == 0) return;
+  const double a = rbpf_.adaptivePriorRate;
+  residualVariance_ = (1.0 - a) * residualVariance_ + a * (sum / count);
 }
 
 bool RbpfEngine::revisitDue(const Pose2& increment) {

@@ -56,6 +56,10 @@ class RbpfEngine : public SlamEngine {
   // Filter updates at which the revisit trigger ran the wide match
   // (RbpfOptions::wideRevisitDistance).
   std::size_t revisits() const { return revisits_; }
+  // The scale on the match's odometry prior for the next update (RbpfOptions::adaptivePrior;
+  // 1 when off) and the running mean of the squared strong-axis offsets (σ²) behind it.
+  double priorScale() const;
+  double residualVariance() const { return residualVariance_; }
   // Tiles held by the particles' maps, counting each shared tile once.
   std::size_t distinctTiles() const;
 
@@ -111,6 +115,9 @@ class RbpfEngine : public SlamEngine {
   double pathLength_ = 0.0;            // metres of odometry travelled (the maps' stamps)
   double lastRevisit_ = 0.0;           // pathLength_ at the last revisit trigger
   std::size_t revisits_ = 0;
+  // Running mean of the squared strong-axis match offsets (RbpfOptions::adaptivePrior).
+  double residualVariance_ = 0.0;
+  void updateResidualVariance(const std::vector<double>& residuals);
   std::size_t steps_ = 0;
   StepStats last_;
   TextureFeed texture_;

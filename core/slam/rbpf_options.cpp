@@ -100,6 +100,14 @@ void addOwnRows(OptionTable<RbpfOptions>& t) {
         "Truncation of the distance transform, in [resolution, 15·resolution]");
   t.add("matchPriorGain", &R::matchPriorGain, "", nonNegative(),
         "Weight of the odometry prior in scan matching (0 = none)");
+  t.add("adaptivePrior", &R::adaptivePrior, "", unbounded(),
+        "Scale the match's odometry prior up when odometry proves better than its model");
+  t.add("adaptivePriorReference", &R::adaptivePriorReference, "σ²", positive(),
+        "Mean squared match offset (in odometry σ, best-constrained axis) where the scale is 1");
+  t.add("adaptivePriorMax", &R::adaptivePriorMax, "", closedRange(1, 100),
+        "Largest scale of the adaptive odometry prior");
+  t.add("adaptivePriorRate", &R::adaptivePriorRate, "", closedRange(1e-4, 1),
+        "Weight of each update in the offsets' running mean");
 }
 
 }  // namespace

@@ -61,6 +61,18 @@ struct RbpfOptions {
   // Weight of the odometry prior in scan matching (scan_refiner.h), 1 = the odometry
   // model below against independent endpoints of standard deviation sigma; 0 = none.
   double matchPriorGain = 1.0;
+  // Adaptive odometry prior: the match's prior is scaled by s = clamp(adaptivePriorReference
+  // / v, 1, adaptivePriorMax), v an exponential average (weight adaptivePriorRate per update)
+  // of the particles' mean squared offset of the local match from the odometry prediction
+  // along the scan's best-constrained direction, in odometry σ (ProposalResult::
+  // strongResidual). Where the scan pins the pose, that offset is the odometry's own error:
+  // when odometry proves better than its model, the match trusts it more along the
+  // directions the scan leaves open (a corridor's axis), instead of taking the scan's
+  // along-axis jitter; when odometry is as bad as modelled or worse, s = 1. false = s = 1.
+  bool adaptivePrior = false;
+  double adaptivePriorReference = 0.04;  // v (σ², dimensionless) at which s = 1
+  double adaptivePriorMax = 4.0;
+  double adaptivePriorRate = 0.05;
   // Wide-window recovery (observation/branch_bound_matcher.h): when the local match leaves
   // fewer than wideMatchBelow of the endpoints near occupied cells, a branch-and-bound
   // search over ±wide.linearWindow metres × ±wide.angularWindow radians around the

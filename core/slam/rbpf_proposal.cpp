@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "geometry/angle.h"
@@ -98,6 +99,18 @@ void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector
   priorCentre = r.pose;
 }
 
+// The offset of `match` from `predicted` (world xy) along the largest eigenvector of the
+// scan information's xy block at the match, in odometry σ_xy.
+double strongAxisResidual(const LikelihoodField& field,
+                          const std::vector<Eigen::Vector2f>& endpoints, const Pose2& match,
+                          const Pose2& predicted, int stride, double sigmaXY) {
+  const Eigen::Matrix2d h = scanInformation(field, endpoints, match, stride).topLeftCorner<2, 2>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(h);
+  const Eigen::Vector2d strong = eigen.eigenvectors().col(1);  // eigenvalues ascending
+  const Eigen::Vector2d offset(match.x - predicted.x, match.y - predicted.y);
+  return strong.dot(offset) / sigmaXY;
+}
+
 }  // namespace
 
 Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
@@ -109,13 +122,18 @@ Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
 ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment, const RbpfOptions& o,
-                                RandomStream& random, const RevisitCue& revisit) {
+                                RandomStream& random, const RevisitCue& revisit,
+                                double priorScale) {
   const Pose2 predicted = previous * increment;
   const Eigen::Vector2d sigmas = odometrySigmas(increment, o);
   const int stride = o.match.beamStride;
   ProposalResult result;
-  const Eigen::Vector3d prior = o.matchPriorGain * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
+  const Eigen::Vector3d prior =
+      o.matchPriorGain * priorScale * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
   RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
+  if (o.adaptivePrior && match.ok)
+    result.strongResidual =
+        strongAxisResidual(field, endpoints, match.pose, predicted, stride, sigmas.x());
   Pose2 priorCentre = predicted;  // of the motion prior in τ
   if (o.wideMatch && revisit.due && o.wideOldMap) {
     oldMapRecover(field, endpoints, predicted, prior, o, revisit.before, match, priorCentre);
@@ -126,6 +144,7 @@ ProposalResult improvedProposal(const LikelihoodField& field,
     wideRecover(field, endpoints, bounded, prior, o, match, priorCentre);
     result.recovered = !(priorCentre == predicted);
   }
+  if (result.recovered) result.strongResidual = std::numeric_limits<double>::quiet_NaN();
   if (!match.ok) {
     result.pose = sampleOdometry(predicted, sigmas, random);
     result.mean = predicted;

@@ -16,8 +16,11 @@
 //     (oldMapMatch: the loop closure);
 //  3b. with RbpfOptions::hessianCovariance, Σ is instead the Laplace approximation
 //     (H + Σ_odo⁻¹)⁻¹ of τ at x̂ (degeneracy awareness: wide along unconstrained axes);
+//  1c. the match's odometry prior is matchPriorGain · priorScale times the odometry model's
+//     (the engine's adaptive scale: RbpfOptions::adaptivePrior);
 //  4. when the match fails (too few endpoints near occupied cells), draw x_t from the
 //     odometry model instead and return log p(z | m, x_t) (the standard proposal).
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,6 +39,11 @@ struct ProposalResult {
   bool matched = false;    // the improved proposal was used
   bool recovered = false;  // the wide-window match replaced the local one (rbpf_options.h)
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of the fitted Gaussian (m, rad)
+  // The local match's offset from the odometry prediction along the scan's best-constrained
+  // xy direction (the largest eigenvector of the scan information's xy block at the match),
+  // in odometry σ_xy: a sample of the odometry's own error where the scan pins the pose
+  // (RbpfOptions::adaptivePrior). NaN when the local match failed or was replaced.
+  double strongResidual = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The revisit trigger's verdict for one filter update (rbpf_engine.h: revisitDue):
@@ -53,6 +61,6 @@ ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment,
                                 const RbpfOptions& options, RandomStream& random,
-                                const RevisitCue& revisit = {});
+                                const RevisitCue& revisit = {}, double priorScale = 1.0);
 
 }  // namespace pfslam

@@ -26,9 +26,10 @@ class TestE2eRbpfIntel : public QObject {
     QVERIFY(rbpf.scored > 100);
     QCOMPARE(rbpf.scored, dr.scored);
     // Measured with the carmen preset (seed 1, 30 particles): 246 relations in the span;
-    // rbpf 0.0218 m, 0.267° (0.0204 m, 0.242° with rbpf.wideMatchBelow 0.5; 0.0221 m,
-    // 0.255° before rbpf.pathAtMean); dead reckoning 0.1890 m, 3.942°. Bounds: ~2× the measurement, and better than dead reckoning in
-    // rotation.
+    // rbpf 0.0186 m, 0.233° (0.0218 m, 0.267° before rbpf.adaptivePrior, which stays at
+    // scale 1 here but for a few updates; 0.0204 m, 0.242° with rbpf.wideMatchBelow 0.5;
+    // 0.0221 m, 0.255° before rbpf.pathAtMean); dead reckoning 0.1890 m, 3.942°. Bounds: ~2×
+    // the measurement, and better than dead reckoning in rotation.
     QVERIFY2(rbpf.translation.mean < 0.04, "relations translation");
     QVERIFY2(rbpf.rotation.mean < 0.6, "relations rotation");
     QVERIFY2(rbpf.rotation.mean < dr.rotation.mean, "rotation better than dead reckoning");
@@ -43,6 +44,13 @@ class TestE2eRbpfIntel : public QObject {
           engine->distinctTiles(), held, perParticle / 1e6,
           static_cast<double>(held) * sizeof(TiledGrid::Tile) / engine->particles().size() / 1e6);
     QVERIFY2(perParticle < 2e6, "at most 2 MB of map per particle");
+    // Real odometry: the local match moves ~0.4 odometry σ from the prediction where the
+    // scan pins the pose (measured 0.16 σ² averaged, the whole log), above the reference
+    // (0.04 σ²): the adaptive prior leaves the carmen preset's gain as it is.
+    qInfo("adaptive prior: scale %.2f, offsets %.4f σ²", engine->priorScale(),
+          engine->residualVariance());
+    QVERIFY(engine->residualVariance() > 0.04);
+    QCOMPARE(engine->priorScale(), 1.0);
   }
 };
 

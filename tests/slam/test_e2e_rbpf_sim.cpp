@@ -10,6 +10,7 @@
 #include "session_fixture.h"
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
+#include "slam/rbpf_engine.h"
 #include "slam/run_session.h"
 
 using namespace pfslam;
@@ -47,7 +48,8 @@ class TestE2eRbpfSim : public QObject {
     qInfo("relations: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
           rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
     QCOMPARE(rbpf.unmatched, std::size_t{0});
-    // Measured (carmen preset, rbpf.wideMatchBelow 0.7): 0.0152 m, dead reckoning 0.626 m.
+    // Measured (carmen preset, rbpf.wideMatchBelow 0.7): 0.0142 m (0.0152 before
+    // rbpf.adaptivePrior), dead reckoning 0.626 m.
     // With wideMatchBelow 0.5 (the preset before) the local match settles 6 deg and 0.2 m
     // off at the turn of t = 1067 s with 55 % of the endpoints explained, the wide search
     // is not asked, and the run scores 0.487 m. Bound: the 0.05 m per scenario.
@@ -63,9 +65,17 @@ class TestE2eRbpfSim : public QObject {
     // the newest endpoints, every match pulls the pose back along the corridor, the side
     // comes out 2.8 m short, and the relations of the revisit at the run's end are 2.2 m
     // off: 0.131 m, worse than dead reckoning.
-    const auto guarded = test::runScenarioLog("long-corridor", 2, {"rbpf", "dr"}, 3);
-    const auto unguarded = test::runScenarioLog(
-        "long-corridor", 2, {"rbpf"}, 3, [](SlamOptions& o) { o.rbpf.mapping.hitGuardCells = 0; });
+    // The adaptive odometry prior (the next test) also keeps this corridor's length: with it
+    // the run scores 0.0231 m with the guard and 0.0245 m without. So both runs here go
+    // without it, to show what the guard does on its own.
+    const auto noAdaptivePrior = [](SlamOptions& o) { o.rbpf.adaptivePrior = false; };
+    const auto guarded =
+        test::runScenarioLog("long-corridor", 2, {"rbpf", "dr"}, 3, noAdaptivePrior);
+    const auto unguarded =
+        test::runScenarioLog("long-corridor", 2, {"rbpf"}, 3, [&](SlamOptions& o) {
+          noAdaptivePrior(o);
+          o.rbpf.mapping.hitGuardCells = 0;
+        });
     QVERIFY(guarded.session->finished() && unguarded.session->finished());
     const double with = guarded.relations[0].translation.mean;
     const double dr = guarded.relations[1].translation.mean;
@@ -75,6 +85,33 @@ class TestE2eRbpfSim : public QObject {
     QVERIFY2(with < 0.05, "the issue's 0.05 m per scenario");
     QVERIFY2(with < dr, "better than dead reckoning");
     QVERIFY2(without > 2.0 * with, "the guard is what keeps the corridor's length");
+  }
+  void trustsOdometryWhereItProvesBetterThanItsModel() {
+    // long-corridor world 1 at filter seed 3: 60-150 m corridors with a door or alcove
+    // every 10-20 m. Across the corridor the scan pins the pose, and there the local
+    // match moves only ~0.1 odometry σ from the prediction (the simulator's odometry is
+    // better than the carmen preset's model; Intel's moves ~0.4 σ), so with
+    // rbpf.adaptivePrior the match's odometry prior grows 4× and the along-corridor
+    // jitter of consecutive updates goes. Measured: 0.0223 m with it, dead reckoning
+    // 0.0420 m; without it 0.0539 m (its short relations 0.030 m, dead reckoning's 0.008).
+    const auto adaptive = test::runScenarioLog("long-corridor", 1, {"rbpf", "dr"}, 3,
+                                               [](SlamOptions& o) { o.rbpf.adaptivePrior = true; });
+    const auto fixed = test::runScenarioLog("long-corridor", 1, {"rbpf"}, 3,
+                                            [](SlamOptions& o) { o.rbpf.adaptivePrior = false; });
+    QVERIFY(adaptive.session->finished() && fixed.session->finished());
+    const double with = adaptive.relations[0].translation.mean;
+    const double dr = adaptive.relations[1].translation.mean;
+    const double without = fixed.relations[0].translation.mean;
+    const auto* engine = dynamic_cast<const RbpfEngine*>(&adaptive.session->engine(0));
+    QVERIFY(engine);
+    qInfo(
+        "relations: rbpf %.4f m (adaptive prior, scale %.2f, offsets %.4f σ²), %.4f m (fixed); "
+        "dr %.4f m",
+        with, engine->priorScale(), engine->residualVariance(), without, dr);
+    QVERIFY2(engine->priorScale() > 2.0, "the prior grew");
+    QVERIFY2(with < 0.05, "the issue's 0.05 m per scenario");
+    QVERIFY2(with < dr, "better than dead reckoning");
+    QVERIFY2(without > 1.5 * with, "the adaptive prior is what removes the jitter");
   }
 };
 

@@ -30,6 +30,8 @@ QWidget* ParametersPanel::buildRbpfGroup() {
   addOption(form, "rbpf.sigma", tr("Endpoint σ"), {0.01, 3, {}});
   addOption(form, "rbpf.maxDistance", tr("Field truncation"), {0.05, 2, {}});
   addOption(form, "rbpf.matchPriorGain", tr("Odometry prior in matching"), {0.5, 2, {}});
+  addOption(form, "rbpf.adaptivePrior", tr("… grown when odometry is better"), {});
+  addOption(form, "rbpf.adaptivePriorMax", tr("… up to"), {0.5, 1, {}});
   addOption(form, "rbpf.motion.alpha3", tr("Odometry σ trans ← trans"), {0.01, 3, {}});
   addOption(form, "rbpf.motion.alpha1", tr("Odometry σ rot ← rot"), {0.01, 3, {}});
   addOption(form, "rbpf.weightGain", tr("Weight gain"), {0.005, 4, {}});

@@ -71,7 +71,7 @@ struct RbpfOptions {
   // along-axis jitter; when odometry is as bad as modelled or worse, s = 1. false = s = 1.
   bool adaptivePrior = false;
   double adaptivePriorReference = 0.04;  // v (σ², dimensionless) at which s = 1
-  double adaptivePriorMax = 4.0;
+  double adaptivePriorMax = 2.0;
   double adaptivePriorRate = 0.05;
   // Wide-window recovery (observation/branch_bound_matcher.h): when the local match leaves
   // fewer than wideMatchBelow of the endpoints near occupied cells, a branch-and-bound

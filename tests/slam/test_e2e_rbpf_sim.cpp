@@ -48,7 +48,7 @@ class TestE2eRbpfSim : public QObject {
     qInfo("relations: %zu; rbpf %.4f m %.3f deg; dr %.4f m %.3f deg", rbpf.scored,
           rbpf.translation.mean, rbpf.rotation.mean, dr.translation.mean, dr.rotation.mean);
     QCOMPARE(rbpf.unmatched, std::size_t{0});
-    // Measured (carmen preset, rbpf.wideMatchBelow 0.7): 0.0142 m (0.0152 before
+    // Measured (carmen preset, rbpf.wideMatchBelow 0.7): 0.0131 m (0.0152 before
     // rbpf.adaptivePrior), dead reckoning 0.626 m.
     // With wideMatchBelow 0.5 (the preset before) the local match settles 6 deg and 0.2 m
     // off at the turn of t = 1067 s with 55 % of the endpoints explained, the wide search
@@ -66,7 +66,7 @@ class TestE2eRbpfSim : public QObject {
     // comes out 2.8 m short, and the relations of the revisit at the run's end are 2.2 m
     // off: 0.131 m, worse than dead reckoning.
     // The adaptive odometry prior (the next test) also keeps this corridor's length: with it
-    // the run scores 0.0231 m with the guard and 0.0245 m without. So both runs here go
+    // the run scores 0.0288 m with the guard and 0.0307 m without. So both runs here go
     // without it, to show what the guard does on its own.
     const auto noAdaptivePrior = [](SlamOptions& o) { o.rbpf.adaptivePrior = false; };
     const auto guarded =
@@ -91,9 +91,10 @@ class TestE2eRbpfSim : public QObject {
     // every 10-20 m. Across the corridor the scan pins the pose, and there the local
     // match moves only ~0.1 odometry σ from the prediction (the simulator's odometry is
     // better than the carmen preset's model; Intel's moves ~0.4 σ), so with
-    // rbpf.adaptivePrior the match's odometry prior grows 4× and the along-corridor
-    // jitter of consecutive updates goes. Measured: 0.0223 m with it, dead reckoning
-    // 0.0420 m; without it 0.0539 m (its short relations 0.030 m, dead reckoning's 0.008).
+    // rbpf.adaptivePrior the match's odometry prior grows to its bound (2×) and most of the
+    // along-corridor jitter of consecutive updates goes. Measured: 0.0304 m with it, dead
+    // reckoning 0.0420 m; without it 0.0539 m (its short relations 0.030 m, dead
+    // reckoning's 0.008).
     const auto adaptive = test::runScenarioLog("long-corridor", 1, {"rbpf", "dr"}, 3,
                                                [](SlamOptions& o) { o.rbpf.adaptivePrior = true; });
     const auto fixed = test::runScenarioLog("long-corridor", 1, {"rbpf"}, 3,
@@ -108,7 +109,7 @@ class TestE2eRbpfSim : public QObject {
         "relations: rbpf %.4f m (adaptive prior, scale %.2f, offsets %.4f σ²), %.4f m (fixed); "
         "dr %.4f m",
         with, engine->priorScale(), engine->residualVariance(), without, dr);
-    QVERIFY2(engine->priorScale() > 2.0, "the prior grew");
+    QCOMPARE(engine->priorScale(), loadSlamOptions(findPreset("carmen")).rbpf.adaptivePriorMax);
     QVERIFY2(with < 0.05, "the issue's 0.05 m per scenario");
     QVERIFY2(with < dr, "better than dead reckoning");
     QVERIFY2(without > 1.5 * with, "the adaptive prior is what removes the jitter");

@@ -172,6 +172,11 @@ void printSummary(const nlohmann::json& report) {
     if (e["scores"].contains("groundTruth")) {
       std::cout << ", ATE " << e["scores"]["groundTruth"]["ate"]["rmse"].get<double>() << " m";
     }
+    if (e.contains("adaptivePrior")) {
+      const auto& a = e["adaptivePrior"];
+      std::cout << ", odometry prior scale " << a["scaleMean"].get<double>() << " mean (above 1 at "
+                << a["updatesGrown"] << " of " << a["updates"] << " updates)";
+    }
     std::cout << '\n';
   }
   std::cout << "wall " << report["wallSeconds"].get<double>() << " s, "

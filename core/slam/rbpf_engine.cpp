@@ -144,10 +144,9 @@ Pose2 RbpfEngine::refinedMotion(const PendingScan& p, const TiledGrid& map,
   const LikelihoodField field(map, rbpf_.sigma);
   const Pose2 guess = pose * odometry;
   const Eigen::Vector2d sigmas = odometrySigmas(odometry, rbpf_);
-  const Eigen::Vector3d prior =
-      rbpf_.matchPriorGain * priorScale() * odometryPrior(sigmas.x(), sigmas.y(), rbpf_.sigma);
-  const Pose2 refined = gaussNewtonRefine(field, p.hits, guess, rbpf_.match.beamStride,
-                                          rbpf_.match.iterations, guess, prior);
+  const Pose2 refined =
+      gaussNewtonRefine(field, p.hits, guess, rbpf_.match.beamStride, rbpf_.match.iterations, guess,
+                        matchPrior(sigmas, rbpf_, priorScale()));
   int matched = 0;
   field.logLikelihood(p.hits, refined, rbpf_.match.beamStride, &matched);
   const double used = std::ceil(p.hits.size() / double(rbpf_.match.beamStride));
@@ -231,6 +230,10 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);
   pending_.clear();
   updateResidualVariance(residuals);
+  if (rbpf_.adaptivePrior) {
+    stats.priorScale = scale;
+    stats.offsetVariance = residualVariance_;
+  }
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
   resample(step, stats);

@@ -33,11 +33,8 @@ Pose2 sampleGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covaria
   return {x.x(), x.y(), wrapAngle(x.z())};
 }
 
-// (H + Σ_odo⁻¹)⁻¹ at `pose`: H the scan's information, Σ_odo = diag(σ_xy², σ_xy², σ_θ²).
-Eigen::Matrix3d laplaceCovariance(const LikelihoodField& field,
-                                  const std::vector<Eigen::Vector2f>& endpoints, const Pose2& pose,
-                                  int stride, const Eigen::Vector2d& sigmas) {
-  Eigen::Matrix3d information = scanInformation(field, endpoints, pose, stride);
+// (H + Σ_odo⁻¹)⁻¹: H the scan's information at the match, Σ_odo = diag(σ_xy², σ_xy², σ_θ²).
+Eigen::Matrix3d laplaceCovariance(Eigen::Matrix3d information, const Eigen::Vector2d& sigmas) {
   information(0, 0) += 1.0 / (sigmas.x() * sigmas.x());
   information(1, 1) += 1.0 / (sigmas.x() * sigmas.x());
   information(2, 2) += 1.0 / (sigmas.y() * sigmas.y());
@@ -100,15 +97,81 @@ void oldMapRecover(const LikelihoodField& field, const std::vector<Eigen::Vector
 }
 
 // The offset of `match` from `predicted` (world xy) along the largest eigenvector of the
-// scan information's xy block at the match, in odometry σ_xy.
-double strongAxisResidual(const LikelihoodField& field,
-                          const std::vector<Eigen::Vector2f>& endpoints, const Pose2& match,
-                          const Pose2& predicted, int stride, double sigmaXY) {
-  const Eigen::Matrix2d h = scanInformation(field, endpoints, match, stride).topLeftCorner<2, 2>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(h);
+// xy block of `information` (the scan information at the match), in odometry σ_xy.
+double strongAxisResidual(const Eigen::Matrix3d& information, const Pose2& match,
+                          const Pose2& predicted, double sigmaXY) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(information.topLeftCorner<2, 2>());
   const Eigen::Vector2d strong = eigen.eigenvectors().col(1);  // eigenvalues ascending
   const Eigen::Vector2d offset(match.x - predicted.x, match.y - predicted.y);
   return strong.dot(offset) / sigmaXY;
+}
+
+// Step 1 and 1b of the header: the local match from the prediction and, when due, the
+// wide-window recovery; sets result.recovered and returns the motion prior's centre.
+Pose2 matchWithRecovery(const LikelihoodField& field, const std::vector<Eigen::Vector2f>& endpoints,
+                        const BoundedPrediction& predicted, const Eigen::Vector3d& prior,
+                        const RbpfOptions& o, const RevisitCue& revisit, RefinedMatch& match,
+                        ProposalResult& result) {
+  match = refineScan(field, endpoints, predicted.pose, o.match, prior);
+  Pose2 priorCentre = predicted.pose;
+  if (o.wideMatch && revisit.due && o.wideOldMap) {
+    oldMapRecover(field, endpoints, predicted.pose, prior, o, revisit.before, match, priorCentre);
+  } else if (o.wideMatch && (revisit.due || match.matchedFraction < o.wideMatchBelow)) {
+    // A loop closure at a revisit may move the pose by the drift since: not bounded.
+    const BoundedPrediction bounded{predicted.pose, predicted.sigmas,
+                                    revisit.due ? 0.0 : o.wideMaxSigmas};
+    wideRecover(field, endpoints, bounded, prior, o, match, priorCentre);
+  }
+  result.recovered = !(priorCentre == predicted.pose);
+  return priorCentre;
+}
+
+// Steps 2 and 3 of the header: τ_j = p(z | m, x_j) · p(x_j | prior) on the (2k+1)³ lattice
+// around the match x̂ and its moments: log η, and the mean and covariance of the offsets
+// from x̂ (world axes; m, rad).
+struct LatticeMoments {
+  double logEta = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+
+LatticeMoments latticeMoments(const LikelihoodField& field,
+                              const std::vector<Eigen::Vector2f>& endpoints, const Pose2& match,
+                              const Pose2& priorCentre, const Eigen::Vector2d& sigmas,
+                              const RbpfOptions& o) {
+  const int k = o.sampleHalfSteps;
+  std::vector<std::pair<Eigen::Vector3d, double>> samples;
+  samples.reserve(static_cast<std::size_t>((2 * k + 1) * (2 * k + 1) * (2 * k + 1)));
+  std::vector<double> logZ;  // log p(z | m, x_j) in the lattice's (i, j, l) order
+  field.latticeLogLikelihoods(endpoints, match, k, o.sampleStepXY, o.sampleStepTheta,
+                              o.match.beamStride, logZ);
+  double maxLog = -1e300;
+  for (int i = -k; i <= k; ++i) {
+    for (int j = -k; j <= k; ++j) {
+      for (int l = -k; l <= k; ++l) {
+        const Eigen::Vector3d offset(i * o.sampleStepXY, j * o.sampleStepXY, l * o.sampleStepTheta);
+        const Pose2 x{match.x + offset.x(), match.y + offset.y(), match.theta + offset.z()};
+        const double logTau = logZ[samples.size()] + logPrior(x, priorCentre, sigmas);
+        samples.emplace_back(offset, logTau);
+        maxLog = std::max(maxLog, logTau);
+      }
+    }
+  }
+  LatticeMoments m;
+  double eta = 0.0;
+  for (auto& [offset, logTau] : samples) {
+    logTau = std::exp(logTau - maxLog);  // now τ_j / max τ
+    eta += logTau;
+    m.mean += logTau * offset;
+  }
+  m.mean /= eta;
+  for (const auto& [offset, tau] : samples) {
+    const Eigen::Vector3d d = offset - m.mean;
+    m.covariance += tau * d * d.transpose();
+  }
+  m.covariance /= eta;
+  m.logEta = maxLog + std::log(eta);
+  return m;
 }
 
 }  // namespace
@@ -117,6 +180,10 @@ Eigen::Vector2d odometrySigmas(const Pose2& u, const RbpfOptions& o) {
   const double t = std::hypot(u.x, u.y), r = std::abs(wrapAngle(u.theta));
   const MotionOptions& m = o.motion;  // GMapping's linear model (rbpf_options.h)
   return {m.alpha3 * t + m.alpha4 * r + m.sigmaX, m.alpha2 * t + m.alpha1 * r + m.sigmaTheta};
+}
+
+Eigen::Vector3d matchPrior(const Eigen::Vector2d& sigmas, const RbpfOptions& o, double scale) {
+  return o.matchPriorGain * scale * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
 }
 
 ProposalResult improvedProposal(const LikelihoodField& field,
@@ -128,72 +195,34 @@ ProposalResult improvedProposal(const LikelihoodField& field,
   const Eigen::Vector2d sigmas = odometrySigmas(increment, o);
   const int stride = o.match.beamStride;
   ProposalResult result;
-  const Eigen::Vector3d prior =
-      o.matchPriorGain * priorScale * odometryPrior(sigmas.x(), sigmas.y(), o.sigma);
-  RefinedMatch match = refineScan(field, endpoints, predicted, o.match, prior);
-  if (o.adaptivePrior && match.ok)
-    result.strongResidual =
-        strongAxisResidual(field, endpoints, match.pose, predicted, stride, sigmas.x());
-  Pose2 priorCentre = predicted;  // of the motion prior in τ
-  if (o.wideMatch && revisit.due && o.wideOldMap) {
-    oldMapRecover(field, endpoints, predicted, prior, o, revisit.before, match, priorCentre);
-    result.recovered = !(priorCentre == predicted);
-  } else if (o.wideMatch && (revisit.due || match.matchedFraction < o.wideMatchBelow)) {
-    // A loop closure at a revisit may move the pose by the drift since: not bounded.
-    const BoundedPrediction bounded{predicted, sigmas, revisit.due ? 0.0 : o.wideMaxSigmas};
-    wideRecover(field, endpoints, bounded, prior, o, match, priorCentre);
-    result.recovered = !(priorCentre == predicted);
-  }
-  if (result.recovered) result.strongResidual = std::numeric_limits<double>::quiet_NaN();
+  RefinedMatch match;
+  const Pose2 priorCentre =
+      matchWithRecovery(field, endpoints, {predicted, sigmas}, matchPrior(sigmas, o, priorScale), o,
+                        revisit, match, result);
   if (!match.ok) {
     result.pose = sampleOdometry(predicted, sigmas, random);
     result.mean = predicted;
     result.logEta = field.logLikelihood(endpoints, result.pose, stride);
     return result;
   }
-  // τ_j on the lattice around x̂, as log values; offsets relative to x̂ (world axes).
-  const int k = o.sampleHalfSteps;
-  std::vector<std::pair<Eigen::Vector3d, double>> samples;
-  samples.reserve(static_cast<std::size_t>((2 * k + 1) * (2 * k + 1) * (2 * k + 1)));
-  std::vector<double> logZ;  // log p(z | m, x_j) in the lattice's (i, j, l) order
-  field.latticeLogLikelihoods(endpoints, match.pose, k, o.sampleStepXY, o.sampleStepTheta, stride,
-                              logZ);
-  double maxLog = -1e300;
-  for (int i = -k; i <= k; ++i) {
-    for (int j = -k; j <= k; ++j) {
-      for (int l = -k; l <= k; ++l) {
-        const Eigen::Vector3d offset(i * o.sampleStepXY, j * o.sampleStepXY, l * o.sampleStepTheta);
-        const Pose2 x{match.pose.x + offset.x(), match.pose.y + offset.y(),
-                      match.pose.theta + offset.z()};
-        const double logTau = logZ[samples.size()] + logPrior(x, priorCentre, sigmas);
-        samples.emplace_back(offset, logTau);
-        maxLog = std::max(maxLog, logTau);
-      }
-    }
-  }
-  double eta = 0.0;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (auto& [offset, logTau] : samples) {
-    logTau = std::exp(logTau - maxLog);  // now τ_j / max τ
-    eta += logTau;
-    mean += logTau * offset;
-  }
-  mean /= eta;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& [offset, tau] : samples) {
-    const Eigen::Vector3d d = offset - mean;
-    covariance += tau * d * d.transpose();
-  }
-  covariance /= eta;
-  if (o.hessianCovariance)
-    covariance = laplaceCovariance(field, endpoints, match.pose, stride, sigmas);
+  const bool residual = o.adaptivePrior && !result.recovered;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // at x̂, computed once when needed
+  if (residual || o.hessianCovariance)
+    information = scanInformation(field, endpoints, match.pose, stride);
+  if (residual)
+    result.strongResidual = strongAxisResidual(information, match.pose, predicted, sigmas.x());
+  const LatticeMoments lattice =
+      latticeMoments(field, endpoints, match.pose, priorCentre, sigmas, o);
+  Eigen::Matrix3d covariance = lattice.covariance;
+  if (o.hessianCovariance) covariance = laplaceCovariance(information, sigmas);
   covariance(0, 0) += o.minSigmaXY * o.minSigmaXY;
   covariance(1, 1) += o.minSigmaXY * o.minSigmaXY;
   covariance(2, 2) += o.minSigmaTheta * o.minSigmaTheta;
-  const Eigen::Vector3d mu = Eigen::Vector3d(match.pose.x, match.pose.y, match.pose.theta) + mean;
+  const Eigen::Vector3d mu =
+      Eigen::Vector3d(match.pose.x, match.pose.y, match.pose.theta) + lattice.mean;
   result.pose = sampleGaussian(mu, covariance, random);
   result.mean = {mu.x(), mu.y(), wrapAngle(mu.z())};
-  result.logEta = maxLog + std::log(eta);
+  result.logEta = lattice.logEta;
   result.matched = true;
   result.covariance = covariance;
   return result;

@@ -57,6 +57,11 @@ struct RevisitCue {
 // Standard deviations (σ_xy metres, σ_θ radians) of the odometry model for increment u.
 Eigen::Vector2d odometrySigmas(const Pose2& increment, const RbpfOptions& options);
 
+// The odometry prior of the proposal's local match and of the scans between updates
+// (scan_refiner.h: odometryPrior): matchPriorGain · scale times the odometry model's,
+// scale the engine's adaptive factor (RbpfOptions::adaptivePrior; 1 = off).
+Eigen::Vector3d matchPrior(const Eigen::Vector2d& sigmas, const RbpfOptions& options, double scale);
+
 ProposalResult improvedProposal(const LikelihoodField& field,
                                 const std::vector<Eigen::Vector2f>& endpoints,
                                 const Pose2& previous, const Pose2& increment,

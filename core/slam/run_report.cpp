@@ -29,25 +29,33 @@ nlohmann::json datasetJson(const Dataset& d, const RunSession& session) {
 }
 
 nlohmann::json engineJson(const EngineRunStats& s, const Snapshot& snap, double datasetSeconds) {
-  return {{"engine", s.engine},
-          {"steps", s.steps},
-          {"scanUpdates", s.scanUpdates},
-          {"resamples", s.resamples},
-          {"neff", {{"min", s.neffMin}, {"mean", s.neffMean}, {"max", s.neffMax}}},
-          {"timingsMs",
-           {{"predict", s.predictMs},
-            {"update", s.updateMs},
-            {"map", s.mapMs},
-            {"resample", s.resampleMs},
-            {"texture", s.textureMs}}},
-          {"wallSeconds", s.wallSeconds},
-          {"timesRealTime", s.wallSeconds > 0.0 ? datasetSeconds / s.wallSeconds : 0.0},
-          {"finalPose", {snap.bestPose.x, snap.bestPose.y, snap.bestPose.theta}},
-          {"map", snap.grid ? nlohmann::json{{"width", snap.grid->width},
-                                             {"height", snap.grid->height},
-                                             {"resolution", snap.grid->resolution},
-                                             {"origin", {snap.grid->originX, snap.grid->originY}}}
-                            : nlohmann::json()}};
+  nlohmann::json j = {
+      {"engine", s.engine},
+      {"steps", s.steps},
+      {"scanUpdates", s.scanUpdates},
+      {"resamples", s.resamples},
+      {"neff", {{"min", s.neffMin}, {"mean", s.neffMean}, {"max", s.neffMax}}},
+      {"timingsMs",
+       {{"predict", s.predictMs},
+        {"update", s.updateMs},
+        {"map", s.mapMs},
+        {"resample", s.resampleMs},
+        {"texture", s.textureMs}}},
+      {"wallSeconds", s.wallSeconds},
+      {"timesRealTime", s.wallSeconds > 0.0 ? datasetSeconds / s.wallSeconds : 0.0},
+      {"finalPose", {snap.bestPose.x, snap.bestPose.y, snap.bestPose.theta}},
+      {"map", snap.grid ? nlohmann::json{{"width", snap.grid->width},
+                                         {"height", snap.grid->height},
+                                         {"resolution", snap.grid->resolution},
+                                         {"origin", {snap.grid->originX, snap.grid->originY}}}
+                        : nlohmann::json()}};
+  if (s.priorUpdates > 0)  // rbpf with rbpf.adaptivePrior on
+    j["adaptivePrior"] = {{"updates", s.priorUpdates},
+                          {"scaleMean", s.priorScaleMean},
+                          {"scaleMax", s.priorScaleMax},
+                          {"updatesGrown", s.priorGrownUpdates},
+                          {"offsetVariance", s.offsetVariance}};
+  return j;
 }
 
 nlohmann::json groundTruthScores(const GroundTruth& truth, const Snapshot& snap) {

@@ -1,8 +1,9 @@
 #pragma once
 // The report of a run (report.json of `pfslam run`): parameters, dataset summary,
 // per-engine N_eff statistics, resampling count, timings per phase, wall time, × real
-// time, and scores — relations error (Kümmerle 2009) when relations are given, ATE and
-// map agreement when the dataset has ground truth (simulation).
+// time, rbpf's adaptive odometry prior (scale mean/max, updates above 1, offset variance)
+// when it is on, and scores — relations error (Kümmerle 2009) when relations are given,
+// ATE and map agreement when the dataset has ground truth (simulation).
 #include <string>
 #include <vector>
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "common/error.h"
@@ -35,6 +36,14 @@ void checkWindowHoldsScans(const Dataset& dataset, const std::vector<Event>& eve
   msg << " s after the first time stamp holds none of the " << dataset.scans.size()
       << " scans (they end at " << lastScan << " s)";
   throw ConfigError(msg.str());
+}
+
+// Folds one update's adaptive-prior figures into the run totals.
+void addPriorScale(const StepStats& s, EngineRunStats& t) {
+  t.priorScaleMax = std::max(t.priorScaleMax, s.priorScale);
+  t.priorScaleMean += (s.priorScale - t.priorScaleMean) / static_cast<double>(++t.priorUpdates);
+  if (s.priorScale > 1.0) ++t.priorGrownUpdates;
+  t.offsetVariance = s.offsetVariance;
 }
 
 }  // namespace
@@ -82,6 +91,7 @@ void RunSession::feed(const Event& event) {
       t.neffMax = std::max(t.neffMax, s.neff);
       t.neffMean += (s.neff - t.neffMean) / static_cast<double>(++t.scanUpdates);
     }
+    if (std::isfinite(s.priorScale)) addPriorScale(s, t);
   }
 }
 

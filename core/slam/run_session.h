@@ -23,6 +23,14 @@ struct EngineRunStats {
   double neffMin = 0.0;  // over scan updates
   double neffMean = 0.0;
   double neffMax = 0.0;
+  // rbpf's adaptive odometry prior over the updates that report it (StepStats::priorScale):
+  // how many did, the mean and largest scale, how many had a scale above 1, and the
+  // running offset variance at the last of them (odometry σ²).
+  std::size_t priorUpdates = 0;
+  double priorScaleMean = 0.0;
+  double priorScaleMax = 0.0;
+  std::size_t priorGrownUpdates = 0;
+  double offsetVariance = 0.0;
   double predictMs = 0.0, updateMs = 0.0, mapMs = 0.0, resampleMs = 0.0, textureMs = 0.0;
   double wallSeconds = 0.0;  // time spent in this engine's step()
 };

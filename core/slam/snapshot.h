@@ -2,6 +2,7 @@
 // Snapshot: an immutable copy of an engine's state for views and exports
 // (DESIGN.md, Threading: results leave the worker as shared_ptr<const Snapshot>).
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,11 @@ struct StepStats {
   bool updated = false;  // a scan update happened in this step
   double neff = 0.0;     // effective sample size 1/Σw² after the update
   bool resampled = false;
+  // rbpf's adaptive odometry prior (rbpf_options.h: adaptivePrior) at this update: the
+  // scale its match prior was multiplied by, and the running mean of the squared strong-
+  // axis offsets after it (odometry σ²). NaN for engines or runs without it.
+  double priorScale = std::numeric_limits<double>::quiet_NaN();
+  double offsetVariance = std::numeric_limits<double>::quiet_NaN();
   Pose2 bestPose;
   // Wall time per phase, milliseconds.
   double predictMs = 0.0;

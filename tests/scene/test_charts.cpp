@@ -3,7 +3,8 @@
 // series are decimated to the pixel columns (envelope kept); the log error axis lifts a
 // centimetre error off the axis beside metres of drift; the time cursor cuts the series
 // and maps pixels back to times; the legend lists only series drawn (issue 15, 5 and 6);
-// the x-axis title of a 600 × 400 export is drawn once, whole (no sliver of it below).
+// the x-axis title of a 600 × 400 export is drawn once, whole (no sliver of it below);
+// rbpf's adaptive odometry-prior scale shares the N_eff chart on its right axis.
 #include <QtTest>
 
 #include <cstdlib>
@@ -173,6 +174,35 @@ class TestCharts : public QObject {
     std::vector<double> shortT{0, 1, 2}, shortY{3, 1, 2};
     decimateMinMax(shortT, shortY, 300);  // short series: unchanged
     QCOMPARE(shortY, (std::vector<double>{3, 1, 2}));
+  }
+
+  void adaptivePriorScaleIsDrawnOnTheNeffChartsRightAxis() {
+    RunHistory history{"rbpf", 30, {}};
+    for (int i = 0; i < 400; ++i) {
+      StepStats s;
+      s.step = static_cast<std::size_t>(i);
+      s.t = 100.0 + 0.5 * i;
+      s.updated = true;
+      s.neff = 25.0;
+      s.priorScale = i < 200 ? 1.0 : 2.0;  // odometry proves better halfway through
+      s.offsetVariance = i < 200 ? 0.1 : 0.01;
+      history.add(s);
+    }
+    ChartFigure chart;
+    buildNeffChart(chart, history);
+    vtkChartXY* xy = chart.chart();
+    QCOMPARE(xy->GetNumberOfPlots(), vtkIdType{2});  // N_eff, the scale (no resampling)
+    vtkPlot* scale = xy->GetPlot(1);
+    QCOMPARE(xy->GetPlotCorner(scale), 1);  // bottom and right axes
+    QCOMPARE(scale->GetInput()->GetValue(0, 1).ToDouble(), 1.0);
+    QCOMPARE(xy->GetAxis(vtkAxis::RIGHT)->GetMaximum(), 3.0);  // 1.5 × the largest scale
+    QVERIFY(std::string(xy->GetAxis(vtkAxis::RIGHT)->GetTitle()).find("odometry prior") == 0);
+    const cv::Mat image = renderToImage(chart, 600, 400);
+    QVERIFY(columnsWith(image, {0.90, 0.45, 0.05}) > 300);  // the scale's line is visible
+    // Engines without the adaptive prior report NaN: no right-axis line.
+    for (RunHistoryEntry& e : history.entries) e.stats.priorScale = std::nan("");
+    buildNeffChart(chart, history);
+    QCOMPARE(xy->GetNumberOfPlots(), vtkIdType{1});
   }
 
   void longNeffSeriesIsDecimatedWithARug() {

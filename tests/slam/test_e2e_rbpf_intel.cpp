@@ -45,12 +45,21 @@ class TestE2eRbpfIntel : public QObject {
           static_cast<double>(held) * sizeof(TiledGrid::Tile) / engine->particles().size() / 1e6);
     QVERIFY2(perParticle < 2e6, "at most 2 MB of map per particle");
     // Real odometry: the local match moves ~0.4 odometry σ from the prediction where the
-    // scan pins the pose (measured 0.16 σ² averaged, the whole log), above the reference
-    // (0.04 σ²): the adaptive prior leaves the carmen preset's gain as it is.
-    qInfo("adaptive prior: scale %.2f, offsets %.4f σ²", engine->priorScale(),
-          engine->residualVariance());
-    QVERIFY(engine->residualVariance() > 0.04);
+    // scan pins the pose (measured 0.16 σ² averaged, the whole log), above the preset's
+    // reference (0.04 σ²): the adaptive prior leaves the carmen preset's gain as it is,
+    // and the run's totals (the report's "adaptivePrior") say so.
+    const RbpfOptions preset = loadSlamOptions(findPreset("carmen")).rbpf;
+    const EngineRunStats& totals = run.session->stats(0);
+    qInfo("adaptive prior: scale %.2f, offsets %.4f σ²; scale above 1 at %zu of %zu updates",
+          engine->priorScale(), engine->residualVariance(), totals.priorGrownUpdates,
+          totals.priorUpdates);
+    QVERIFY(preset.adaptivePrior);
+    QVERIFY(engine->residualVariance() > preset.adaptivePriorReference);
     QCOMPARE(engine->priorScale(), 1.0);
+    QCOMPARE(totals.priorUpdates + 1, totals.scanUpdates);  // all but the first scan's
+    QCOMPARE(totals.offsetVariance, engine->residualVariance());
+    QVERIFY(totals.priorGrownUpdates < totals.priorUpdates / 20);  // under 5 % of updates
+    QVERIFY(totals.priorScaleMean < 1.05);
   }
 };
 

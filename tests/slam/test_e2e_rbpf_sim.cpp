@@ -11,6 +11,7 @@
 #include "sim_fixture.h"
 #include "slam/engine_factory.h"
 #include "slam/rbpf_engine.h"
+#include "slam/run_report.h"
 #include "slam/run_session.h"
 
 using namespace pfslam;
@@ -109,7 +110,21 @@ class TestE2eRbpfSim : public QObject {
         "relations: rbpf %.4f m (adaptive prior, scale %.2f, offsets %.4f σ²), %.4f m (fixed); "
         "dr %.4f m",
         with, engine->priorScale(), engine->residualVariance(), without, dr);
-    QCOMPARE(engine->priorScale(), loadSlamOptions(findPreset("carmen")).rbpf.adaptivePriorMax);
+    const SlamOptions preset = loadSlamOptions(findPreset("carmen"));
+    const double bound = preset.rbpf.adaptivePriorMax;
+    QCOMPARE(engine->priorScale(), bound);
+    // The run's totals and report show it: the scale reached its bound, at most updates.
+    const EngineRunStats& totals = adaptive.session->stats(0);
+    qInfo("scale above 1 at %zu of %zu updates, mean %.3f", totals.priorGrownUpdates,
+          totals.priorUpdates, totals.priorScaleMean);
+    QCOMPARE(totals.priorUpdates + 1, totals.scanUpdates);  // all but the first scan's
+    QCOMPARE(totals.priorScaleMax, bound);
+    QVERIFY(totals.priorGrownUpdates > totals.priorUpdates / 2);
+    const nlohmann::json report = buildRunReport(*adaptive.session, preset, "carmen", nullptr);
+    QCOMPARE(report["engines"][0]["adaptivePrior"]["scaleMax"].get<double>(), bound);
+    QVERIFY(!buildRunReport(*fixed.session, preset, "carmen", nullptr)["engines"][0].contains(
+        "adaptivePrior"));
+    QCOMPARE(fixed.session->stats(0).priorUpdates, std::size_t{0});
     QVERIFY2(with < 0.05, "the issue's 0.05 m per scenario");
     QVERIFY2(with < dr, "better than dead reckoning");
     QVERIFY2(without > 1.5 * with, "the adaptive prior is what removes the jitter");

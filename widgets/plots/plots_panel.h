@@ -1,7 +1,8 @@
 #pragma once
 // PlotsPanel: the run's figures as scene's vtkChartXY charts through the VTK bridge, one
-// tab each — N_eff over time with resampling marked, the weight histogram of the shown
-// step, wall time per step and phase, and the error: against the ground truth (both
+// tab each — N_eff over time with resampling marked (and rbpf's adaptive odometry-prior
+// scale when it is on), the weight histogram of the shown step, wall time per step and
+// phase, and the error: against the ground truth (both
 // engines, simulated runs) or, when the dataset has a relations file (CARMEN logs), the
 // relations error per relation with its mean ± std shown under the tabs. Only the
 // visible chart is rebuilt, at most every kRefreshMs; the time spent is counted.

@@ -328,6 +328,30 @@ void decimateMinMax(std::vector<double>& t, std::vector<double>& y, int columns)
   y = std::move(outY);
 }
 
+constexpr Rgb kPriorScaleColour{0.90, 0.45, 0.05};  // orange, apart from N_eff's blue
+
+// rbpf's adaptive odometry-prior scale (StepStats::priorScale) over time on the right
+// axis, from 0: flat at 1 while odometry is trusted as its model says.
+void addPriorScaleLine(ChartFigure& figure, const RunHistory& history, double t0) {
+  std::vector<double> t, scale;
+  for (const RunHistoryEntry& e : history.entries) {
+    if (!e.stats.updated || !std::isfinite(e.stats.priorScale) || !beforeCursor(figure, e.stats.t))
+      continue;
+    t.push_back(e.stats.t - t0);
+    scale.push_back(e.stats.priorScale);
+  }
+  if (t.empty()) return;
+  const double top = *std::max_element(scale.begin(), scale.end());
+  decimateMinMax(t, scale, figure.plotColumns());
+  vtkChartXY* chart = figure.chart();
+  vtkSmartPointer<vtkTable> table =
+      makeTable({{"t", t}, {"odometry prior scale (right axis)", scale}});
+  chart->SetPlotCorner(addLine(chart, table, 1, kPriorScaleColour), 1);  // bottom, right
+  // Headroom: the line at its top stays clear of the legend (top right) and of N_eff.
+  fixAxis(chart, vtkAxis::RIGHT, 0.0, 1.5 * std::max(top, 1.0));
+  chart->GetAxis(vtkAxis::RIGHT)->SetTitle("odometry prior scale (\xC3\x97)");
+}
+
 void buildNeffChart(ChartFigure& figure, const RunHistory& history) {
   std::vector<double> t, neff, tResampled, tRug, yRug;
   double n = static_cast<double>(history.particleCount);
@@ -368,6 +392,7 @@ void buildNeffChart(ChartFigure& figure, const RunHistory& history) {
     rug->SetColor(pf[0], pf[1], pf[2]);
     rug->SetWidth(1.0f);
   }
+  addPriorScaleLine(figure, history, t0);
   chart->SetShowLegend(!t.empty());
   if (n > 0.0) fixAxis(chart, vtkAxis::LEFT, 0.0, 1.05 * n);
   if (!t.empty()) addTimeCursor(figure, t0, 0.0, 1.05 * n);  // no data: no time axis

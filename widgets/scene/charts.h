@@ -79,6 +79,8 @@ void decimateMinMax(std::vector<double>& t, std::vector<double>& y, int columns)
 // cheap (tables of a few thousand rows); call again when the history grows.
 // Time axes count seconds since the run's first event (its first history entry), as
 // the Playback panel does: datasets stamp in their own clock (CARMEN: Unix time).
+// N_eff with the resampling steps as a rug; when the history reports rbpf's adaptive
+// odometry-prior scale (StepStats::priorScale), that too, on the right axis.
 void buildNeffChart(ChartFigure& figure, const RunHistory& history);
 void buildWeightHistogram(ChartFigure& figure, const Snapshot& snapshot, int bins = 30);
 void buildTimingChart(ChartFigure& figure, const RunHistory& history);

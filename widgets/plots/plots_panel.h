@@ -2,10 +2,10 @@
 // PlotsPanel: the run's figures as scene's vtkChartXY charts through the VTK bridge, one
 // tab each — N_eff over time with resampling marked (and rbpf's adaptive odometry-prior
 // scale when it is on), the weight histogram of the shown step, wall time per step and
-// phase, and the error: against the ground truth (both
-// engines, simulated runs) or, when the dataset has a relations file (CARMEN logs), the
-// relations error per relation with its mean ± std shown under the tabs. Only the
-// visible chart is rebuilt, at most every kRefreshMs; the time spent is counted.
+// phase, and the error: against the ground truth (both engines, simulated runs) or,
+// when the dataset has a relations file (CARMEN logs), the relations error per relation
+// with its mean ± std shown under the tabs. Only the visible chart is rebuilt, at most
+// every kRefreshMs; the time spent is counted.
 // The time charts share one time cursor with the map: they draw up to the step the map
 // shows, with a vertical line there; a click on a time chart asks to seek there
 // (seekRequested). Long series are drawn as their per-pixel-column envelope; the Error

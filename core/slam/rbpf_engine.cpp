@@ -64,7 +64,7 @@ void RbpfEngine::reset(DatasetPtr dataset) {
   updateOdometry_.clear();
   odometry_ = Pose2{};
   pathLength_ = lastRevisit_ = 0.0;
-  residualVariance_ = rbpf_.adaptivePriorReference;
+  offsetVariance_ = rbpf_.adaptivePriorReference;
   revisits_ = 0;
   steps_ = 0;
   last_ = StepStats{};
@@ -229,10 +229,10 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
   });
   splitElapsed(elapsedMs(start), proposalMs, mapMs, stats);
   pending_.clear();
-  updateResidualVariance(residuals);
+  updateOffsetVariance(residuals);
   if (rbpf_.adaptivePrior) {
     stats.priorScale = scale;
-    stats.offsetVariance = residualVariance_;
+    stats.offsetVariance = offsetVariance_;
   }
   filter_.normalise();
   updateOdometry_.push_back(odometry_);
@@ -241,10 +241,10 @@ void RbpfEngine::filterUpdate(std::size_t step, StepStats& stats) {
 
 double RbpfEngine::priorScale() const {
   if (!rbpf_.adaptivePrior) return 1.0;
-  return std::clamp(rbpf_.adaptivePriorReference / residualVariance_, 1.0, rbpf_.adaptivePriorMax);
+  return std::clamp(rbpf_.adaptivePriorReference / offsetVariance_, 1.0, rbpf_.adaptivePriorMax);
 }
 
-void RbpfEngine::updateResidualVariance(const std::vector<double>& residuals) {
+void RbpfEngine::updateOffsetVariance(const std::vector<double>& residuals) {
   double sum = 0.0;
   int count = 0;
   for (const double r : residuals) {
@@ -254,7 +254,7 @@ void RbpfEngine::updateResidualVariance(const std::vector<double>& residuals) {
   }
   if (count == 0) return;
   const double a = rbpf_.adaptivePriorRate;
-  residualVariance_ = (1.0 - a) * residualVariance_ + a * (sum / count);
+  offsetVariance_ = (1.0 - a) * offsetVariance_ + a * (sum / count);
 }
 
 bool RbpfEngine::revisitDue(const Pose2& increment) {

@@ -59,7 +59,7 @@ class RbpfEngine : public SlamEngine {
   // The scale on the match's odometry prior for the next update (RbpfOptions::adaptivePrior;
   // 1 when off) and the running mean of the squared strong-axis offsets (σ²) behind it.
   double priorScale() const;
-  double residualVariance() const { return residualVariance_; }
+  double offsetVariance() const { return offsetVariance_; }
   // Tiles held by the particles' maps, counting each shared tile once.
   std::size_t distinctTiles() const;
 
@@ -116,8 +116,8 @@ class RbpfEngine : public SlamEngine {
   double lastRevisit_ = 0.0;           // pathLength_ at the last revisit trigger
   std::size_t revisits_ = 0;
   // Running mean of the squared strong-axis match offsets (RbpfOptions::adaptivePrior).
-  double residualVariance_ = 0.0;
-  void updateResidualVariance(const std::vector<double>& residuals);
+  double offsetVariance_ = 0.0;
+  void updateOffsetVariance(const std::vector<double>& residuals);
   std::size_t steps_ = 0;
   StepStats last_;
   TextureFeed texture_;

@@ -51,13 +51,13 @@ class TestE2eRbpfIntel : public QObject {
     const RbpfOptions preset = loadSlamOptions(findPreset("carmen")).rbpf;
     const EngineRunStats& totals = run.session->stats(0);
     qInfo("adaptive prior: scale %.2f, offsets %.4f σ²; scale above 1 at %zu of %zu updates",
-          engine->priorScale(), engine->residualVariance(), totals.priorGrownUpdates,
+          engine->priorScale(), engine->offsetVariance(), totals.priorGrownUpdates,
           totals.priorUpdates);
     QVERIFY(preset.adaptivePrior);
-    QVERIFY(engine->residualVariance() > preset.adaptivePriorReference);
+    QVERIFY(engine->offsetVariance() > preset.adaptivePriorReference);
     QCOMPARE(engine->priorScale(), 1.0);
     QCOMPARE(totals.priorUpdates + 1, totals.scanUpdates);  // all but the first scan's
-    QCOMPARE(totals.offsetVariance, engine->residualVariance());
+    QCOMPARE(totals.offsetVariance, engine->offsetVariance());
     QVERIFY(totals.priorGrownUpdates < totals.priorUpdates / 20);  // under 5 % of updates
     QVERIFY(totals.priorScaleMean < 1.05);
   }

@@ -109,7 +109,7 @@ class TestE2eRbpfSim : public QObject {
     qInfo(
         "relations: rbpf %.4f m (adaptive prior, scale %.2f, offsets %.4f σ²), %.4f m (fixed); "
         "dr %.4f m",
-        with, engine->priorScale(), engine->residualVariance(), without, dr);
+        with, engine->priorScale(), engine->offsetVariance(), without, dr);
     const SlamOptions preset = loadSlamOptions(findPreset("carmen"));
     const double bound = preset.rbpf.adaptivePriorMax;
     QCOMPARE(engine->priorScale(), bound);
